@@ -1,0 +1,15 @@
+# Example programs and the command-line program `developable_approximation`.
+find_package(Boost REQUIRED COMPONENTS program_options)
+
+add_executable(developable_approximation_example developable_approximation_example.cpp)
+target_compile_definitions(developable_approximation_example PRIVATE DEVELOPABLE_DEFAULT_MESH="${DEVELOPABLE_DEFAULT_MESH}")
+target_link_libraries(developable_approximation_example PRIVATE CGAL_Developable_approximation)
+
+#add_executable(developable_approximation_constrained_polyhedron developable_approximation_constrained_polyhedron.cpp)
+#target_link_libraries(developable_approximation_constrained_polyhedron PRIVATE CGAL_Developable_approximation)
+
+add_executable(developable_approximation developable_approximation_cli.cpp)
+target_link_libraries(developable_approximation PRIVATE CGAL_Developable_approximation Boost::program_options)
+target_compile_definitions(developable_approximation PRIVATE
+  DEVELOPABLE_DEFAULT_MESH="${DEVELOPABLE_DEFAULT_MESH}"
+  DEVELOPABLE_DEFAULT_OUTPUT="${PROJECT_BINARY_DIR}/developable_output.off")

@@ -1,0 +1,277 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Public API: developable_approximation(), piecewise developable approximation of a triangle mesh
+// by Gauss image thinning (Binninger, Verhoeven, Herholz, Sorkine-Hornung, SGP 2021).
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_H
+#define CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/developability_flow.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/input_checks.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <type_traits>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+namespace Developable_approximation {
+struct Continue_always
+{
+  bool operator()(const Developable_approximation_iteration&) const { return true; }
+};
+} // namespace Developable_approximation
+} // namespace internal
+/// \endcond
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ *
+ * \brief deforms `tmesh` into a nearby piecewise developable surface by Gauss image thinning.
+ *
+ * The method of Binninger et al., *Developable Approximation via Gauss Image Thinning* (SGP 2021),
+ * alternates a local and a global step:
+ * - **local step**: for every face \f$ f \f$, a breadth-first search over adjacent faces collects
+ *   the connected neighbourhood \f$ \mathcal{N}_f \f$ of faces whose barycentre lies within the
+ *   radius \f$ r \f$ of that of \f$ f \f$ and whose normal lies within the cone angle \f$ \omega \f$
+ *   of \f$ n_f \f$; a plane through the origin is fitted to their normals, weighted by
+ *   \f$ \exp(-(\angle(n_f, n_g)/(\omega\sigma))^2) \f$ (weighted PCA), and \f$ n_f \f$ is projected onto it;
+ * - **global step**: every triangle is rotated by the shortest rotation onto its new normal and the
+ *   triangles are stitched back together by a Poisson system with cotangent weights, a data term
+ *   \f$ \lambda_{pos} \f$ (barycentric mass matrix) pulling toward the previous iterate and a
+ *   bi-Laplacian fairing term \f$ \lambda_{fair} \f$. The system matrix is that of the input mesh and
+ *   is factored once.
+ *
+ * The cone angle of iteration \f$ k \f$ is \f$ \max(\omega_{start} \cdot decay^k, \omega_{min}) \f$. The
+ * run stops after `number_of_iterations` iterations, or earlier when the largest vertex
+ * displacement of an iteration falls below `convergence_threshold`, or when the visitor asks.
+ *
+ * Radii, displacements and thresholds are measured in the frame of the paper: the mesh translated
+ * so that the centroid of its vertices is at the origin and scaled so that its farthest vertex lies
+ * at distance 0.5 (a unit-diameter bounding sphere). The result is written back in the user's
+ * coordinates. Only vertex positions change: connectivity, the order of the elements and every
+ * property attached to the mesh are preserved. Vertices without incident face do not move.
+ *
+ * If the mesh or a parameter is invalid, or the solver fails, the function returns a result whose
+ * `status` says why and the mesh is left exactly as it was; it never writes a non-finite
+ * coordinate. The result does not depend on the number of threads.
+ *
+ * \tparam ConcurrencyTag enables sequential versus parallel computation of the local step.
+ *         Possible values are `CGAL::Sequential_tag`, `CGAL::Parallel_tag` and
+ *         `CGAL::Parallel_if_available_tag` (the default).
+ * \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph`, such as
+ *         `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`
+ * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ *
+ * \param tmesh a triangle mesh, deformed in place
+ * \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones
+ *        listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{number_of_iterations}
+ *     \cgalParamDescription{the maximum number of local-global iterations}
+ *     \cgalParamType{an integer, >= 0}
+ *     \cgalParamDefault{`100`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{minimum_cone_angle}
+ *     \cgalParamDescription{\f$ \omega_{min} \f$, the smallest cone angle, in degrees; the main
+ *       control of the result: larger values give fewer, larger developable pieces}
+ *     \cgalParamType{`double`, in (0, 180]}
+ *     \cgalParamDefault{`2.5`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{initial_cone_angle}
+ *     \cgalParamDescription{\f$ \omega_{start} \f$, the cone angle of the first iteration, in
+ *       degrees; raise it (e.g. to 45) for noisy input}
+ *     \cgalParamType{`double`, in (0, 180]}
+ *     \cgalParamDefault{`25`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{cone_angle_decay}
+ *     \cgalParamDescription{the factor by which the cone angle shrinks at each iteration}
+ *     \cgalParamType{`double`, in (0, 1]}
+ *     \cgalParamDefault{`0.95`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{neighborhood_radius}
+ *     \cgalParamDescription{\f$ r \f$, the largest distance between the barycentres of a face and
+ *       of a face of its neighbourhood, in normalised units (the mesh fits a unit-diameter sphere)}
+ *     \cgalParamType{`double`, > 0}
+ *     \cgalParamDefault{`0.1`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{weight_falloff}
+ *     \cgalParamDescription{\f$ \sigma \f$, how slowly the weight of a normal falls off with its
+ *       angle to the face normal, relative to the cone angle}
+ *     \cgalParamType{`double`, > 0}
+ *     \cgalParamDefault{`2`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{position_weight}
+ *     \cgalParamDescription{\f$ \lambda_{pos} \f$, the weight of the data term that keeps the
+ *       vertices near their previous positions. `0` requires a constrained vertex in every
+ *       connected component}
+ *     \cgalParamType{`double`, >= 0}
+ *     \cgalParamDefault{`1e-3`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{fairing_weight}
+ *     \cgalParamDescription{\f$ \lambda_{fair} \f$, the weight of the bi-Laplacian fairing term}
+ *     \cgalParamType{`double`, >= 0}
+ *     \cgalParamDefault{`1e-5`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{convergence_threshold}
+ *     \cgalParamDescription{the run stops when the largest vertex displacement of an iteration,
+ *       in normalised units, is below this value; `0` disables the test}
+ *     \cgalParamType{`double`, >= 0}
+ *     \cgalParamDefault{`1e-3`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
+ *     \cgalParamType{a class model of `ReadWritePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and `%Point_3` as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, tmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class; its `FT` must convert to
+ *       `double` with `CGAL::to_double()`}
+ *     \cgalParamType{a class model of `Kernel`}
+ *     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_is_constrained_map}
+ *     \cgalParamDescription{a property map marking the vertices that must not move; they keep
+ *       their exact coordinates and the system is solved for the other vertices only}
+ *     \cgalParamType{a class model of `ReadablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and `bool` as value type}
+ *     \cgalParamDefault{no vertex is constrained}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{sparse_linear_solver}
+ *     \cgalParamDescription{the solver of the symmetric positive definite Poisson system,
+ *       factored once and solved three times per iteration}
+ *     \cgalParamType{a class model of `SparseLinearAlgebraWithFactorTraits_d`}
+ *     \cgalParamDefault{`CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::%EigenType> >`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{visitor}
+ *     \cgalParamDescription{called after each iteration with a
+ *       `Developable_approximation_iteration`; returning `false` stops the run (successfully)}
+ *     \cgalParamType{a callable `bool(const Developable_approximation_iteration&)`}
+ *     \cgalParamDefault{no visitor}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * This package's parameters (`minimum_cone_angle`, ...) start a chain from `CGAL::parameters::`
+ * and can be followed by CGAL's, e.g.
+ * `CGAL::parameters::minimum_cone_angle(5).number_of_iterations(200).vertex_is_constrained_map(m)`;
+ * see `Developable_approximation_named_parameters`.
+ *
+ * \returns a `Developable_approximation_result`, which converts to `true` exactly when the mesh
+ *          was deformed
+ *
+ * \cgalExample{Developable_approximation/developable_approximation_example.cpp}
+ */
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
+          typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters>
+Developable_approximation_result
+developable_approximation(TriangleMesh& tmesh,
+                          const NamedParameters& np = parameters::default_values())
+{
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag is enabled but TBB is unavailable.");
+#endif
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace impl = internal::Developable_approximation;
+
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::type Vertex_point_map;
+  typedef typename boost::property_traits<Vertex_point_map>::value_type Point;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::vertex_is_constrained_t, NamedParameters,
+    Static_boolean_property_map<vertex_descriptor, false> >::type Vertex_is_constrained_map;
+  typedef CGAL::Eigen_solver_traits<
+    Eigen::SimplicialLDLT<typename CGAL::Eigen_sparse_matrix<double>::EigenType> > Default_solver;
+  typedef typename GetSolver<NamedParameters, Default_solver>::type Sparse_solver;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::visitor_t, NamedParameters, impl::Continue_always>::type Visitor;
+
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_property_map(CGAL::vertex_point, tmesh));
+  const Vertex_is_constrained_map is_constrained =
+    choose_parameter<Vertex_is_constrained_map>(get_parameter(np, CGAL::internal_np::vertex_is_constrained));
+  Visitor visitor = choose_parameter<Visitor>(get_parameter(np, CGAL::internal_np::visitor));
+
+  Developable_approximation_result result;
+  const impl::Settings settings = impl::settings_from_named_parameters(np);
+  const std::string invalid = settings.first_invalid_value();
+  if(!invalid.empty())
+  {
+    result.status = Developable_approximation_status::INVALID_PARAMETER;
+    result.message = invalid;
+    return result;
+  }
+  if(!impl::check_input_mesh(tmesh, vpm, gt, result))
+    return result;
+
+  // Dense indices in the order of vertices(tmesh) and faces(tmesh): they serve any mesh type,
+  // and are gone (with the temporary properties) when the function returns.
+  auto vertex_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
+  auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), tmesh);
+  const impl::Indexed_mesh mesh =
+    impl::make_indexed_mesh(tmesh, vpm, is_constrained, vertex_index, face_index, gt);
+  if(settings.position_weight == 0 && !impl::every_component_has_a_constrained_vertex(mesh))
+  {
+    result.status = Developable_approximation_status::INVALID_PARAMETER;
+    result.message = "named parameter position_weight = 0 requires a constrained vertex in every "
+                     "connected component of the mesh (otherwise the system is singular)";
+    return result;
+  }
+
+  const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
+  impl::Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, settings, solver);
+  if(!flow.set_up(result))
+    return result;
+  flow.run(visitor, result);
+  if(!result)
+    return result;
+
+  // Back to the user's frame, checked before anything is written; constrained vertices keep
+  // their exact points.
+  std::vector<Eigen::Vector3d> points = flow.points();
+  for(Eigen::Vector3d& p : points)
+  {
+    p = mesh.normalization.to_user(p);
+    if(!p.allFinite())
+    {
+      result = Developable_approximation_result();
+      result.status = Developable_approximation_status::SOLVE_FAILED;
+      result.message = "the result overflows the range of double in the mesh's coordinates";
+      return result;
+    }
+  }
+  for(vertex_descriptor v : vertices(tmesh))
+  {
+    const std::size_t i = get(vertex_index, v);
+    if(!mesh.is_constrained[i])
+      put(vpm, v, Point(points[i].x(), points[i].y(), points[i].z()));
+  }
+  return result;
+}
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_H

@@ -1,0 +1,139 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The developability-increasing flow of Algorithm 1: set up once (factor the Poisson system), then
+// per iteration thin the Gauss image (local step) and stitch the rotated triangles (global step),
+// with the cone angle of eq. 3, until the iteration count or the convergence test stops it.
+
+#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_DEVELOPABILITY_FLOW_H
+#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_DEVELOPABILITY_FLOW_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/gauss_image_thinning.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/poisson_stitching.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Developable_approximation {
+
+template <typename SparseSolver, typename ConcurrencyTag>
+class Developability_flow
+{
+  typedef std::chrono::steady_clock Clock;
+
+public:
+  Developability_flow(const Indexed_mesh& mesh, const Settings& settings, const SparseSolver& solver)
+    : m_mesh(mesh), m_settings(settings),
+      m_thinning(mesh.adjacency(settings.adjacency), settings),
+      m_stitching(mesh, settings, solver),
+      m_points(mesh.points)
+  {}
+
+  // Checks the initial geometry and factors the system. On failure, `result` says why.
+  bool set_up(Developable_approximation_result& result)
+  {
+    m_geometry.compute(m_points, m_mesh.faces);
+    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
+      if(!(m_geometry.areas[f] > 0))
+        return fail(result, Developable_approximation_status::DEGENERATE_FACE,
+                    "face " + std::to_string(f) + " (in the order of faces(tmesh)) has zero area; "
+                    "remove degenerate faces first (CGAL::Polygon_mesh_processing::remove_degenerate_faces())");
+    if(!m_stitching.factor())
+      return fail(result, Developable_approximation_status::FACTORIZATION_FAILED,
+                  "the sparse linear solver could not factor the system matrix");
+    return true;
+  }
+
+  // Runs Algorithm 1 from the initial mesh. `visitor` sees each iteration and may stop the run.
+  template <typename Visitor>
+  void run(Visitor& visitor, Developable_approximation_result& result)
+  {
+    for(std::size_t k = 0; k < std::size_t(m_settings.number_of_iterations); ++k)
+    {
+      Developable_approximation_iteration report;
+      if(!iterate(k, report))
+      {
+        fail(result, Developable_approximation_status::SOLVE_FAILED,
+             "the solve of iteration " + std::to_string(k + 1) +
+             " failed or produced non-finite coordinates");
+        return;
+      }
+      result.number_of_iterations = report.iteration;
+      result.max_displacement = report.max_displacement;
+      if(m_settings.convergence_threshold > 0 && report.max_displacement < m_settings.convergence_threshold)
+        result.converged = true;
+      if(!visitor(static_cast<const Developable_approximation_iteration&>(report)))
+      {
+        result.stopped_by_visitor = true;
+        return;
+      }
+      if(result.converged)
+        return;
+    }
+  }
+
+  // The current vertex positions, in the normalised frame.
+  const std::vector<Eigen::Vector3d>& points() const { return m_points; }
+
+private:
+  bool iterate(std::size_t k, Developable_approximation_iteration& report)
+  {
+    const double omega = m_settings.cone_angle(k);
+    const Clock::time_point start = Clock::now();
+    // m_geometry holds the normals of m_points: computed by set_up() or the previous iteration.
+    const std::size_t total_size =
+      m_thinning.template compute_target_normals<ConcurrencyTag>(m_geometry, omega, m_targets);
+    const Clock::time_point local_end = Clock::now();
+
+    if(!m_stitching.solve(m_points, m_geometry.normals, m_targets, m_next))
+      return false;
+    double max_displacement = 0;
+    for(std::size_t v = 0; v < m_points.size(); ++v)
+      max_displacement = (std::max)(max_displacement, (m_next[v] - m_points[v]).norm());
+    m_points.swap(m_next);
+    m_geometry.compute(m_points, m_mesh.faces);
+    const Clock::time_point end = Clock::now();
+
+    report.iteration = k + 1;
+    report.cone_angle = omega * (180. / 3.14159265358979323846);
+    report.max_displacement = max_displacement;
+    report.mean_neighborhood_size = double(total_size) / double(m_mesh.faces.size());
+    report.local_step_seconds = std::chrono::duration<double>(local_end - start).count();
+    report.global_step_seconds = std::chrono::duration<double>(end - local_end).count();
+    return true;
+  }
+
+  static bool fail(Developable_approximation_result& result, Developable_approximation_status status,
+                   const std::string& message)
+  {
+    result.status = status;
+    result.message = message;
+    return false;
+  }
+
+  const Indexed_mesh& m_mesh;
+  const Settings& m_settings;
+  Gauss_image_thinning m_thinning;
+  Poisson_stitching<SparseSolver> m_stitching;
+  Face_geometry m_geometry;
+  std::vector<Eigen::Vector3d> m_points;
+  std::vector<Eigen::Vector3d> m_next;
+  std::vector<Eigen::Vector3d> m_targets;
+};
+
+} // namespace Developable_approximation
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_DEVELOPABILITY_FLOW_H

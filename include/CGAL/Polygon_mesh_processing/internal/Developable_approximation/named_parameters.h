@@ -1,0 +1,155 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Named parameters of `developable_approximation()`.
+//
+// CGAL 5.5 and 6.0 have no public hook for a third-party package to add named parameters. This
+// header adds them the way CGAL itself builds its list: a class template that derives from
+// `CGAL::Named_function_parameters` (so `get_parameter()`, `choose_parameter()` and
+// `Lookup_named_param_def` work on it unchanged) and re-declares every CGAL member function so that
+// a chain started with one of this package's parameters keeps the derived type, and so keeps this
+// package's members, whatever CGAL parameters come next.
+
+#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H
+#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <functional>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Developable_approximation {
+namespace internal_np {
+
+// The tags of this package, in its own namespace so that they cannot clash with CGAL's (nor
+// hide `CGAL::internal_np` from the code of CGAL's Polygon_mesh_processing).
+#define CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(X)                 \
+  X(minimum_cone_angle_t, minimum_cone_angle, minimum_cone_angle)     \
+  X(initial_cone_angle_t, initial_cone_angle, initial_cone_angle)     \
+  X(cone_angle_decay_t, cone_angle_decay, cone_angle_decay)           \
+  X(neighborhood_radius_t, neighborhood_radius, neighborhood_radius)  \
+  X(weight_falloff_t, weight_falloff, weight_falloff)                 \
+  X(position_weight_t, position_weight, position_weight)              \
+  X(fairing_weight_t, fairing_weight, fairing_weight)                 \
+  X(convergence_threshold_t, convergence_threshold, convergence_threshold)
+
+#define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG(X, Y, Z) enum X { Y };
+CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG)
+#undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG
+
+} // namespace internal_np
+} // namespace Developable_approximation
+} // namespace internal
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * The named-parameter pack returned by this package's parameter functions, such as
+ * `CGAL::parameters::minimum_cone_angle()`. It is a `CGAL::Named_function_parameters` and offers
+ * every member function of CGAL's packs plus this package's, so that one chain can mix both:
+ * \code
+ * CGAL::parameters::minimum_cone_angle(5).neighborhood_radius(0.05)
+ *                  .number_of_iterations(200).vertex_is_constrained_map(is_fixed)
+ * \endcode
+ * A chain that starts with a CGAL parameter (e.g. `CGAL::parameters::number_of_iterations()`) is a
+ * plain CGAL pack: it is accepted by `developable_approximation()` too, but cannot be continued
+ * with this package's parameters.
+ */
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Developable_approximation_named_parameters
+  : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  typedef CGAL::Named_function_parameters<T, Tag, Base> CGAL_parameters;
+  typedef Developable_approximation_named_parameters<T, Tag, Base> self;
+
+  Developable_approximation_named_parameters() : CGAL_parameters() {}
+  Developable_approximation_named_parameters(const T& v) : CGAL_parameters(v) {}
+  Developable_approximation_named_parameters(const T& v, const Base& b) : CGAL_parameters(v, b) {}
+
+  /// \cond SKIP_IN_MANUAL
+  // CGAL's members, re-declared to return this class. CGAL 6 lists its parameters with five
+  // macros (by value, by const reference, by reference); CGAL 5.5 uses only the first.
+#define CGAL_add_named_parameter(X, Y, Z)                                                 \
+  template <typename K>                                                                   \
+  Developable_approximation_named_parameters<K, CGAL::internal_np::X, self>               \
+  Z(const K& k) const                                                                     \
+  {                                                                                       \
+    return Developable_approximation_named_parameters<K, CGAL::internal_np::X, self>(k, *this); \
+  }
+#define CGAL_add_named_parameter_with_compatibility(X, Y, Z) CGAL_add_named_parameter(X, Y, Z)
+#define CGAL_add_extra_named_parameter_with_compatibility(X, Y, Z) CGAL_add_named_parameter(X, Y, Z)
+#define CGAL_add_named_parameter_with_compatibility_cref_only(X, Y, Z)                    \
+  template <typename K>                                                                   \
+  Developable_approximation_named_parameters<std::reference_wrapper<const K>,             \
+                                             CGAL::internal_np::X, self>                  \
+  Z(const K& k) const                                                                     \
+  {                                                                                       \
+    return Developable_approximation_named_parameters<std::reference_wrapper<const K>,    \
+                                                      CGAL::internal_np::X, self>(std::cref(k), *this); \
+  }
+#define CGAL_add_named_parameter_with_compatibility_ref_only(X, Y, Z)                     \
+  template <typename K>                                                                   \
+  Developable_approximation_named_parameters<std::reference_wrapper<K>,                   \
+                                             CGAL::internal_np::X, self>                  \
+  Z(K& k) const                                                                           \
+  {                                                                                       \
+    return Developable_approximation_named_parameters<std::reference_wrapper<K>,          \
+                                                      CGAL::internal_np::X, self>(std::ref(k), *this); \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+#undef CGAL_add_named_parameter_with_compatibility
+#undef CGAL_add_extra_named_parameter_with_compatibility
+#undef CGAL_add_named_parameter_with_compatibility_cref_only
+#undef CGAL_add_named_parameter_with_compatibility_ref_only
+
+  // This package's members. The values are stored as given; they are validated by
+  // `developable_approximation()`, which refuses out-of-range values with a status.
+#define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER(X, Y, Z)                             \
+  Developable_approximation_named_parameters<double, internal::Developable_approximation::internal_np::X, self>                 \
+  Z(double value) const                                                                    \
+  {                                                                                        \
+    return Developable_approximation_named_parameters<double, internal::Developable_approximation::internal_np::X, self>(value, *this); \
+  }
+  CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER)
+#undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER
+  /// \endcond
+};
+
+} // namespace Polygon_mesh_processing
+
+namespace parameters {
+
+/// \cond SKIP_IN_MANUAL
+// Free functions that start a chain, beside CGAL's own (`CGAL::parameters::` and its alias
+// `CGAL::Polygon_mesh_processing::parameters::`).
+#define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_FREE_FUNCTION(X, Y, Z)                               \
+  inline Polygon_mesh_processing::Developable_approximation_named_parameters<                       \
+    double, Polygon_mesh_processing::internal::Developable_approximation::internal_np::X>                                                \
+  Z(double value)                                                                                   \
+  {                                                                                                 \
+    return Polygon_mesh_processing::Developable_approximation_named_parameters<                     \
+      double, Polygon_mesh_processing::internal::Developable_approximation::internal_np::X>(value);                                      \
+  }
+CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_FREE_FUNCTION)
+#undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_FREE_FUNCTION
+/// \endcond
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * An empty pack of this package's type, to start a chain with a CGAL parameter:
+ * `CGAL::parameters::developable_approximation_parameters().number_of_iterations(50).minimum_cone_angle(5)`.
+ */
+inline Polygon_mesh_processing::Developable_approximation_named_parameters<
+  bool, CGAL::internal_np::all_default_t>
+developable_approximation_parameters()
+{
+  return Polygon_mesh_processing::Developable_approximation_named_parameters<
+    bool, CGAL::internal_np::all_default_t>();
+}
+
+} // namespace parameters
+} // namespace CGAL
+
+#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H

@@ -1,0 +1,235 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The global step (paper, section 3.2): rotate every triangle onto its target normal and stitch
+// the triangles back together by solving eq. 8,
+//   (L + lambda_pos M + lambda_fair L^T L) V' = B + lambda_pos M V,
+// for the free vertices, with L, M and the cotangent weights of the *initial* mesh, so that the
+// matrix is factored once and each iteration costs one right-hand side and three back-solves.
+
+#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
+#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/version.h>
+#include <CGAL/Weights/utils.h>
+#if CGAL_VERSION_NR < 1060000000
+#include <CGAL/Weights/internal/utils.h>
+#endif
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SparseCore>
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Developable_approximation {
+
+// cot of the angle at q in triangle (p, q, r), with CGAL's clamping of the cosine to
+// [-0.999, 0.999] so that a nearly degenerate triangle cannot produce a huge weight.
+inline double clamped_cotangent(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r)
+{
+  typedef CGAL::Simple_cartesian<double> K;
+  const K::Point_3 pp(p.x(), p.y(), p.z()), qq(q.x(), q.y(), q.z()), rr(r.x(), r.y(), r.z());
+#if CGAL_VERSION_NR < 1060000000
+  return CGAL::Weights::internal::cotangent_3_clamped(K(), pp, qq, rr);
+#else
+  return CGAL::Weights::cotangent_3_clamped(pp, qq, rr, K());
+#endif
+}
+
+// `SparseSolver` is a model of `SparseLinearAlgebraWithFactorTraits_d`.
+template <typename SparseSolver>
+class Poisson_stitching
+{
+  typedef typename SparseSolver::Matrix Solver_matrix;
+  typedef typename SparseSolver::Vector Solver_vector;
+  typedef Eigen::SparseMatrix<double> Sparse;
+  static constexpr Index fixed = Index(-1);
+
+public:
+  Poisson_stitching(const Indexed_mesh& mesh, const Settings& settings, const SparseSolver& solver)
+    : m_mesh(mesh), m_settings(settings), m_solver(solver)
+  {}
+
+  Poisson_stitching(const Poisson_stitching&) = delete; // the solver points into m_matrix
+  Poisson_stitching& operator=(const Poisson_stitching&) = delete;
+
+  // Assembles and factors the system matrix of the initial mesh. Returns false if the solver
+  // cannot factor it.
+  bool factor()
+  {
+    const std::vector<Eigen::Vector3d>& x = m_mesh.points;
+    const std::size_t nv = x.size();
+    const std::size_t nf = m_mesh.faces.size();
+
+    // Half cotangent weight of each edge of each face (w_ij of eq. 4): entry k of a face
+    // belongs to the edge opposite corner k.
+    m_half_cotangents.resize(nf);
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(12 * nf);
+    std::vector<double> mass(nv, 0.);
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const Triangle& t = m_mesh.faces[f];
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index a = t[k], i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+        const double w = 0.5 * clamped_cotangent(x[i], x[a], x[j]);
+        m_half_cotangents[f][k] = w;
+        entries.emplace_back(i, i, w);
+        entries.emplace_back(j, j, w);
+        entries.emplace_back(i, j, -w);
+        entries.emplace_back(j, i, -w);
+      }
+      // Barycentric mass matrix: a third of each incident face's area.
+      const double area = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+      for(Index v : t)
+        mass[v] += area / 3.;
+    }
+    Sparse laplacian(nv, nv);
+    laplacian.setFromTriplets(entries.begin(), entries.end());
+    m_mass = mass;
+
+    Sparse system = laplacian + Sparse(m_settings.fairing_weight * (laplacian.transpose() * laplacian));
+    for(std::size_t v = 0; v < nv; ++v)
+      system.coeffRef(v, v) += m_settings.position_weight * mass[v];
+
+    // Unknowns: the free vertices. A constrained vertex's column moves to the right-hand side,
+    // as a constant since constrained vertices never move.
+    m_free_index.assign(nv, fixed);
+    m_free_vertices.clear();
+    for(std::size_t v = 0; v < nv; ++v)
+      if(!m_mesh.is_constrained[v])
+      {
+        m_free_index[v] = static_cast<Index>(m_free_vertices.size());
+        m_free_vertices.push_back(static_cast<Index>(v));
+      }
+    const std::size_t n = m_free_vertices.size();
+    m_constrained_terms.assign(n, Eigen::Vector3d::Zero());
+    if(n == 0)
+      return true;
+
+    m_matrix.reset(new Solver_matrix(n, n));
+    for(int col = 0; col < system.outerSize(); ++col)
+      for(Sparse::InnerIterator it(system, col); it; ++it)
+      {
+        const Index r = m_free_index[it.row()], c = m_free_index[it.col()];
+        if(r == fixed)
+          continue;
+        if(c == fixed)
+          m_constrained_terms[r] += it.value() * x[it.col()];
+        else
+          m_matrix->set_coef(r, c, it.value(), true);
+      }
+
+    // Built in place: the vector type of the concept need not be assignable (CGAL 5.5's
+    // Eigen_vector is not).
+    m_rhs.clear();
+    m_solution.clear();
+    m_rhs.reserve(3);
+    m_solution.reserve(3);
+    for(int c = 0; c < 3; ++c)
+    {
+      m_rhs.emplace_back(n);
+      m_solution.emplace_back(n);
+    }
+    return m_solver.factor(*m_matrix, m_denominator) && m_denominator != 0 &&
+           std::isfinite(m_denominator);
+  }
+
+  // Rotates each face of `current` onto `targets` by the shortest rotation and solves eq. 8 for
+  // `next`. The data term pulls toward `current` (V of Algorithm 1, the previous iterate).
+  // Returns false if a solve fails or yields a non-finite coordinate.
+  bool solve(const std::vector<Eigen::Vector3d>& current,
+             const std::vector<Eigen::Vector3d>& normals,
+             const std::vector<Eigen::Vector3d>& targets,
+             std::vector<Eigen::Vector3d>& next)
+  {
+    const std::size_t nf = m_mesh.faces.size();
+    next = current;
+    const std::size_t n = m_free_vertices.size();
+    if(n == 0)
+      return true;
+
+    // B of eq. 8: the divergence of the rotated edges, w_ij R_f (v_i - v_j) gathered at i and,
+    // with the opposite sign, at j. Serial, so the sum does not depend on the thread count.
+    m_rotated_divergence.assign(current.size(), Eigen::Vector3d::Zero());
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      // Shortest-path rotation n_f -> n'_f; Eigen picks a perpendicular axis when n'_f = -n_f.
+      // A degenerate face (zero normal) is not rotated.
+      const Eigen::Matrix3d rotation =
+        normals[f].squaredNorm() > 0 && targets[f].squaredNorm() > 0
+          ? Eigen::Quaterniond::FromTwoVectors(normals[f], targets[f]).toRotationMatrix()
+          : Eigen::Matrix3d::Identity();
+      const Triangle& t = m_mesh.faces[f];
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+        const Eigen::Vector3d r = m_half_cotangents[f][k] * (rotation * (current[i] - current[j]));
+        m_rotated_divergence[i] += r;
+        m_rotated_divergence[j] -= r;
+      }
+    }
+
+    for(std::size_t r = 0; r < n; ++r)
+    {
+      const Index v = m_free_vertices[r];
+      const Eigen::Vector3d b = m_rotated_divergence[v] +
+                                m_settings.position_weight * m_mass[v] * current[v] -
+                                m_constrained_terms[r];
+      for(int c = 0; c < 3; ++c)
+        m_rhs[c][r] = b[c];
+    }
+    for(int c = 0; c < 3; ++c)
+      if(!m_solver.linear_solver(m_rhs[c], m_solution[c]))
+        return false;
+
+    for(std::size_t r = 0; r < n; ++r)
+    {
+      const Eigen::Vector3d p =
+        Eigen::Vector3d(m_solution[0][r], m_solution[1][r], m_solution[2][r]) / m_denominator;
+      if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+        return false;
+      next[m_free_vertices[r]] = p;
+    }
+    return true;
+  }
+
+  std::size_t number_of_free_vertices() const { return m_free_vertices.size(); }
+
+private:
+  const Indexed_mesh& m_mesh;
+  const Settings& m_settings;
+  SparseSolver m_solver;
+  std::unique_ptr<Solver_matrix> m_matrix; // must outlive the factorization, which may point into it
+
+  std::vector<std::array<double, 3>> m_half_cotangents;
+  std::vector<double> m_mass;
+  std::vector<Index> m_free_index;
+  std::vector<Index> m_free_vertices;
+  std::vector<Eigen::Vector3d> m_constrained_terms;
+  // A solver of the concept returns D*X for the solution X (`factor(A, D)`).
+  double m_denominator = 1;
+
+  // Per-iteration buffers, allocated once.
+  std::vector<Eigen::Vector3d> m_rotated_divergence;
+  std::vector<Solver_vector> m_rhs;
+  std::vector<Solver_vector> m_solution;
+};
+
+} // namespace Developable_approximation
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H

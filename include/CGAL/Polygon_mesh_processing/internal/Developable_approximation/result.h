@@ -1,0 +1,108 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What `developable_approximation()` reports: the outcome of a run and the progress of each
+// iteration (seen by the visitor).
+
+#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_RESULT_H
+#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_RESULT_H
+
+#include <cstddef>
+#include <string>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * Outcome of `developable_approximation()`. Every value but `SUCCESS` means that the mesh was
+ * left exactly as it was.
+ */
+enum class Developable_approximation_status
+{
+  SUCCESS = 0,            ///< the mesh was deformed (possibly stopped early by the visitor)
+  EMPTY_MESH,             ///< the mesh has no face
+  NOT_TRIANGLE_MESH,      ///< a face is not a triangle
+  INVALID_MESH,           ///< the halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`)
+  NON_MANIFOLD_MESH,      ///< a vertex is non-manifold (see `non_manifold_vertices()`)
+  DEGENERATE_FACE,        ///< a face has zero area (see `remove_degenerate_faces()`)
+  NON_FINITE_COORDINATES, ///< a vertex has a NaN or infinite coordinate
+  INVALID_PARAMETER,      ///< a named parameter is out of its range
+  FACTORIZATION_FAILED,   ///< the sparse solver could not factor the system matrix
+  SOLVE_FAILED            ///< a solve failed or produced non-finite coordinates
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * Returns a short English name of `status`, such as `"degenerate face"`.
+ */
+inline const char* to_string(Developable_approximation_status status)
+{
+  switch(status)
+  {
+    case Developable_approximation_status::SUCCESS: return "success";
+    case Developable_approximation_status::EMPTY_MESH: return "empty mesh";
+    case Developable_approximation_status::NOT_TRIANGLE_MESH: return "not a triangle mesh";
+    case Developable_approximation_status::INVALID_MESH: return "invalid mesh";
+    case Developable_approximation_status::NON_MANIFOLD_MESH: return "non-manifold mesh";
+    case Developable_approximation_status::DEGENERATE_FACE: return "degenerate face";
+    case Developable_approximation_status::NON_FINITE_COORDINATES: return "non-finite coordinates";
+    case Developable_approximation_status::INVALID_PARAMETER: return "invalid parameter";
+    case Developable_approximation_status::FACTORIZATION_FAILED: return "factorization failed";
+    case Developable_approximation_status::SOLVE_FAILED: return "solve failed";
+  }
+  return "unknown status";
+}
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * What `developable_approximation()` returns. It converts to `true` exactly when the mesh was
+ * deformed; otherwise `status` and `message` say why nothing was changed.
+ */
+struct Developable_approximation_result
+{
+  /// `SUCCESS`, or why the mesh was left untouched
+  Developable_approximation_status status = Developable_approximation_status::SUCCESS;
+  /// a sentence for the user, empty on success
+  std::string message;
+  /// the number of local-global iterations done
+  std::size_t number_of_iterations = 0;
+  /// `true` if the run stopped because the largest vertex displacement of an iteration fell
+  /// below the convergence threshold
+  bool converged = false;
+  /// `true` if the visitor asked to stop
+  bool stopped_by_visitor = false;
+  /// the largest vertex displacement of the last iteration, in units of the mesh scaled to a
+  /// unit-diameter bounding sphere (the unit of `convergence_threshold`)
+  double max_displacement = 0;
+
+  /// `true` if `status` is `SUCCESS`
+  explicit operator bool() const { return status == Developable_approximation_status::SUCCESS; }
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * What the visitor of `developable_approximation()` sees after each iteration. The visitor is a
+ * callable `bool(const Developable_approximation_iteration&)`; returning `false` stops the run,
+ * which then ends successfully with the mesh of that iteration.
+ */
+struct Developable_approximation_iteration
+{
+  /// the number of iterations done so far (1 after the first)
+  std::size_t iteration = 0;
+  /// the cone angle \f$ \omega \f$ of this iteration, in degrees
+  double cone_angle = 0;
+  /// the largest vertex displacement of this iteration, in normalised units
+  double max_displacement = 0;
+  /// the mean number of faces in a neighbourhood \f$ \mathcal{N}_f \f$ (the face itself included)
+  double mean_neighborhood_size = 0;
+  /// wall-clock seconds of the local step (neighbourhoods and normal fitting) of this iteration
+  double local_step_seconds = 0;
+  /// wall-clock seconds of the global step (right-hand side and solve) of this iteration
+  double global_step_seconds = 0;
+};
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_RESULT_H

@@ -1,0 +1,114 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The numeric parameters of the method, their defaults (the paper's, section 4), their valid
+// ranges, and the cone-angle schedule of eq. 3.
+
+#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
+#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/named_parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <string>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Developable_approximation {
+
+// Which faces the neighbourhood search steps to from a face (the paper does not say).
+enum class Face_adjacency
+{
+  SHARED_EDGE,  // the (at most) three faces across the edges
+  SHARED_VERTEX // every face that shares a vertex (about twelve), as the authors' code does
+};
+
+struct Settings
+{
+  long long number_of_iterations = 100;
+  double minimum_cone_angle = 2.5;  // degrees
+  double initial_cone_angle = 25;   // degrees
+  double cone_angle_decay = 0.95;
+  double neighborhood_radius = 0.1; // in units of the mesh scaled to a unit-diameter sphere
+  double weight_falloff = 2;        // sigma of eq. 2
+  double position_weight = 1e-3;    // lambda_pos of eq. 7
+  double fairing_weight = 1e-5;     // lambda_fair of eq. 7
+  double convergence_threshold = 1e-3;
+
+  // Choices the paper leaves open; the defaults and their reasons are given in
+  // `Gauss_image_thinning`. They are settings (not named parameters) so that the benchmark can
+  // measure their effect.
+  Face_adjacency adjacency = Face_adjacency::SHARED_EDGE;
+  bool area_weighted_fit = false;
+
+  // Eq. 3, in radians, for the 0-based iteration k.
+  double cone_angle(std::size_t k) const
+  {
+    const double degrees = (std::max)(initial_cone_angle * std::pow(cone_angle_decay, double(k)),
+                                      minimum_cone_angle);
+    return degrees * (3.14159265358979323846 / 180.);
+  }
+
+  // Returns an empty string if every value is in its range, else a sentence naming the first
+  // value that is not.
+  std::string first_invalid_value() const
+  {
+    std::ostringstream out;
+    auto check = [&out](bool ok, const char* name, double value, const char* range) {
+      if(!ok && out.tellp() == 0)
+        out << "named parameter " << name << " = " << value << " is invalid: it must be " << range;
+    };
+    auto finite = [](double x) { return std::isfinite(x); };
+    check(number_of_iterations >= 0, "number_of_iterations", double(number_of_iterations), ">= 0");
+    check(finite(minimum_cone_angle) && minimum_cone_angle > 0 && minimum_cone_angle <= 180,
+          "minimum_cone_angle", minimum_cone_angle, "in (0, 180] degrees");
+    check(finite(initial_cone_angle) && initial_cone_angle > 0 && initial_cone_angle <= 180,
+          "initial_cone_angle", initial_cone_angle, "in (0, 180] degrees");
+    check(finite(cone_angle_decay) && cone_angle_decay > 0 && cone_angle_decay <= 1,
+          "cone_angle_decay", cone_angle_decay, "in (0, 1]");
+    check(finite(neighborhood_radius) && neighborhood_radius > 0,
+          "neighborhood_radius", neighborhood_radius, "finite and > 0");
+    check(finite(weight_falloff) && weight_falloff > 0,
+          "weight_falloff", weight_falloff, "finite and > 0");
+    check(finite(position_weight) && position_weight >= 0,
+          "position_weight", position_weight, "finite and >= 0");
+    check(finite(fairing_weight) && fairing_weight >= 0,
+          "fairing_weight", fairing_weight, "finite and >= 0");
+    check(finite(convergence_threshold) && convergence_threshold >= 0,
+          "convergence_threshold", convergence_threshold, "finite and >= 0 (0 disables the test)");
+    return out.str();
+  }
+};
+
+template <typename NamedParameters>
+Settings settings_from_named_parameters(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace np_tags = Developable_approximation::internal_np;
+
+  Settings s;
+  s.number_of_iterations = static_cast<long long>(
+    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), s.number_of_iterations));
+  s.minimum_cone_angle = choose_parameter(get_parameter(np, np_tags::minimum_cone_angle), s.minimum_cone_angle);
+  s.initial_cone_angle = choose_parameter(get_parameter(np, np_tags::initial_cone_angle), s.initial_cone_angle);
+  s.cone_angle_decay = choose_parameter(get_parameter(np, np_tags::cone_angle_decay), s.cone_angle_decay);
+  s.neighborhood_radius = choose_parameter(get_parameter(np, np_tags::neighborhood_radius), s.neighborhood_radius);
+  s.weight_falloff = choose_parameter(get_parameter(np, np_tags::weight_falloff), s.weight_falloff);
+  s.position_weight = choose_parameter(get_parameter(np, np_tags::position_weight), s.position_weight);
+  s.fairing_weight = choose_parameter(get_parameter(np, np_tags::fairing_weight), s.fairing_weight);
+  s.convergence_threshold =
+    choose_parameter(get_parameter(np, np_tags::convergence_threshold), s.convergence_threshold);
+  return s;
+}
+
+} // namespace Developable_approximation
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
