@@ -39,6 +39,106 @@ struct Continue_always
 } // namespace internal
 /// \endcond
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+namespace Developable_approximation {
+
+// The whole run with `settings` given explicitly (the named parameters give the rest), so that
+// the benchmark can measure the choices of `Settings` that are not named parameters.
+template <typename ConcurrencyTag, typename TriangleMesh, typename NamedParameters>
+Developable_approximation_result
+developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& settings,
+                                        const NamedParameters& np)
+{
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag is enabled but TBB is unavailable.");
+#endif
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace impl = internal::Developable_approximation;
+
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::type Vertex_point_map;
+  typedef typename boost::property_traits<Vertex_point_map>::value_type Point;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::vertex_is_constrained_t, NamedParameters,
+    Static_boolean_property_map<vertex_descriptor, false> >::type Vertex_is_constrained_map;
+  typedef CGAL::Eigen_solver_traits<
+    Eigen::SimplicialLDLT<typename CGAL::Eigen_sparse_matrix<double>::EigenType> > Default_solver;
+  typedef typename GetSolver<NamedParameters, Default_solver>::type Sparse_solver;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::visitor_t, NamedParameters, impl::Continue_always>::type Visitor;
+
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_property_map(CGAL::vertex_point, tmesh));
+  const Vertex_is_constrained_map is_constrained =
+    choose_parameter<Vertex_is_constrained_map>(get_parameter(np, CGAL::internal_np::vertex_is_constrained));
+  Visitor visitor = choose_parameter<Visitor>(get_parameter(np, CGAL::internal_np::visitor));
+
+  Developable_approximation_result result;
+  const std::string invalid = settings.first_invalid_value();
+  if(!invalid.empty())
+  {
+    result.status = Developable_approximation_status::INVALID_PARAMETER;
+    result.message = invalid;
+    return result;
+  }
+  if(!impl::check_input_mesh(tmesh, vpm, gt, result))
+    return result;
+
+  // Dense indices in the order of vertices(tmesh) and faces(tmesh): they serve any mesh type,
+  // and are gone (with the temporary properties) when the function returns.
+  auto vertex_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
+  auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), tmesh);
+  const impl::Indexed_mesh mesh =
+    impl::make_indexed_mesh(tmesh, vpm, is_constrained, vertex_index, face_index, gt);
+  if(settings.position_weight == 0 && !impl::every_component_has_a_constrained_vertex(mesh))
+  {
+    result.status = Developable_approximation_status::INVALID_PARAMETER;
+    result.message = "named parameter position_weight = 0 requires a constrained vertex in every "
+                     "connected component of the mesh (otherwise the system is singular)";
+    return result;
+  }
+
+  const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
+  impl::Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, settings, solver);
+  if(!flow.set_up(result))
+    return result;
+  flow.run(visitor, result);
+  if(!result)
+    return result;
+
+  // Back to the user's frame, checked before anything is written; constrained vertices keep
+  // their exact points.
+  std::vector<Eigen::Vector3d> points = flow.points();
+  for(Eigen::Vector3d& p : points)
+  {
+    p = mesh.normalization.to_user(p);
+    if(!p.allFinite())
+    {
+      result = Developable_approximation_result();
+      result.status = Developable_approximation_status::SOLVE_FAILED;
+      result.message = "the result overflows the range of double in the mesh's coordinates";
+      return result;
+    }
+  }
+  for(vertex_descriptor v : vertices(tmesh))
+  {
+    const std::size_t i = get(vertex_index, v);
+    if(!mesh.is_constrained[i])
+      put(vpm, v, Point(points[i].x(), points[i].y(), points[i].z()));
+  }
+  return result;
+}
+
+} // namespace Developable_approximation
+} // namespace internal
+/// \endcond
+
 /*!
  * \ingroup PkgDevelopableApproximationRef
  *
@@ -185,90 +285,8 @@ Developable_approximation_result
 developable_approximation(TriangleMesh& tmesh,
                           const NamedParameters& np = parameters::default_values())
 {
-#ifndef CGAL_LINKED_WITH_TBB
-  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                "Parallel_tag is enabled but TBB is unavailable.");
-#endif
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  namespace impl = internal::Developable_approximation;
-
-  typedef boost::graph_traits<TriangleMesh> Graph_traits;
-  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
-  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
-  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::type Vertex_point_map;
-  typedef typename boost::property_traits<Vertex_point_map>::value_type Point;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-    CGAL::internal_np::vertex_is_constrained_t, NamedParameters,
-    Static_boolean_property_map<vertex_descriptor, false> >::type Vertex_is_constrained_map;
-  typedef CGAL::Eigen_solver_traits<
-    Eigen::SimplicialLDLT<typename CGAL::Eigen_sparse_matrix<double>::EigenType> > Default_solver;
-  typedef typename GetSolver<NamedParameters, Default_solver>::type Sparse_solver;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-    CGAL::internal_np::visitor_t, NamedParameters, impl::Continue_always>::type Visitor;
-
-  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                                get_property_map(CGAL::vertex_point, tmesh));
-  const Vertex_is_constrained_map is_constrained =
-    choose_parameter<Vertex_is_constrained_map>(get_parameter(np, CGAL::internal_np::vertex_is_constrained));
-  Visitor visitor = choose_parameter<Visitor>(get_parameter(np, CGAL::internal_np::visitor));
-
-  Developable_approximation_result result;
-  const impl::Settings settings = impl::settings_from_named_parameters(np);
-  const std::string invalid = settings.first_invalid_value();
-  if(!invalid.empty())
-  {
-    result.status = Developable_approximation_status::INVALID_PARAMETER;
-    result.message = invalid;
-    return result;
-  }
-  if(!impl::check_input_mesh(tmesh, vpm, gt, result))
-    return result;
-
-  // Dense indices in the order of vertices(tmesh) and faces(tmesh): they serve any mesh type,
-  // and are gone (with the temporary properties) when the function returns.
-  auto vertex_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
-  auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), tmesh);
-  const impl::Indexed_mesh mesh =
-    impl::make_indexed_mesh(tmesh, vpm, is_constrained, vertex_index, face_index, gt);
-  if(settings.position_weight == 0 && !impl::every_component_has_a_constrained_vertex(mesh))
-  {
-    result.status = Developable_approximation_status::INVALID_PARAMETER;
-    result.message = "named parameter position_weight = 0 requires a constrained vertex in every "
-                     "connected component of the mesh (otherwise the system is singular)";
-    return result;
-  }
-
-  const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
-  impl::Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, settings, solver);
-  if(!flow.set_up(result))
-    return result;
-  flow.run(visitor, result);
-  if(!result)
-    return result;
-
-  // Back to the user's frame, checked before anything is written; constrained vertices keep
-  // their exact points.
-  std::vector<Eigen::Vector3d> points = flow.points();
-  for(Eigen::Vector3d& p : points)
-  {
-    p = mesh.normalization.to_user(p);
-    if(!p.allFinite())
-    {
-      result = Developable_approximation_result();
-      result.status = Developable_approximation_status::SOLVE_FAILED;
-      result.message = "the result overflows the range of double in the mesh's coordinates";
-      return result;
-    }
-  }
-  for(vertex_descriptor v : vertices(tmesh))
-  {
-    const std::size_t i = get(vertex_index, v);
-    if(!mesh.is_constrained[i])
-      put(vpm, v, Point(points[i].x(), points[i].y(), points[i].z()));
-  }
-  return result;
+  return internal::Developable_approximation::developable_approximation_with_settings<ConcurrencyTag>(
+    tmesh, internal::Developable_approximation::settings_from_named_parameters(np), np);
 }
 
 } // namespace Polygon_mesh_processing
