@@ -7,15 +7,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$root/build}
 shift || true
 
-packages="cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev libboost-program-options-dev"
-missing=""
-for p in $packages; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
-done
-if [ -n "$missing" ]; then
-  echo "Installing:$missing"
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing
-fi
+"$root/scripts/install_packages.sh" cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libtbb-dev \
+  libboost-dev libboost-program-options-dev
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"

@@ -24,7 +24,8 @@ int main(int argc, char* argv[])
 
   Mesh coarse = mesh;
 
-  // The paper's defaults: 100 iterations, cone angle from 25 down to 2.5 degrees, r = 0.1.
+  // The paper's defaults: up to 100 iterations, cone angle from 25 down to 2.5 degrees, r = 0.1;
+  // the run stops earlier once the largest displacement of an iteration is below 1e-3.
   PMP::Developable_approximation_result result = PMP::developable_approximation(mesh);
   if(!result)
   {
