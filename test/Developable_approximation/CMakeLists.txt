@@ -1,1 +1,27 @@
-# Tests: see below.
+# Tests of developable_approximation(). Each executable checks a few properties, prints every
+# check with its measured value, and returns non-zero if one fails.
+#
+# The meshes are generated in code (include/developable_test_meshes.h). One test also reads a
+# CGAL demo mesh if the top-level CMakeLists.txt could unpack them (Debian package libcgal-demo);
+# without it, that part is skipped.
+
+set(DEVELOPABLE_TESTS
+  test_noisy_developables
+  test_fixed_points_and_curved_inputs
+  test_connectivity_frame_and_constraints
+  test_mesh_types_and_threads
+  test_invalid_input_and_parameters
+  test_named_parameters_and_result)
+
+foreach(name ${DEVELOPABLE_TESTS})
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PRIVATE CGAL_Developable_approximation)
+  add_test(NAME ${name} COMMAND ${name})
+endforeach()
+
+target_compile_definitions(test_mesh_types_and_threads PRIVATE
+  DEVELOPABLE_TEST_DATA_DIR="${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes")
+
+# A test runs in a few seconds at most; this bounds a hang.
+set_tests_properties(${DEVELOPABLE_TESTS} PROPERTIES TIMEOUT 120)

@@ -112,8 +112,7 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
   if(!result)
     return result;
 
-  // Back to the user's frame, checked before anything is written; constrained vertices keep
-  // their exact points.
+  // Back to the user's frame, checked before anything is written.
   std::vector<Eigen::Vector3d> points = flow.points();
   for(Eigen::Vector3d& p : points)
   {
@@ -126,10 +125,13 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
       return result;
     }
   }
+  // A vertex that did not move (constrained, or no iteration done) keeps its exact point rather
+  // than the round trip through the normalised frame.
+  const std::vector<Eigen::Vector3d>& moved = flow.points();
   for(vertex_descriptor v : vertices(tmesh))
   {
     const std::size_t i = get(vertex_index, v);
-    if(!mesh.is_constrained[i])
+    if(moved[i] != mesh.points[i])
       put(vpm, v, Point(points[i].x(), points[i].y(), points[i].z()));
   }
   return result;
@@ -165,7 +167,7 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
  * so that the centroid of its vertices is at the origin and scaled so that its farthest vertex lies
  * at distance 0.5 (a unit-diameter bounding sphere). The result is written back in the user's
  * coordinates. Only vertex positions change: connectivity, the order of the elements and every
- * property attached to the mesh are preserved. Vertices without incident face do not move.
+ * property attached to the mesh are preserved.
  *
  * If the mesh or a parameter is invalid, or the solver fails, the function returns a result whose
  * `status` says why and the mesh is left exactly as it was; it never writes a non-finite

@@ -34,7 +34,7 @@ class Developability_flow
 public:
   Developability_flow(const Indexed_mesh& mesh, const Settings& settings, const SparseSolver& solver)
     : m_mesh(mesh), m_settings(settings),
-      m_thinning(mesh.adjacency(settings.adjacency), settings),
+      m_thinning(mesh, settings),
       m_stitching(mesh, settings, solver),
       m_points(mesh.points)
   {}
@@ -95,7 +95,7 @@ private:
       m_thinning.template compute_target_normals<ConcurrencyTag>(m_geometry, omega, m_targets);
     const Clock::time_point local_end = Clock::now();
 
-    if(!m_stitching.solve(m_points, m_geometry.normals, m_targets, m_next))
+    if(!m_stitching.solve(m_points, m_geometry, m_targets, m_next))
       return false;
     double max_displacement = 0;
     for(std::size_t v = 0; v < m_points.size(); ++v)

@@ -33,17 +33,23 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
-// Per-face geometry of the current iterate, recomputed once per iteration.
+// Per-face geometry of the current iterate, recomputed once per iteration. Normal and barycentre
+// of a face sit side by side: the search reads both for every candidate face.
 struct Face_geometry
 {
-  std::vector<Eigen::Vector3d> normals;     // unit, or zero for a face that has become degenerate
-  std::vector<Eigen::Vector3d> barycenters;
+  struct Sample
+  {
+    Eigen::Vector3d normal;     // unit, or zero for a face that has become degenerate
+    Eigen::Vector3d barycenter;
+  };
+  std::vector<Sample> samples;
   std::vector<double> areas;
+
+  const Eigen::Vector3d& normal(std::size_t f) const { return samples[f].normal; }
 
   void compute(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& faces)
   {
-    normals.resize(faces.size());
-    barycenters.resize(faces.size());
+    samples.resize(faces.size());
     areas.resize(faces.size());
     for(std::size_t f = 0; f < faces.size(); ++f)
     {
@@ -52,9 +58,9 @@ struct Face_geometry
       const Eigen::Vector3d& c = points[faces[f][2]];
       const Eigen::Vector3d cross = (b - a).cross(c - a);
       const double norm = cross.norm();
-      normals[f] = norm > 0 ? Eigen::Vector3d(cross / norm) : Eigen::Vector3d::Zero();
+      samples[f].normal = norm > 0 ? Eigen::Vector3d(cross / norm) : Eigen::Vector3d::Zero();
+      samples[f].barycenter = (a + b + c) / 3.;
       areas[f] = 0.5 * norm;
-      barycenters[f] = (a + b + c) / 3.;
     }
   }
 };
@@ -62,24 +68,27 @@ struct Face_geometry
 // Computes the target normals n'_f of all faces. Owns the per-thread scratch of the search, so a
 // run allocates it once and the per-face work allocates nothing.
 //
-// Choices where the paper is silent:
-// - Adjacency of the search (`Settings::adjacency`). Default: faces across *edges*. A neighbourhood
-//   is then edge-connected, so it cannot leak through a single vertex across a crease, and each
-//   step tests 3 candidates instead of about 12; both criteria of eq. 1 compare a candidate with
-//   the seed face f (as the authors' code does), so the two adjacencies differ only at the rim of
-//   N_f. The benchmark `developable_approximation_choices` measures both.
+// Choices where the paper is silent (measured by the benchmark `developable_approximation_choices`,
+// 100 iterations, paper defaults otherwise):
+// - Adjacency of the search (`Settings::adjacency`). Default: faces that share a *vertex*, as the
+//   authors' code does. Both criteria of eq. 1 compare a candidate with the seed face f, so the two
+//   adjacencies differ only where N_f is cut by the cone test: stepping across vertices reaches
+//   faces that the edge-connected search loses behind one rejected face. On fandisk the 90th
+//   percentile of |angle defect| ends 5x lower (5.2e-4 against 2.5e-3) and on the coarse cylinder
+//   13x lower (3.6e-4 against 4.6e-3), for the same Hausdorff distance and about 1.1-1.5x the time
+//   of the shared-edge search.
 // - Weights (`Settings::area_weighted_fit`). Default: eq. 2 alone, as the paper writes it.
-//   Multiplying by face area makes the fit independent of how finely a region is tessellated, at
-//   the price of letting big faces dominate thin ones; measured by the same benchmark.
+//   Weighting by face area as well changed the median |angle defect| by less than 2x either way
+//   on the test meshes, with no consistent winner, so the paper's form stays.
 class Gauss_image_thinning
 {
 public:
-  Gauss_image_thinning(const Face_graph& adjacency, const Settings& settings)
-    : m_adjacency(adjacency), m_settings(settings),
-      m_serial_scratch(adjacency.number_of_faces()),
-      m_neighborhood_sizes(adjacency.number_of_faces(), 0)
+  Gauss_image_thinning(const Indexed_mesh& mesh, const Settings& settings)
+    : m_mesh(mesh), m_settings(settings),
+      m_serial_scratch(mesh.faces.size(), mesh.points.size()),
+      m_neighborhood_sizes(mesh.faces.size(), 0)
 #ifdef CGAL_LINKED_WITH_TBB
-    , m_thread_scratch(Scratch(adjacency.number_of_faces()))
+    , m_thread_scratch(Scratch(mesh.faces.size(), mesh.points.size()))
 #endif
   {}
 
@@ -94,7 +103,7 @@ public:
                                      double cone_angle,
                                      std::vector<Eigen::Vector3d>& targets)
   {
-    const std::size_t nf = geometry.normals.size();
+    const std::size_t nf = geometry.samples.size();
     CGAL_precondition(nf == m_neighborhood_sizes.size());
     targets.resize(nf);
     const Query query{ m_settings.neighborhood_radius * m_settings.neighborhood_radius,
@@ -132,11 +141,13 @@ private:
     double inverse_angle_scale; // 1 / (omega sigma) of eq. 2
   };
 
-  // The search marks a face once per seed with a stamp, so nothing is cleared between seeds.
+  // The search marks a face (and a vertex) once per seed with a stamp, so nothing is cleared
+  // between seeds.
   struct Scratch
   {
-    explicit Scratch(std::size_t nf) : stamps(nf, 0) { queue.reserve(64); }
-    std::vector<std::uint32_t> stamps;
+    Scratch(std::size_t nf, std::size_t nv) : face_stamps(nf, 0), vertex_stamps(nv, 0) { queue.reserve(64); }
+    std::vector<std::uint32_t> face_stamps;
+    std::vector<std::uint32_t> vertex_stamps;
     std::uint32_t stamp = 0;
     std::vector<Index> queue;
 
@@ -144,7 +155,8 @@ private:
     {
       if(++stamp == 0) // wrapped around: forget all marks
       {
-        std::fill(stamps.begin(), stamps.end(), 0);
+        std::fill(face_stamps.begin(), face_stamps.end(), 0);
+        std::fill(vertex_stamps.begin(), vertex_stamps.end(), 0);
         stamp = 1;
       }
       return stamp;
@@ -156,46 +168,73 @@ private:
   Index thin(std::size_t seed, const Face_geometry& g, const Query& q, Scratch& s,
              Eigen::Vector3d& target) const
   {
-    const Eigen::Vector3d& n_f = g.normals[seed];
+    const Face_geometry::Sample& seed_sample = g.samples[seed];
+    const Eigen::Vector3d& n_f = seed_sample.normal;
     if(n_f.squaredNorm() == 0) // degenerate now: it has no normal to fit
     {
       target = n_f;
       return 0;
     }
-    const Eigen::Vector3d& b_f = g.barycenters[seed];
+    const Eigen::Vector3d& b_f = seed_sample.barycenter;
     const std::uint32_t stamp = s.next_stamp();
     s.queue.clear();
     s.queue.push_back(static_cast<Index>(seed));
-    s.stamps[seed] = stamp;
+    s.face_stamps[seed] = stamp;
 
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    // The six distinct entries of the symmetric A_f, summed as scalars (cheaper than a generic
+    // rank-one update of a 3x3 matrix).
+    double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
     for(std::size_t head = 0; head < s.queue.size(); ++head)
     {
       const Index f = s.queue[head];
-      const Eigen::Vector3d& n_g = g.normals[f];
+      const Eigen::Vector3d& n_g = g.samples[f].normal;
       // eq. 2: w_g = exp(-(angle(n_f, n_g) / (omega sigma))^2)
       const double angle = std::acos((std::min)(1., n_f.dot(n_g)));
       const double t = angle * q.inverse_angle_scale;
       double w = std::exp(-t * t);
       if(m_settings.area_weighted_fit)
         w *= g.areas[f];
-      scatter.selfadjointView<Eigen::Lower>().rankUpdate(n_g, w);
+      const double wx = w * n_g.x(), wy = w * n_g.y(), wz = w * n_g.z();
+      xx += wx * n_g.x(); xy += wx * n_g.y(); xz += wx * n_g.z();
+      yy += wy * n_g.y(); yz += wy * n_g.z(); zz += wz * n_g.z();
 
-      for(Index k = m_adjacency.offsets[f]; k != m_adjacency.offsets[f + 1]; ++k)
-      {
-        const Index h = m_adjacency.neighbors[k];
-        if(s.stamps[h] == stamp)
-          continue;
-        s.stamps[h] = stamp;
-        // eq. 1, both bounds against the seed face f; a rejected face is not expanded, so N_f is
-        // connected. A degenerate face (zero normal) fails the cone test for omega < 90 degrees
-        // and is excluded explicitly for wider cones.
-        const Eigen::Vector3d& n_h = g.normals[h];
-        if((g.barycenters[h] - b_f).squaredNorm() <= q.squared_radius &&
-           n_f.dot(n_h) >= q.cos_cone_angle && n_h.squaredNorm() > 0)
+      // eq. 1, both bounds against the seed face f; a rejected face is not expanded, so N_f is
+      // connected. A degenerate face (zero normal) fails the cone test for omega < 90 degrees
+      // and is excluded explicitly for wider cones.
+      auto consider = [&](Index h) {
+        if(s.face_stamps[h] == stamp)
+          return;
+        s.face_stamps[h] = stamp;
+        const Face_geometry::Sample& candidate = g.samples[h];
+        if((candidate.barycenter - b_f).squaredNorm() <= q.squared_radius &&
+           n_f.dot(candidate.normal) >= q.cos_cone_angle && candidate.normal.squaredNorm() > 0)
           s.queue.push_back(h);
+      };
+      if(m_settings.adjacency == Face_adjacency::SHARED_EDGE)
+      {
+        const Compressed_rows& across = m_mesh.edge_neighbors;
+        for(Index k = across.offsets[f]; k != across.offsets[f + 1]; ++k)
+          consider(across.entries[k]);
+      }
+      else
+      {
+        // Through the vertices, each once per seed: every face sharing a vertex with f is
+        // considered, with about a third of the look-ups of a face-to-face vertex adjacency.
+        const Compressed_rows& around = m_mesh.vertex_faces;
+        for(Index v : m_mesh.faces[f])
+        {
+          if(s.vertex_stamps[v] == stamp)
+            continue;
+          s.vertex_stamps[v] = stamp;
+          for(Index k = around.offsets[v]; k != around.offsets[v + 1]; ++k)
+            consider(around.entries[k]);
+        }
       }
     }
+    Eigen::Matrix3d scatter;
+    scatter << xx, xy, xz,
+               xy, yy, yz,
+               xz, yz, zz;
 
     // The plane through the origin closest to the weighted normals is spanned by the two largest
     // eigenvectors of A_f; projecting onto it removes the component along the smallest one.
@@ -209,7 +248,7 @@ private:
     return static_cast<Index>(s.queue.size());
   }
 
-  const Face_graph& m_adjacency;
+  const Indexed_mesh& m_mesh;
   const Settings& m_settings;
   // Scratch lives as long as the run, so a thread allocates its marks once, not per iteration.
   Scratch m_serial_scratch;

@@ -32,13 +32,18 @@ namespace Developable_approximation {
 typedef std::uint32_t Index;
 typedef std::array<Index, 3> Triangle;
 
-// Compressed rows: the neighbours of face f are neighbors[offsets[f]] .. neighbors[offsets[f+1]-1].
-struct Face_graph
+// Compressed rows: the entries of row i are entries[offsets[i]] .. entries[offsets[i+1]-1].
+struct Compressed_rows
 {
-  std::vector<Index> offsets;
-  std::vector<Index> neighbors;
+  std::vector<Index> offsets{ 0 };
+  std::vector<Index> entries;
 
-  std::size_t number_of_faces() const { return offsets.empty() ? 0 : offsets.size() - 1; }
+  std::size_t number_of_rows() const { return offsets.size() - 1; }
+  void end_row()
+  {
+    std::sort(entries.begin() + offsets.back(), entries.end());
+    offsets.push_back(static_cast<Index>(entries.size()));
+  }
 };
 
 // Maps the user's coordinates to the frame of the paper (vertex centroid at the origin, farthest
@@ -56,21 +61,17 @@ struct Indexed_mesh
 {
   std::vector<Eigen::Vector3d> points; // normalised
   std::vector<Triangle> faces;
-  std::vector<char> is_constrained;    // never moved: user-constrained or without incident face
-  Face_graph edge_adjacency;
-  Face_graph vertex_adjacency;
+  std::vector<char> is_constrained;    // never moved
+  Compressed_rows edge_neighbors; // per face: the faces across its edges
+  Compressed_rows vertex_faces;   // per vertex: its incident faces
   Normalization normalization;
-
-  const Face_graph& adjacency(Face_adjacency a) const
-  {
-    return a == Face_adjacency::SHARED_EDGE ? edge_adjacency : vertex_adjacency;
-  }
 };
 
 // Builds the indexed copy. `vertex_index` and `face_index` are writable maps that receive dense
 // indices in the order of `vertices(tmesh)` and `faces(tmesh)`, so that two meshes built the same
 // way (a Surface_mesh and a Polyhedron_3 read from one file) get the same indices.
-// Preconditions (checked by the caller): a valid, non-empty triangle mesh with finite coordinates.
+// Preconditions (checked by the caller): a valid, non-empty triangle mesh with finite coordinates
+// and no isolated vertex.
 template <typename TriangleMesh, typename VertexPointMap, typename VertexIsConstrainedMap,
           typename VertexIndexMap, typename FaceIndexMap, typename GeomTraits>
 Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
@@ -107,61 +108,46 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
     int k = 0;
     for(vertex_descriptor v : vertices_around_face(halfedge(f, tmesh), tmesh))
       t[k++] = static_cast<Index>(get(vertex_index, v));
+    // Start at the smallest index (same orientation), and below sort every row by index: the
+    // order of all sums then depends on the element order only, not on which halfedge the data
+    // structure stores for a face or a vertex, so Surface_mesh and Polyhedron_3 agree bit for bit.
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
     m.faces.push_back(t);
   }
 
-  // A vertex without incident face has no equation in the global step: keep it fixed.
-  std::vector<char> has_face(m.points.size(), 0);
-  for(const Triangle& t : m.faces)
-    for(Index v : t)
-      has_face[v] = 1;
-  for(std::size_t v = 0; v < m.points.size(); ++v)
-    if(!has_face[v])
-      m.is_constrained[v] = 1;
-
-  // Normalisation: the centroid of the vertices that carry faces, and their farthest distance.
+  // Normalisation: the centroid of the vertices, and their farthest distance from it.
   Normalization& n = m.normalization;
-  std::size_t count = 0;
-  for(std::size_t v = 0; v < m.points.size(); ++v)
-    if(has_face[v]) { n.center += m.points[v]; ++count; }
-  n.center /= double(count);
+  for(const Eigen::Vector3d& p : m.points)
+    n.center += p;
+  n.center /= double(m.points.size());
   double radius = 0;
-  for(std::size_t v = 0; v < m.points.size(); ++v)
-    if(has_face[v])
-      radius = (std::max)(radius, (m.points[v] - n.center).norm());
+  for(const Eigen::Vector3d& p : m.points)
+    radius = (std::max)(radius, (p - n.center).norm());
   n.scale = radius > 0 ? 0.5 / radius : 1.;
   for(Eigen::Vector3d& p : m.points)
     p = n.to_normalized(p);
 
-  // Face adjacency, once, by BGL traversal.
-  const std::size_t nf = m.faces.size();
-  m.edge_adjacency.offsets.assign(1, 0);
-  m.vertex_adjacency.offsets.assign(1, 0);
-  m.edge_adjacency.offsets.reserve(nf + 1);
-  m.vertex_adjacency.offsets.reserve(nf + 1);
-  m.edge_adjacency.neighbors.reserve(3 * nf);
-  m.vertex_adjacency.neighbors.reserve(13 * nf);
-  std::vector<Index> around;
+  // Adjacency, once, by BGL traversal: faces across edges, and faces around vertices (the
+  // search steps to the faces sharing a vertex through these).
+  m.edge_neighbors.entries.reserve(3 * m.faces.size());
   for(face_descriptor f : faces(tmesh))
   {
-    const Index self = static_cast<Index>(get(face_index, f));
-    around.clear();
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tmesh), tmesh))
     {
       const face_descriptor g = face(opposite(h, tmesh), tmesh);
       if(g != GT::null_face())
-        m.edge_adjacency.neighbors.push_back(static_cast<Index>(get(face_index, g)));
-      for(face_descriptor g2 : faces_around_target(h, tmesh))
-        if(g2 != GT::null_face() && g2 != f)
-          around.push_back(static_cast<Index>(get(face_index, g2)));
+        m.edge_neighbors.entries.push_back(static_cast<Index>(get(face_index, g)));
     }
-    std::sort(around.begin(), around.end());
-    around.erase(std::unique(around.begin(), around.end()), around.end());
-    m.vertex_adjacency.neighbors.insert(m.vertex_adjacency.neighbors.end(), around.begin(), around.end());
-    m.edge_adjacency.offsets.push_back(static_cast<Index>(m.edge_adjacency.neighbors.size()));
-    m.vertex_adjacency.offsets.push_back(static_cast<Index>(m.vertex_adjacency.neighbors.size()));
-    CGAL_assertion(self + 2 == m.edge_adjacency.offsets.size());
-    CGAL_USE(self);
+    m.edge_neighbors.end_row();
+  }
+  m.vertex_faces.entries.reserve(3 * m.faces.size());
+  for(vertex_descriptor v : vertices(tmesh))
+  {
+    if(halfedge(v, tmesh) != GT::null_halfedge())
+      for(face_descriptor f : faces_around_target(halfedge(v, tmesh), tmesh))
+        if(f != GT::null_face())
+          m.vertex_faces.entries.push_back(static_cast<Index>(get(face_index, f)));
+    m.vertex_faces.end_row();
   }
   return m;
 }

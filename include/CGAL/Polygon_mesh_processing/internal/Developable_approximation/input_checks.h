@@ -47,6 +47,15 @@ bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, cons
     return refuse(Developable_approximation_status::NOT_TRIANGLE_MESH,
                   "the mesh has a face that is not a triangle; triangulate it first "
                   "(CGAL::Polygon_mesh_processing::triangulate_faces())");
+  // CGAL counts a vertex without incident face as invalid; say so precisely.
+  std::size_t isolated = 0;
+  for(typename Graph_traits::vertex_descriptor v : vertices(tmesh))
+    if(halfedge(v, tmesh) == Graph_traits::null_halfedge())
+      ++isolated;
+  if(isolated > 0)
+    return refuse(Developable_approximation_status::INVALID_MESH,
+                  "the mesh has " + std::to_string(isolated) + " isolated vertices (without incident "
+                  "face); remove them first (CGAL::Polygon_mesh_processing::remove_isolated_vertices())");
   if(!CGAL::is_valid_polygon_mesh(tmesh))
     return refuse(Developable_approximation_status::INVALID_MESH,
                   "the halfedge structure of the mesh is not valid (CGAL::is_valid_polygon_mesh())");

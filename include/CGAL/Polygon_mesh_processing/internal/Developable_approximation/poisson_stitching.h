@@ -10,6 +10,7 @@
 #ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
 #define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/gauss_image_thinning.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 
 #include <CGAL/Simple_cartesian.h>
@@ -146,11 +147,11 @@ public:
            std::isfinite(m_denominator);
   }
 
-  // Rotates each face of `current` onto `targets` by the shortest rotation and solves eq. 8 for
+  // Rotates each face of `current` (whose normals are in `geometry`) onto `targets` by the shortest rotation and solves eq. 8 for
   // `next`. The data term pulls toward `current` (V of Algorithm 1, the previous iterate).
   // Returns false if a solve fails or yields a non-finite coordinate.
   bool solve(const std::vector<Eigen::Vector3d>& current,
-             const std::vector<Eigen::Vector3d>& normals,
+             const Face_geometry& geometry,
              const std::vector<Eigen::Vector3d>& targets,
              std::vector<Eigen::Vector3d>& next)
   {
@@ -168,8 +169,8 @@ public:
       // Shortest-path rotation n_f -> n'_f; Eigen picks a perpendicular axis when n'_f = -n_f.
       // A degenerate face (zero normal) is not rotated.
       const Eigen::Matrix3d rotation =
-        normals[f].squaredNorm() > 0 && targets[f].squaredNorm() > 0
-          ? Eigen::Quaterniond::FromTwoVectors(normals[f], targets[f]).toRotationMatrix()
+        geometry.normal(f).squaredNorm() > 0 && targets[f].squaredNorm() > 0
+          ? Eigen::Quaterniond::FromTwoVectors(geometry.normal(f), targets[f]).toRotationMatrix()
           : Eigen::Matrix3d::Identity();
       const Triangle& t = m_mesh.faces[f];
       for(int k = 0; k < 3; ++k)

@@ -23,7 +23,7 @@ enum class Developable_approximation_status
   SUCCESS = 0,            ///< the mesh was deformed (possibly stopped early by the visitor)
   EMPTY_MESH,             ///< the mesh has no face
   NOT_TRIANGLE_MESH,      ///< a face is not a triangle
-  INVALID_MESH,           ///< the halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`)
+  INVALID_MESH,           ///< the halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`), for instance a vertex has no incident face
   NON_MANIFOLD_MESH,      ///< a vertex is non-manifold (see `non_manifold_vertices()`)
   DEGENERATE_FACE,        ///< a face has zero area (see `remove_degenerate_faces()`)
   NON_FINITE_COORDINATES, ///< a vertex has a NaN or infinite coordinate

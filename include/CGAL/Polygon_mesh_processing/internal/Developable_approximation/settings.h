@@ -42,7 +42,7 @@ struct Settings
   // Choices the paper leaves open; the defaults and their reasons are given in
   // `Gauss_image_thinning`. They are settings (not named parameters) so that the benchmark can
   // measure their effect.
-  Face_adjacency adjacency = Face_adjacency::SHARED_EDGE;
+  Face_adjacency adjacency = Face_adjacency::SHARED_VERTEX;
   bool area_weighted_fit = false;
 
   // Eq. 3, in radians, for the 0-based iteration k.

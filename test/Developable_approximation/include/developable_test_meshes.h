@@ -1,0 +1,362 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Shared by the tests of developable_approximation(): meshes generated in code (open cylinder,
+// truncated cone, flat grid, icosphere, bumpy blob), deterministic noise, point comparisons and
+// check macros that report what failed (assert() is compiled out in Release).
+
+#ifndef DEVELOPABLE_TEST_MESHES_H
+#define DEVELOPABLE_TEST_MESHES_H
+
+#include <CGAL/Polygon_mesh_processing/developable_approximation.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/angle_defects.h>
+
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace developable_test {
+
+// ------------------------------------------------------------------------------------------------
+// Checks. Every check prints one line; a test returns developable_test::exit_code().
+
+inline int& failure_count()
+{
+  static int failures = 0;
+  return failures;
+}
+
+inline bool report(bool ok, const char* file, int line, const std::string& what)
+{
+  if(ok)
+    std::cout << "  ok      " << what << "\n";
+  else
+  {
+    ++failure_count();
+    std::cout << "  FAILED  " << what << "  (" << file << ":" << line << ")\n";
+  }
+  std::cout.flush();
+  return ok;
+}
+
+inline int exit_code()
+{
+  if(failure_count() == 0)
+  {
+    std::cout << "All checks passed.\n";
+    return EXIT_SUCCESS;
+  }
+  std::cout << failure_count() << " check(s) FAILED.\n";
+  return EXIT_FAILURE;
+}
+
+inline void section(const std::string& name) { std::cout << "[" << name << "]\n"; }
+
+} // namespace developable_test
+
+#define DA_CHECK(condition) \
+  developable_test::report(bool(condition), __FILE__, __LINE__, #condition)
+
+// DA_CHECK_MSG(cond, a << b << ...): the streamed message (typically the measured values) is
+// printed with the condition.
+#define DA_CHECK_MSG(condition, message)                                                         \
+  do {                                                                                           \
+    std::ostringstream da_message_;                                                              \
+    da_message_.precision(6);                                                                    \
+    da_message_ << message;                                                                      \
+    developable_test::report(bool(condition), __FILE__, __LINE__,                                \
+                             std::string(#condition) + "  [" + da_message_.str() + "]");         \
+  } while(false)
+
+// A binary comparison that prints both sides.
+#define DA_CHECK_CMP(a, op, b)                                                                   \
+  do {                                                                                           \
+    const auto da_a_ = (a);                                                                      \
+    const auto da_b_ = (b);                                                                      \
+    std::ostringstream da_message_;                                                              \
+    da_message_.precision(6);                                                                    \
+    da_message_ << #a " " #op " " #b "  [" << da_a_ << " " #op " " << da_b_ << "]";              \
+    developable_test::report(bool(da_a_ op da_b_), __FILE__, __LINE__, da_message_.str());       \
+  } while(false)
+
+#define DA_CHECK_LT(a, b) DA_CHECK_CMP(a, <, b)
+#define DA_CHECK_LE(a, b) DA_CHECK_CMP(a, <=, b)
+#define DA_CHECK_GT(a, b) DA_CHECK_CMP(a, >, b)
+#define DA_CHECK_GE(a, b) DA_CHECK_CMP(a, >=, b)
+#define DA_CHECK_EQ(a, b) DA_CHECK_CMP(a, ==, b)
+
+namespace developable_test {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace DA = CGAL::Polygon_mesh_processing::internal::Developable_approximation;
+
+typedef std::array<double, 3> Vec;
+inline Vec operator+(const Vec& a, const Vec& b) { return { a[0] + b[0], a[1] + b[1], a[2] + b[2] }; }
+inline Vec operator-(const Vec& a, const Vec& b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }
+inline Vec operator*(double s, const Vec& a) { return { s * a[0], s * a[1], s * a[2] }; }
+inline double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+inline Vec cross(const Vec& a, const Vec& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+inline Vec normalized(const Vec& a) { return (1. / norm(a)) * a; }
+
+const double pi = 3.14159265358979323846;
+
+// ------------------------------------------------------------------------------------------------
+// Meshes as triangle soups (indexed, consistently oriented), turned into any Surface_mesh.
+
+struct Soup
+{
+  std::vector<Vec> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+};
+
+// A grid of (columns x rows) quads over the vertices point(i, j), i in [0, columns) if `closed`
+// (the column i = columns is column 0) else [0, columns], j in [0, rows]; each quad is split along
+// the same diagonal.
+template <typename PointFunction>
+Soup make_grid(std::size_t columns, std::size_t rows, bool closed, const PointFunction& point)
+{
+  Soup s;
+  const std::size_t nu = closed ? columns : columns + 1;
+  for(std::size_t j = 0; j <= rows; ++j)
+    for(std::size_t i = 0; i < nu; ++i)
+      s.points.push_back(point(i, j));
+  auto index = [&](std::size_t i, std::size_t j) { return j * nu + (i % nu); };
+  for(std::size_t j = 0; j < rows; ++j)
+    for(std::size_t i = 0; i < columns; ++i)
+    {
+      const std::size_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
+      s.triangles.push_back({ a, b, c });
+      s.triangles.push_back({ a, c, d });
+    }
+  return s;
+}
+
+// Open cylinder of axis z, z in [0, height]: every vertex at distance `radius` from the axis.
+inline Soup make_cylinder(std::size_t around = 48, std::size_t along = 24, double radius = 1,
+                          double height = 2)
+{
+  return make_grid(around, along, true, [&](std::size_t i, std::size_t j) {
+    const double t = 2 * pi * double(i) / double(around);
+    return Vec{ radius * std::cos(t), radius * std::sin(t), height * double(j) / double(along) };
+  });
+}
+
+// Truncated open cone: apex (0, 0, apex_height), radius `radius` at z = 0, z in [0, top].
+struct Cone
+{
+  double radius = 1;
+  double apex_height = 2;
+  double top = 1.4; // radius 0.3 at the top
+
+  double half_angle() const { return std::atan2(radius, apex_height); }
+  // Signed distance of p to the (infinite) cone surface, exact for points near the surface.
+  double distance(const Vec& p) const
+  {
+    const double rho = std::hypot(p[0], p[1]);
+    const double a = half_angle();
+    return rho * std::cos(a) - (apex_height - p[2]) * std::sin(a);
+  }
+};
+
+inline Soup make_cone(const Cone& cone, std::size_t around = 48, std::size_t along = 24)
+{
+  return make_grid(around, along, true, [&](std::size_t i, std::size_t j) {
+    const double t = 2 * pi * double(i) / double(around);
+    const double z = cone.top * double(j) / double(along);
+    const double rho = cone.radius * (cone.apex_height - z) / cone.apex_height;
+    return Vec{ rho * std::cos(t), rho * std::sin(t), z };
+  });
+}
+
+// Flat grid in the plane z = 0, [-1, 1]^2.
+inline Soup make_plane(std::size_t n = 30)
+{
+  return make_grid(n, n, false, [&](std::size_t i, std::size_t j) {
+    return Vec{ -1 + 2 * double(i) / double(n), -1 + 2 * double(j) / double(n), 0. };
+  });
+}
+
+// Unit sphere: icosahedron subdivided `levels` times (each triangle into four), projected onto
+// the sphere. 12 + 30 (4^k - 1) vertices: 162, 642, 2562 for k = 2, 3, 4.
+inline Soup make_icosphere(int levels = 3)
+{
+  Soup s;
+  const double g = (1 + std::sqrt(5.)) / 2;
+  const Vec base[12] = { { -1, g, 0 }, { 1, g, 0 },  { -1, -g, 0 }, { 1, -g, 0 },
+                         { 0, -1, g }, { 0, 1, g },  { 0, -1, -g }, { 0, 1, -g },
+                         { g, 0, -1 }, { g, 0, 1 },  { -g, 0, -1 }, { -g, 0, 1 } };
+  for(const Vec& p : base)
+    s.points.push_back(normalized(p));
+  s.triangles = { { 0, 11, 5 }, { 0, 5, 1 },  { 0, 1, 7 },   { 0, 7, 10 }, { 0, 10, 11 },
+                  { 1, 5, 9 },  { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 },
+                  { 3, 9, 4 },  { 3, 4, 2 },  { 3, 2, 6 },   { 3, 6, 8 },  { 3, 8, 9 },
+                  { 4, 9, 5 },  { 2, 4, 11 }, { 6, 2, 10 },  { 8, 6, 7 },  { 9, 8, 1 } };
+  for(int level = 0; level < levels; ++level)
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> midpoints;
+    auto midpoint = [&](std::size_t a, std::size_t b) {
+      const std::pair<std::size_t, std::size_t> key((std::min)(a, b), (std::max)(a, b));
+      auto it = midpoints.find(key);
+      if(it != midpoints.end())
+        return it->second;
+      s.points.push_back(normalized(0.5 * (s.points[a] + s.points[b])));
+      midpoints[key] = s.points.size() - 1;
+      return s.points.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3>> finer;
+    for(const auto& t : s.triangles)
+    {
+      const std::size_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+      finer.push_back({ t[0], ab, ca });
+      finer.push_back({ t[1], bc, ab });
+      finer.push_back({ t[2], ca, bc });
+      finer.push_back({ ab, bc, ca });
+    }
+    s.triangles.swap(finer);
+  }
+  return s;
+}
+
+// A blob: the icosphere with six radial Gaussian bumps (height `bump`) toward +-x, +-y, +-z and
+// a smaller one toward (1, 1, 1).
+inline double blob_radius(const Vec& direction, double bump = 0.3)
+{
+  const Vec centers[7] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 },
+                           normalized(Vec{ 1, 1, 1 }) };
+  double r = 1;
+  for(int i = 0; i < 7; ++i)
+  {
+    const Vec d = direction - centers[i];
+    r += (i < 6 ? bump : 0.5 * bump) * std::exp(-dot(d, d) / 0.15);
+  }
+  return r;
+}
+
+inline Soup make_blob(int levels = 4, double bump = 0.3)
+{
+  Soup s = make_icosphere(levels);
+  for(Vec& p : s.points)
+    p = blob_radius(p, bump) * p;
+  return s;
+}
+
+// Area-weighted vertex normals of a soup.
+inline std::vector<Vec> vertex_normals(const Soup& s)
+{
+  std::vector<Vec> n(s.points.size(), Vec{ 0, 0, 0 });
+  for(const auto& t : s.triangles)
+  {
+    const Vec c = cross(s.points[t[1]] - s.points[t[0]], s.points[t[2]] - s.points[t[0]]);
+    for(std::size_t v : t)
+      n[v] = n[v] + c;
+  }
+  for(Vec& v : n)
+    if(norm(v) > 0)
+      v = normalized(v);
+  return n;
+}
+
+// Displaces every vertex along its normal by amplitude * u, u uniform in [-1, 1], from a
+// std::mt19937 with a fixed seed (whose output the standard fixes; the mapping to [-1, 1] is
+// done here, so the noise is the same on every platform).
+inline Soup add_noise(Soup s, double amplitude, std::uint32_t seed = 20210705u)
+{
+  std::mt19937 generator(seed);
+  const std::vector<Vec> normals = vertex_normals(s);
+  for(std::size_t v = 0; v < s.points.size(); ++v)
+  {
+    const double u = 2 * (double(generator()) / 4294967295.) - 1;
+    s.points[v] = s.points[v] + (amplitude * u) * normals[v];
+  }
+  return s;
+}
+
+template <typename Point>
+CGAL::Surface_mesh<Point> to_surface_mesh(const Soup& s)
+{
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  Mesh m;
+  std::vector<typename Mesh::Vertex_index> v;
+  for(const Vec& p : s.points)
+    v.push_back(m.add_vertex(Point(p[0], p[1], p[2])));
+  for(const auto& t : s.triangles)
+    m.add_face(v[t[0]], v[t[1]], v[t[2]]);
+  return m;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Measurements on meshes.
+
+template <typename Mesh>
+std::vector<Vec> points_of(const Mesh& m)
+{
+  std::vector<Vec> out;
+  for(auto v : vertices(m))
+  {
+    const auto& p = get(CGAL::vertex_point, m, v);
+    out.push_back(Vec{ CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) });
+  }
+  return out;
+}
+
+// True if the two lists have the same size and bit-identical coordinates.
+inline bool bitwise_equal(const std::vector<Vec>& a, const std::vector<Vec>& b)
+{
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec)) == 0);
+}
+
+inline double max_distance(const std::vector<Vec>& a, const std::vector<Vec>& b)
+{
+  if(a.size() != b.size())
+    return HUGE_VAL;
+  double d = 0;
+  for(std::size_t i = 0; i < a.size(); ++i)
+    d = (std::max)(d, norm(a[i] - b[i]));
+  return d;
+}
+
+template <typename Mesh>
+DA::Angle_defect_statistics defect_statistics(const Mesh& m)
+{
+  return DA::Angle_defect_statistics::of(DA::interior_angle_defects(m));
+}
+
+// A shorthand for the reports.
+inline std::ostream& operator<<(std::ostream& out, const DA::Angle_defect_statistics& s)
+{
+  return out << "mean " << s.mean << " median " << s.median << " p90 " << s.percentile_90
+             << " max " << s.max << " (" << s.count << " vertices)";
+}
+
+inline std::string describe(const PMP::Developable_approximation_result& r)
+{
+  std::ostringstream out;
+  out << PMP::to_string(r.status) << ", " << r.number_of_iterations << " iterations"
+      << (r.converged ? ", converged" : "") << (r.stopped_by_visitor ? ", stopped by visitor" : "")
+      << ", last displacement " << r.max_displacement;
+  if(!r.message.empty())
+    out << ", message: " << r.message;
+  return out.str();
+}
+
+} // namespace developable_test
+
+#endif // DEVELOPABLE_TEST_MESHES_H
