@@ -92,9 +92,6 @@ public:
 #endif
   {}
 
-  // The number of faces in each neighbourhood of the last call.
-  const std::vector<Index>& neighborhood_sizes() const { return m_neighborhood_sizes; }
-
   // Fills `targets` (one unit normal per face; a degenerate face keeps its zero normal) and
   // returns the total number of faces in all neighbourhoods. The result does not depend on the
   // number of threads: faces are independent and the total is an integer sum.
@@ -252,7 +249,7 @@ private:
   const Settings& m_settings;
   // Scratch lives as long as the run, so a thread allocates its marks once, not per iteration.
   Scratch m_serial_scratch;
-  std::vector<Index> m_neighborhood_sizes;
+  std::vector<Index> m_neighborhood_sizes; // per face, summed serially so the total is exact
 #ifdef CGAL_LINKED_WITH_TBB
   tbb::enumerable_thread_specific<Scratch> m_thread_scratch;
 #endif

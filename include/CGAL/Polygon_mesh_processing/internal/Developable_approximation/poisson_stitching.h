@@ -148,7 +148,10 @@ public:
   }
 
   // Rotates each face of `current` (whose normals are in `geometry`) onto `targets` by the shortest rotation and solves eq. 8 for
-  // `next`. The data term pulls toward `current` (V of Algorithm 1, the previous iterate).
+  // `next`. The data term pulls toward `current` (V of Algorithm 1, the previous iterate), as the
+  // paper writes it: it damps each step instead of tying the result to the input. Pulling toward
+  // the input instead (`Position_anchor::INPUT`) is measured by the benchmark
+  // `developable_approximation_choices`.
   // Returns false if a solve fails or yields a non-finite coordinate.
   bool solve(const std::vector<Eigen::Vector3d>& current,
              const Face_geometry& geometry,
@@ -182,11 +185,13 @@ public:
       }
     }
 
+    const std::vector<Eigen::Vector3d>& anchor =
+      m_settings.position_anchor == Position_anchor::INPUT ? m_mesh.points : current;
     for(std::size_t r = 0; r < n; ++r)
     {
       const Index v = m_free_vertices[r];
       const Eigen::Vector3d b = m_rotated_divergence[v] +
-                                m_settings.position_weight * m_mass[v] * current[v] -
+                                m_settings.position_weight * m_mass[v] * anchor[v] -
                                 m_constrained_terms[r];
       for(int c = 0; c < 3; ++c)
         m_rhs[c][r] = b[c];

@@ -27,6 +27,13 @@ enum class Face_adjacency
   SHARED_VERTEX // every face that shares a vertex (about twelve), as the authors' code does
 };
 
+// What the data term lambda_pos E_pos (eq. 5) pulls toward.
+enum class Position_anchor
+{
+  PREVIOUS_ITERATE, // V of Algorithm 1, which is set to V' at the start of each iteration
+  INPUT             // the input mesh: a variant, measured by the benchmark
+};
+
 struct Settings
 {
   long long number_of_iterations = 100;
@@ -44,6 +51,7 @@ struct Settings
   // measure their effect.
   Face_adjacency adjacency = Face_adjacency::SHARED_VERTEX;
   bool area_weighted_fit = false;
+  Position_anchor position_anchor = Position_anchor::PREVIOUS_ITERATE;
 
   // Eq. 3, in radians, for the 0-based iteration k.
   double cone_angle(std::size_t k) const
