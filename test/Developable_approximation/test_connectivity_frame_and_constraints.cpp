@@ -132,7 +132,7 @@ void constrained_vertices()
       constrained_kept = constrained_kept && bitwise_equal({ input[i] }, { output[i] });
     else
     {
-      const double d = norm(output[i] - input[i]);
+      const double d = (output[i] - input[i]).norm();
       moved += d > 0 ? 1 : 0;
       max_free_motion = (std::max)(max_free_motion, d);
     }

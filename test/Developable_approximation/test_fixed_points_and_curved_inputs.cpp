@@ -97,7 +97,7 @@ void curved(const std::string& name, const Soup& soup, const Radius& radius, dou
 
   double max_deviation = 0;
   for(const Vec& p : points_of(mesh))
-    max_deviation = (std::max)(max_deviation, std::abs(norm(p) - radius(normalized(p))));
+    max_deviation = (std::max)(max_deviation, std::abs(p.norm() - radius(p.normalized())));
   DA_CHECK_LT(max_deviation, tolerance);
 }
 

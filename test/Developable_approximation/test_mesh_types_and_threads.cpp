@@ -56,7 +56,7 @@ void compare(const std::string& what, const std::vector<Vec>& a, const std::vect
 {
   double size = 0;
   for(const Vec& p : a)
-    size = (std::max)(size, norm(p - a.front()));
+    size = (std::max)(size, (p - a.front()).norm());
   DA_CHECK_MSG(bitwise_equal(a, b), what << ": " << a.size() << " / " << b.size()
                                          << " points, max difference " << max_distance(a, b)
                                          << " (" << max_distance(a, b) / size << " of the size)");

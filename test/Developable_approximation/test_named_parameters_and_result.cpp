@@ -213,7 +213,7 @@ void result_fields()
     center = center + (1. / double(soup.points.size())) * p;
   double radius = 0;
   for(const Vec& p : soup.points)
-    radius = (std::max)(radius, norm(p - center));
+    radius = (std::max)(radius, (p - center).norm());
 
   Mesh nine = input, ten = input;
   const auto np = CGAL::parameters::convergence_threshold(0);

@@ -13,6 +13,9 @@
 
 #include <CGAL/Surface_mesh.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -103,17 +106,7 @@ namespace developable_test {
 namespace PMP = CGAL::Polygon_mesh_processing;
 namespace DA = CGAL::Polygon_mesh_processing::internal::Developable_approximation;
 
-typedef std::array<double, 3> Vec;
-inline Vec operator+(const Vec& a, const Vec& b) { return { a[0] + b[0], a[1] + b[1], a[2] + b[2] }; }
-inline Vec operator-(const Vec& a, const Vec& b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }
-inline Vec operator*(double s, const Vec& a) { return { s * a[0], s * a[1], s * a[2] }; }
-inline double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
-inline Vec cross(const Vec& a, const Vec& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-inline Vec normalized(const Vec& a) { return (1. / norm(a)) * a; }
+typedef Eigen::Vector3d Vec;
 
 const double pi = 3.14159265358979323846;
 
@@ -203,7 +196,7 @@ inline Soup make_icosphere(int levels = 3)
                          { 0, -1, g }, { 0, 1, g },  { 0, -1, -g }, { 0, 1, -g },
                          { g, 0, -1 }, { g, 0, 1 },  { -g, 0, -1 }, { -g, 0, 1 } };
   for(const Vec& p : base)
-    s.points.push_back(normalized(p));
+    s.points.push_back(p.normalized());
   s.triangles = { { 0, 11, 5 }, { 0, 5, 1 },  { 0, 1, 7 },   { 0, 7, 10 }, { 0, 10, 11 },
                   { 1, 5, 9 },  { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 },
                   { 3, 9, 4 },  { 3, 4, 2 },  { 3, 2, 6 },   { 3, 6, 8 },  { 3, 8, 9 },
@@ -216,7 +209,7 @@ inline Soup make_icosphere(int levels = 3)
       auto it = midpoints.find(key);
       if(it != midpoints.end())
         return it->second;
-      s.points.push_back(normalized(0.5 * (s.points[a] + s.points[b])));
+      s.points.push_back((0.5 * (s.points[a] + s.points[b])).normalized());
       midpoints[key] = s.points.size() - 1;
       return s.points.size() - 1;
     };
@@ -239,12 +232,12 @@ inline Soup make_icosphere(int levels = 3)
 inline double blob_radius(const Vec& direction, double bump = 0.3)
 {
   const Vec centers[7] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 },
-                           normalized(Vec{ 1, 1, 1 }) };
+                           Vec(1, 1, 1).normalized() };
   double r = 1;
   for(int i = 0; i < 7; ++i)
   {
     const Vec d = direction - centers[i];
-    r += (i < 6 ? bump : 0.5 * bump) * std::exp(-dot(d, d) / 0.15);
+    r += (i < 6 ? bump : 0.5 * bump) * std::exp(-d.squaredNorm() / 0.15);
   }
   return r;
 }
@@ -263,13 +256,13 @@ inline std::vector<Vec> vertex_normals(const Soup& s)
   std::vector<Vec> n(s.points.size(), Vec{ 0, 0, 0 });
   for(const auto& t : s.triangles)
   {
-    const Vec c = cross(s.points[t[1]] - s.points[t[0]], s.points[t[2]] - s.points[t[0]]);
+    const Vec c = (s.points[t[1]] - s.points[t[0]]).cross(s.points[t[2]] - s.points[t[0]]);
     for(std::size_t v : t)
       n[v] = n[v] + c;
   }
   for(Vec& v : n)
-    if(norm(v) > 0)
-      v = normalized(v);
+    if(v.norm() > 0)
+      v.normalize();
   return n;
 }
 
@@ -329,7 +322,7 @@ inline double max_distance(const std::vector<Vec>& a, const std::vector<Vec>& b)
     return HUGE_VAL;
   double d = 0;
   for(std::size_t i = 0; i < a.size(); ++i)
-    d = (std::max)(d, norm(a[i] - b[i]));
+    d = (std::max)(d, (a[i] - b[i]).norm());
   return d;
 }
 
