@@ -77,7 +77,7 @@ public:
     m_half_cotangents.resize(nf);
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(12 * nf);
-    std::vector<double> mass(nv, 0.);
+    m_mass.assign(nv, 0.);
     for(std::size_t f = 0; f < nf; ++f)
     {
       const Triangle& t = m_mesh.faces[f];
@@ -94,15 +94,14 @@ public:
       // Barycentric mass matrix: a third of each incident face's area.
       const double area = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
       for(Index v : t)
-        mass[v] += area / 3.;
+        m_mass[v] += area / 3.;
     }
     Sparse laplacian(nv, nv);
     laplacian.setFromTriplets(entries.begin(), entries.end());
-    m_mass = mass;
 
     Sparse system = laplacian + Sparse(m_settings.fairing_weight * (laplacian.transpose() * laplacian));
     for(std::size_t v = 0; v < nv; ++v)
-      system.coeffRef(v, v) += m_settings.position_weight * mass[v];
+      system.coeffRef(v, v) += m_settings.position_weight * m_mass[v];
 
     // Unknowns: the free vertices. A constrained vertex's column moves to the right-hand side,
     // as a constant since constrained vertices never move.
@@ -147,12 +146,13 @@ public:
            std::isfinite(m_denominator);
   }
 
-  // Rotates each face of `current` (whose normals are in `geometry`) onto `targets` by the shortest rotation and solves eq. 8 for
-  // `next`. The data term pulls toward `current` (V of Algorithm 1, the previous iterate), as the
-  // paper writes it. Pulling toward the input instead (`Position_anchor::INPUT`) changed neither
-  // the angle defects nor the Hausdorff distance by more than 1 % on the benchmark meshes
-  // (`developable_approximation_choices`): with the barycentric mass of a mesh of unit diameter,
-  // lambda_pos M is about 1e-7 of the cotangent weights, so the term only regularises.
+  // Rotates each face of `current` (whose normals are in `geometry`) onto `targets` by the
+  // shortest rotation and solves eq. 8 for `next`. The data term pulls toward `current` (V of
+  // Algorithm 1, the previous iterate), as the paper writes it. Pulling toward the input instead
+  // (`Position_anchor::INPUT`) changed neither the angle defects nor the Hausdorff distance by
+  // more than 1 % on the benchmark meshes (`developable_approximation_choices`): with the
+  // barycentric mass of a mesh of unit diameter, lambda_pos M is about 1e-7 of the cotangent
+  // weights, so the term only regularises.
   // Returns false if a solve fails or yields a non-finite coordinate.
   bool solve(const std::vector<Eigen::Vector3d>& current,
              const Face_geometry& geometry,
