@@ -113,11 +113,12 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
     return result;
 
   // Back to the user's frame, checked before anything is written.
-  std::vector<Eigen::Vector3d> points = flow.points();
-  for(Eigen::Vector3d& p : points)
+  const std::vector<Eigen::Vector3d>& moved = flow.points();
+  std::vector<Eigen::Vector3d> user_points(moved.size());
+  for(std::size_t i = 0; i < moved.size(); ++i)
   {
-    p = mesh.normalization.to_user(p);
-    if(!p.allFinite())
+    user_points[i] = mesh.normalization.to_user(moved[i]);
+    if(!user_points[i].allFinite())
     {
       result = Developable_approximation_result();
       result.status = Developable_approximation_status::SOLVE_FAILED;
@@ -127,12 +128,11 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
   }
   // A vertex that did not move (constrained, or no iteration done) keeps its exact point rather
   // than the round trip through the normalised frame.
-  const std::vector<Eigen::Vector3d>& moved = flow.points();
   for(vertex_descriptor v : vertices(tmesh))
   {
     const std::size_t i = get(vertex_index, v);
     if(moved[i] != mesh.points[i])
-      put(vpm, v, Point(points[i].x(), points[i].y(), points[i].z()));
+      put(vpm, v, Point(user_points[i].x(), user_points[i].y(), user_points[i].z()));
   }
   return result;
 }

@@ -9,6 +9,7 @@
 #ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_GAUSS_IMAGE_THINNING_H
 #define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_GAUSS_IMAGE_THINNING_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 
 #include <CGAL/tags.h>
@@ -32,38 +33,6 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
-
-// Per-face geometry of the current iterate, recomputed once per iteration. Normal and barycentre
-// of a face sit side by side: the search reads both for every candidate face.
-struct Face_geometry
-{
-  struct Sample
-  {
-    Eigen::Vector3d normal;     // unit, or zero for a face that has become degenerate
-    Eigen::Vector3d barycenter;
-  };
-  std::vector<Sample> samples;
-  std::vector<double> areas;
-
-  const Eigen::Vector3d& normal(std::size_t f) const { return samples[f].normal; }
-
-  void compute(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& faces)
-  {
-    samples.resize(faces.size());
-    areas.resize(faces.size());
-    for(std::size_t f = 0; f < faces.size(); ++f)
-    {
-      const Eigen::Vector3d& a = points[faces[f][0]];
-      const Eigen::Vector3d& b = points[faces[f][1]];
-      const Eigen::Vector3d& c = points[faces[f][2]];
-      const Eigen::Vector3d cross = (b - a).cross(c - a);
-      const double norm = cross.norm();
-      samples[f].normal = norm > 0 ? Eigen::Vector3d(cross / norm) : Eigen::Vector3d::Zero();
-      samples[f].barycenter = (a + b + c) / 3.;
-      areas[f] = 0.5 * norm;
-    }
-  }
-};
 
 // Computes the target normals n'_f of all faces. Owns the per-thread scratch of the search, so a
 // run allocates it once and the per-face work allocates nothing.

@@ -38,7 +38,6 @@ struct Compressed_rows
   std::vector<Index> offsets{ 0 };
   std::vector<Index> entries;
 
-  std::size_t number_of_rows() const { return offsets.size() - 1; }
   void end_row()
   {
     std::sort(entries.begin() + offsets.back(), entries.end());

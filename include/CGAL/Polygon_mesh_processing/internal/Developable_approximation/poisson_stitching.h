@@ -10,7 +10,7 @@
 #ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
 #define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/gauss_image_thinning.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 
 #include <CGAL/Simple_cartesian.h>

@@ -1,0 +1,59 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Per-face normals, barycentres and areas of an iterate: what both the local step (the search
+// and the fit) and the global step (the rotations) read.
+
+#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
+#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Developable_approximation {
+
+// Per-face geometry of the current iterate, recomputed once per iteration. Normal and barycentre
+// of a face sit side by side: the search reads both for every candidate face.
+struct Face_geometry
+{
+  struct Sample
+  {
+    Eigen::Vector3d normal;     // unit, or zero for a face that has become degenerate
+    Eigen::Vector3d barycenter;
+  };
+  std::vector<Sample> samples;
+  std::vector<double> areas;
+
+  const Eigen::Vector3d& normal(std::size_t f) const { return samples[f].normal; }
+
+  void compute(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& faces)
+  {
+    samples.resize(faces.size());
+    areas.resize(faces.size());
+    for(std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const Eigen::Vector3d& a = points[faces[f][0]];
+      const Eigen::Vector3d& b = points[faces[f][1]];
+      const Eigen::Vector3d& c = points[faces[f][2]];
+      const Eigen::Vector3d cross = (b - a).cross(c - a);
+      const double norm = cross.norm();
+      samples[f].normal = norm > 0 ? Eigen::Vector3d(cross / norm) : Eigen::Vector3d::Zero();
+      samples[f].barycenter = (a + b + c) / 3.;
+      areas[f] = 0.5 * norm;
+    }
+  }
+};
+
+} // namespace Developable_approximation
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
