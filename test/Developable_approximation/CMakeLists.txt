@@ -11,7 +11,8 @@ set(DEVELOPABLE_TESTS
   test_connectivity_frame_and_constraints
   test_mesh_types_and_threads
   test_invalid_input_and_parameters
-  test_named_parameters_and_result)
+  test_named_parameters_and_result
+  test_against_reference_implementation)
 
 foreach(name ${DEVELOPABLE_TESTS})
   add_executable(${name} ${name}.cpp)
@@ -20,8 +21,9 @@ foreach(name ${DEVELOPABLE_TESTS})
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 
-target_compile_definitions(test_mesh_types_and_threads PRIVATE
-  DEVELOPABLE_TEST_DATA_DIR="${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes")
+foreach(name test_mesh_types_and_threads test_against_reference_implementation)
+  target_compile_definitions(${name} PRIVATE DEVELOPABLE_TEST_DATA_DIR="${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes")
+endforeach()
 
 # A test runs in a few seconds at most; this bounds a hang.
 set_tests_properties(${DEVELOPABLE_TESTS} PROPERTIES TIMEOUT 120)

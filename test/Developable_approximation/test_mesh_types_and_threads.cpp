@@ -5,7 +5,7 @@
 //   vertex at different halfedges, which must not matter), and so do Epick and
 //   Simple_cartesian<double>;
 // - the result does not depend on the number of threads (Sequential_tag, Parallel_tag, one
-//   thread, all threads): the points are bit-identical.
+//   thread, 2 and 4 threads, all threads): the points are bit-identical.
 
 #include "developable_test_meshes.h"
 
@@ -169,6 +169,14 @@ void thread_independence()
     DA_CHECK(bool(PMP::developable_approximation<CGAL::Parallel_tag>(arena, parameters(20))));
   });
   compare("Parallel_tag in a 2-thread arena vs Sequential_tag", points_of(arena), points_of(sequential));
+
+  // More threads than this machine's cores: more, smaller chunks of faces per thread.
+  Mesh four = input;
+  tbb::task_arena arena_of_four(4);
+  arena_of_four.execute([&] {
+    DA_CHECK(bool(PMP::developable_approximation<CGAL::Parallel_tag>(four, parameters(20))));
+  });
+  compare("Parallel_tag in a 4-thread arena vs Sequential_tag", points_of(four), points_of(sequential));
 #endif
 }
 

@@ -43,11 +43,11 @@ public:
   // Checks the initial geometry and factors the system. On failure, `result` says why.
   bool set_up(Developable_approximation_result& result)
   {
-    m_geometry.compute(m_points, m_mesh.faces);
+    m_geometry.template compute<ConcurrencyTag>(m_points, m_mesh.faces);
     for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
       if(!(m_geometry.areas[f] > 0))
         return fail(result, Developable_approximation_status::DEGENERATE_FACE,
-                    "face " + std::to_string(f) + " (in the order of faces(tmesh)) has zero area; "
+                    "face " + std::to_string(m_mesh.user_face[f]) + " (in the order of faces(tmesh)) has zero area; "
                     "remove degenerate faces first (CGAL::Polygon_mesh_processing::remove_degenerate_faces())");
     if(!m_stitching.factor())
       return fail(result, Developable_approximation_status::FACTORIZATION_FAILED,
@@ -93,22 +93,26 @@ private:
     const Clock::time_point start = Clock::now();
     // m_geometry holds the normals of m_points: computed by set_up() or the previous iteration.
     const std::size_t total_size =
-      m_thinning.template compute_target_normals<ConcurrencyTag>(m_geometry, omega, m_targets);
+      m_thinning.template collect_neighborhoods<ConcurrencyTag>(m_geometry, omega);
+    const Clock::time_point collected = Clock::now();
+    m_thinning.template fit_normals<ConcurrencyTag>(m_geometry, m_targets);
     const Clock::time_point local_end = Clock::now();
 
-    if(!m_stitching.solve(m_points, m_geometry, m_targets, m_next))
+    if(!m_stitching.template solve<ConcurrencyTag>(m_points, m_geometry, m_targets, m_next))
       return false;
     double max_displacement = 0;
     for(std::size_t v = 0; v < m_points.size(); ++v)
       max_displacement = (std::max)(max_displacement, (m_next[v] - m_points[v]).norm());
     m_points.swap(m_next);
-    m_geometry.compute(m_points, m_mesh.faces);
+    m_geometry.template compute<ConcurrencyTag>(m_points, m_mesh.faces);
     const Clock::time_point end = Clock::now();
 
     report.iteration = k + 1;
     report.cone_angle = omega * (180. / 3.14159265358979323846);
     report.max_displacement = max_displacement;
     report.mean_neighborhood_size = double(total_size) / double(m_mesh.faces.size());
+    report.neighborhood_seconds = std::chrono::duration<double>(collected - start).count();
+    report.normal_fit_seconds = std::chrono::duration<double>(local_end - collected).count();
     report.local_step_seconds = std::chrono::duration<double>(local_end - start).count();
     report.global_step_seconds = std::chrono::duration<double>(end - local_end).count();
     return true;

@@ -8,6 +8,7 @@
 #define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -33,21 +34,24 @@ struct Face_geometry
 
   const Eigen::Vector3d& normal(std::size_t f) const { return samples[f].normal; }
 
+  template <typename ConcurrencyTag>
   void compute(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& faces)
   {
     samples.resize(faces.size());
     areas.resize(faces.size());
-    for(std::size_t f = 0; f < faces.size(); ++f)
-    {
-      const Eigen::Vector3d& a = points[faces[f][0]];
-      const Eigen::Vector3d& b = points[faces[f][1]];
-      const Eigen::Vector3d& c = points[faces[f][2]];
-      const Eigen::Vector3d cross = (b - a).cross(c - a);
-      const double norm = cross.norm();
-      samples[f].normal = norm > 0 ? Eigen::Vector3d(cross / norm) : Eigen::Vector3d::Zero();
-      samples[f].barycenter = (a + b + c) / 3.;
-      areas[f] = 0.5 * norm;
-    }
+    parallel_loop<ConcurrencyTag>(faces.size(), 4096, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end; ++f)
+      {
+        const Eigen::Vector3d& a = points[faces[f][0]];
+        const Eigen::Vector3d& b = points[faces[f][1]];
+        const Eigen::Vector3d& c = points[faces[f][2]];
+        const Eigen::Vector3d cross = (b - a).cross(c - a);
+        const double norm = cross.norm();
+        samples[f].normal = norm > 0 ? Eigen::Vector3d(cross / norm) : Eigen::Vector3d::Zero();
+        samples[f].barycenter = (a + b + c) / 3.;
+        areas[f] = 0.5 * norm;
+      }
+    });
   }
 };
 

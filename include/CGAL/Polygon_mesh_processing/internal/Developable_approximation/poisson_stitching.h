@@ -13,6 +13,9 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
+
+#include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/version.h>
 #include <CGAL/Weights/utils.h>
@@ -22,11 +25,17 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_for.h>
+#endif
 
 #include <array>
 #include <cmath>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -46,6 +55,16 @@ inline double clamped_cotangent(const Eigen::Vector3d& p, const Eigen::Vector3d&
   return CGAL::Weights::cotangent_3_clamped(pp, qq, rr, K());
 #endif
 }
+
+// Whether concurrent linear_solver() calls on one factorisation are safe.
+template <typename SparseSolver>
+struct Has_reentrant_solve : std::false_type {};
+template <typename Matrix, int UpLo, typename Ordering>
+struct Has_reentrant_solve<CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Matrix, UpLo, Ordering> > >
+  : std::true_type {};
+template <typename Matrix, int UpLo, typename Ordering>
+struct Has_reentrant_solve<CGAL::Eigen_solver_traits<Eigen::SimplicialLLT<Matrix, UpLo, Ordering> > >
+  : std::true_type {};
 
 // `SparseSolver` is a model of `SparseLinearAlgebraWithFactorTraits_d`.
 template <typename SparseSolver>
@@ -154,6 +173,7 @@ public:
   // barycentric mass of a mesh of unit diameter, lambda_pos M is about 1e-7 of the cotangent
   // weights, so the term only regularises.
   // Returns false if a solve fails or yields a non-finite coordinate.
+  template <typename ConcurrencyTag>
   bool solve(const std::vector<Eigen::Vector3d>& current,
              const Face_geometry& geometry,
              const std::vector<Eigen::Vector3d>& targets,
@@ -165,41 +185,49 @@ public:
     if(n == 0)
       return true;
 
-    // B of eq. 8: the divergence of the rotated edges, w_ij R_f (v_i - v_j) gathered at i and,
-    // with the opposite sign, at j. Serial, so the sum does not depend on the thread count.
-    m_rotated_divergence.assign(current.size(), Eigen::Vector3d::Zero());
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      // Shortest-path rotation n_f -> n'_f; Eigen picks a perpendicular axis when n'_f = -n_f.
-      // A degenerate face (zero normal) is not rotated.
-      const Eigen::Matrix3d rotation =
-        geometry.normal(f).squaredNorm() > 0 && targets[f].squaredNorm() > 0
-          ? Eigen::Quaterniond::FromTwoVectors(geometry.normal(f), targets[f]).toRotationMatrix()
-          : Eigen::Matrix3d::Identity();
-      const Triangle& t = m_mesh.faces[f];
-      for(int k = 0; k < 3; ++k)
+    // B of eq. 8: the divergence of the rotated edges, w_ij R_f (v_i - v_j) added at i and
+    // subtracted at j. Each face's three terms first, then each vertex gathers the terms of its
+    // faces in the order of its row of vertex_faces: parallel, and the sums do not depend on the
+    // number of threads.
+    m_rotated_edges.resize(nf);
+    parallel_loop<ConcurrencyTag>(nf, 2048, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t f = begin; f < end; ++f)
       {
-        const Index i = t[(k + 1) % 3], j = t[(k + 2) % 3];
-        const Eigen::Vector3d r = m_half_cotangents[f][k] * (rotation * (current[i] - current[j]));
-        m_rotated_divergence[i] += r;
-        m_rotated_divergence[j] -= r;
+        // Shortest-path rotation n_f -> n'_f; Eigen picks a perpendicular axis when n'_f = -n_f.
+        // A degenerate face (zero normal) is not rotated.
+        const Eigen::Matrix3d rotation =
+          geometry.normal(f).squaredNorm() > 0 && targets[f].squaredNorm() > 0
+            ? Eigen::Quaterniond::FromTwoVectors(geometry.normal(f), targets[f]).toRotationMatrix()
+            : Eigen::Matrix3d::Identity();
+        const Triangle& t = m_mesh.faces[f];
+        for(int k = 0; k < 3; ++k)
+          m_rotated_edges[f][k] = m_half_cotangents[f][k] * (rotation * (current[t[(k + 1) % 3]] - current[t[(k + 2) % 3]]));
       }
-    }
+    });
 
     const std::vector<Eigen::Vector3d>& anchor =
       m_settings.position_anchor == Position_anchor::INPUT ? m_mesh.points : current;
-    for(std::size_t r = 0; r < n; ++r)
-    {
-      const Index v = m_free_vertices[r];
-      const Eigen::Vector3d b = m_rotated_divergence[v] +
-                                m_settings.position_weight * m_mass[v] * anchor[v] -
-                                m_constrained_terms[r];
-      for(int c = 0; c < 3; ++c)
-        m_rhs[c][r] = b[c];
-    }
-    for(int c = 0; c < 3; ++c)
-      if(!m_solver.linear_solver(m_rhs[c], m_solution[c]))
-        return false;
+    const Compressed_rows& around = m_mesh.vertex_faces;
+    parallel_loop<ConcurrencyTag>(n, 2048, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t r = begin; r < end; ++r)
+      {
+        const Index v = m_free_vertices[r];
+        Eigen::Vector3d b = Eigen::Vector3d::Zero();
+        for(Index k = around.offsets[v]; k != around.offsets[v + 1]; ++k)
+        {
+          const Index f = around.entries[k];
+          const Triangle& t = m_mesh.faces[f];
+          const int c = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+          // v is the first end of the edge opposite corner c+2 and the second of that opposite c+1.
+          b += m_rotated_edges[f][(c + 2) % 3] - m_rotated_edges[f][(c + 1) % 3];
+        }
+        b += m_settings.position_weight * m_mass[v] * anchor[v] - m_constrained_terms[r];
+        for(int c = 0; c < 3; ++c)
+          m_rhs[c][r] = b[c];
+      }
+    });
+    if(!solve_three<ConcurrencyTag>())
+      return false;
 
     for(std::size_t r = 0; r < n; ++r)
     {
@@ -215,6 +243,26 @@ public:
   std::size_t number_of_free_vertices() const { return m_free_vertices.size(); }
 
 private:
+  // The three back-substitutions, concurrently for the solvers known to solve without writing
+  // to shared state (Eigen's direct sparse Cholesky factorisations); any other model of the
+  // concept is called serially, since the concept promises no re-entrancy.
+  template <typename ConcurrencyTag>
+  bool solve_three()
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(runs_in_parallel<ConcurrencyTag>() && Has_reentrant_solve<SparseSolver>::value)
+    {
+      bool ok[3] = { false, false, false };
+      tbb::parallel_for(0, 3, [&](int c) { ok[c] = m_solver.linear_solver(m_rhs[c], m_solution[c]); });
+      return ok[0] && ok[1] && ok[2];
+    }
+#endif
+    for(int c = 0; c < 3; ++c)
+      if(!m_solver.linear_solver(m_rhs[c], m_solution[c]))
+        return false;
+    return true;
+  }
+
   const Indexed_mesh& m_mesh;
   const Settings& m_settings;
   SparseSolver m_solver;
@@ -229,7 +277,7 @@ private:
   double m_denominator = 1;
 
   // Per-iteration buffers, allocated once.
-  std::vector<Eigen::Vector3d> m_rotated_divergence;
+  std::vector<std::array<Eigen::Vector3d, 3> > m_rotated_edges; // per face, per edge as m_half_cotangents
   std::vector<Solver_vector> m_rhs;
   std::vector<Solver_vector> m_solution;
 };

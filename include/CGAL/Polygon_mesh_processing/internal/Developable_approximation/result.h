@@ -96,7 +96,12 @@ struct Developable_approximation_iteration
   double max_displacement = 0;
   /// the mean number of faces in a neighbourhood \f$ \mathcal{N}_f \f$ (the face itself included)
   double mean_neighborhood_size = 0;
-  /// wall-clock seconds of the local step (neighbourhoods and normal fitting) of this iteration
+  /// wall-clock seconds of the neighbourhood collection of this iteration (the searches, with the
+  /// weighted sums of eq. 2 accumulated as the faces are found)
+  double neighborhood_seconds = 0;
+  /// wall-clock seconds of the normal fitting of this iteration (eigen-decompositions and projections)
+  double normal_fit_seconds = 0;
+  /// wall-clock seconds of the local step: `neighborhood_seconds + normal_fit_seconds`
   double local_step_seconds = 0;
   /// wall-clock seconds of the global step (right-hand side and solve) of this iteration
   double global_step_seconds = 0;

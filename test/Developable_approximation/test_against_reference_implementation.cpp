@@ -1,0 +1,166 @@
+// The optimised package against the test-only oracle of include/reference_developable_approximation.h
+// (the paper's formulas written out plainly):
+// - the neighbourhoods N_f that the search finds are the oracle's, for every face, several cone
+//   angles, both adjacencies, on generated meshes and on a CAD mesh with sharp edges (where the
+//   search must step across vertices); a face may differ only if it lies within rounding distance
+//   of the radius or of the cone angle;
+// - the target normals of the local step agree to 1e-9 radians;
+// - after full runs (100 iterations, the paper's defaults, with and without constrained vertices)
+//   the vertex positions agree to 1e-8 of the mesh size.
+
+#include "developable_test_meshes.h"
+#include "reference_developable_approximation.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <filesystem>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+using namespace developable_test;
+namespace ref = developable_reference;
+
+namespace {
+
+std::vector<ref::Tri> triangles_of(const Mesh& m)
+{
+  std::vector<ref::Tri> out;
+  for(auto f : faces(m))
+  {
+    ref::Tri t;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, m), m))
+      t[k++] = int(v.idx());
+    out.push_back(t);
+  }
+  return out;
+}
+
+// The package's indexed mesh and local step, on the same input as the oracle.
+struct Package_local_step
+{
+  DA::Indexed_mesh mesh;
+  DA::Face_geometry geometry;
+  DA::Settings settings;
+
+  Package_local_step(const Mesh& m, DA::Face_adjacency adjacency)
+  {
+    auto vertex_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m);
+    auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), m);
+    mesh = DA::make_indexed_mesh(m, get(CGAL::vertex_point, m),
+                                 CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>(),
+                                 vertex_index, face_index, K());
+    geometry.compute<CGAL::Sequential_tag>(mesh.points, mesh.faces);
+    settings.adjacency = adjacency;
+  }
+};
+
+void neighborhoods_match(const std::string& name, const Mesh& m)
+{
+  for(bool shared_vertex : { true, false })
+  {
+    Package_local_step package(m, shared_vertex ? DA::Face_adjacency::SHARED_VERTEX : DA::Face_adjacency::SHARED_EDGE);
+    DA::Gauss_image_thinning thinning(package.mesh, package.settings);
+
+    // The oracle on the same normalised points (in the user's order).
+    const std::vector<ref::Tri> tris = triangles_of(m);
+    const ref::Faces_geometry g = ref::geometry(package.mesh.points, tris);
+    const std::vector<std::vector<int>> adjacency = ref::face_adjacency(tris, package.mesh.points.size(), shared_vertex);
+    const double r = package.settings.neighborhood_radius;
+
+    for(double degrees : { 25., 10., 2.5 })
+    {
+      section(name + (shared_vertex ? ", faces sharing a vertex" : ", faces sharing an edge") +
+              ", omega " + std::to_string(degrees));
+      const double omega = degrees * pi / 180;
+      std::size_t faces_compared = 0, total = 0, unexplained = 0, near_threshold = 0;
+      std::vector<Vec> targets;
+      thinning.collect_neighborhoods<CGAL::Parallel_if_available_tag>(package.geometry, omega);
+      thinning.fit_normals<CGAL::Parallel_if_available_tag>(package.geometry, targets);
+      double max_angle = 0;
+      for(std::size_t f = 0; f < package.mesh.faces.size(); ++f)
+      {
+        const int user_f = int(package.mesh.user_face[f]);
+        std::vector<int> ours;
+        for(DA::Index h : thinning.neighborhood(f, package.geometry, omega))
+          ours.push_back(int(package.mesh.user_face[h]));
+        std::sort(ours.begin(), ours.end());
+        const std::vector<int> oracle = ref::neighborhood(user_f, g, adjacency, r, omega);
+        std::vector<int> differ;
+        std::set_symmetric_difference(ours.begin(), ours.end(), oracle.begin(), oracle.end(),
+                                      std::back_inserter(differ));
+        for(int h : differ)
+        {
+          const double d2 = (g.barycenters[h] - g.barycenters[user_f]).squaredNorm() - r * r;
+          const double dc = g.normals[user_f].dot(g.normals[h]) - std::cos(omega);
+          if(std::abs(d2) < 1e-12 || std::abs(dc) < 1e-12)
+            ++near_threshold;
+          else
+            ++unexplained;
+        }
+        ++faces_compared;
+        total += oracle.size();
+        const Vec expected = ref::target_normal(user_f, oracle, g, omega, package.settings.weight_falloff);
+        max_angle = (std::max)(max_angle, std::atan2(targets[f].cross(expected).norm(), targets[f].dot(expected)));
+      }
+      std::cout << "  " << faces_compared << " faces, mean |N_f| " << double(total) / double(faces_compared)
+                << ", faces near a threshold that differ: " << near_threshold << "\n";
+      DA_CHECK_EQ(unexplained, std::size_t(0));
+      DA_CHECK_GT(double(total) / double(faces_compared), 1.5); // the comparison is not vacuous
+      DA_CHECK_LT(max_angle, 1e-9);
+    }
+  }
+}
+
+void full_run_matches(const std::string& name, const Mesh& input, bool constrain_border)
+{
+  section("full run, " + name + (constrain_border ? ", border constrained" : ""));
+  Mesh m = input;
+  auto constrained = m.add_property_map<Mesh::Vertex_index, bool>("v:constrained", false).first;
+  std::vector<char> flags(num_vertices(m), 0);
+  if(constrain_border)
+    for(auto v : vertices(m))
+      if(is_border(v, m))
+      {
+        constrained[v] = true;
+        flags[v.idx()] = 1;
+      }
+  const std::vector<Vec> before = points_of(m);
+  const PMP::Developable_approximation_result result = PMP::developable_approximation(
+    m, CGAL::parameters::convergence_threshold(0).vertex_is_constrained_map(constrained));
+  DA_CHECK_MSG(result && result.number_of_iterations == 100, describe(result));
+
+  ref::Parameters p;
+  const std::vector<Vec> expected = ref::run(before, triangles_of(input), flags, p);
+  double size = 0;
+  for(const Vec& q : before)
+    size = (std::max)(size, (q - before.front()).norm());
+  const std::vector<Vec> after = points_of(m);
+  std::cout << "  moved by up to " << max_distance(before, after) / size << " of the size; differs from the oracle by "
+            << max_distance(after, expected) / size << "\n";
+  DA_CHECK_GT(max_distance(before, after) / size, 1e-3); // the run did something
+  DA_CHECK_LT(max_distance(after, expected) / size, 1e-8);
+}
+
+} // namespace
+
+int main()
+{
+  const Mesh cylinder = to_surface_mesh<K::Point_3>(add_noise(make_cylinder(32, 16), 0.01));
+  const Mesh blob = to_surface_mesh<K::Point_3>(make_blob(3));
+  neighborhoods_match("noisy cylinder", cylinder);
+  neighborhoods_match("blob", blob);
+#ifdef DEVELOPABLE_TEST_DATA_DIR
+  Mesh fandisk;
+  const std::string file = std::string(DEVELOPABLE_TEST_DATA_DIR) + "/fandisk.off";
+  if(std::filesystem::exists(file) && CGAL::IO::read_polygon_mesh(file, fandisk))
+    neighborhoods_match("fandisk.off (CGAL demo data)", fandisk);
+  else
+    std::cout << "[skipped: " << file << " not found]\n";
+#endif
+  full_run_matches("noisy cylinder", cylinder, false);
+  full_run_matches("noisy cylinder", cylinder, true);
+  full_run_matches("blob", blob, false);
+  return exit_code();
+}
