@@ -43,6 +43,7 @@ struct Package_local_step
   DA::Indexed_mesh mesh;
   DA::Face_geometry geometry;
   DA::Settings settings;
+  std::vector<Vec> user_points; // the normalised points, in the order of vertices(m)
 
   Package_local_step(const Mesh& m, DA::Face_adjacency adjacency)
   {
@@ -52,6 +53,8 @@ struct Package_local_step
                                  CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>(),
                                  vertex_index, face_index, K());
     geometry.compute<CGAL::Sequential_tag>(mesh.points, mesh.faces);
+    for(auto v : vertices(m))
+      user_points.push_back(mesh.points[get(vertex_index, v)]);
     settings.adjacency = adjacency;
   }
 };
@@ -65,7 +68,7 @@ void neighborhoods_match(const std::string& name, const Mesh& m)
 
     // The oracle on the same normalised points (in the user's order).
     const std::vector<ref::Tri> tris = triangles_of(m);
-    const ref::Faces_geometry g = ref::geometry(package.mesh.points, tris);
+    const ref::Faces_geometry g = ref::geometry(package.user_points, tris);
     const std::vector<std::vector<int>> adjacency = ref::face_adjacency(tris, package.mesh.points.size(), shared_vertex);
     const double r = package.settings.neighborhood_radius;
 

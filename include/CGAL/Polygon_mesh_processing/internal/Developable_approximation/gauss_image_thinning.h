@@ -67,11 +67,12 @@ class Gauss_image_thinning
 public:
   Gauss_image_thinning(const Indexed_mesh& mesh, const Settings& settings)
     : m_mesh(mesh), m_settings(settings),
-      m_serial_scratch(mesh.faces.size(), mesh.points.size()),
+      m_serial_scratch(mesh),
       m_scatters(mesh.faces.size()),
-      m_neighborhood_sizes(mesh.faces.size(), 0)
+      m_neighborhood_sizes(mesh.faces.size(), 0),
+      m_patch_bounds(mesh.number_of_patches())
 #ifdef CGAL_LINKED_WITH_TBB
-    , m_thread_scratch(Scratch(mesh.faces.size(), mesh.points.size()))
+    , m_thread_scratch(Scratch(mesh))
 #endif
   {}
 
@@ -83,7 +84,7 @@ public:
   {
     const std::size_t nf = geometry.samples.size();
     CGAL_precondition(nf == m_neighborhood_sizes.size());
-    const Query query = make_query(cone_angle);
+    const Query query = make_query<ConcurrencyTag>(geometry, cone_angle);
     for_each_face<ConcurrencyTag>(nf, [&](std::size_t f, Scratch& s) {
       m_neighborhood_sizes[f] = accumulate(f, geometry, query, s, m_scatters[f]);
     });
@@ -108,15 +109,37 @@ public:
   // The faces of N_f (internal indices, f first) as the search finds them, for the tests.
   std::vector<Index> neighborhood(std::size_t f, const Face_geometry& geometry, double cone_angle)
   {
-    const Query query = make_query(cone_angle);
+    const Query query = make_query<CGAL::Sequential_tag>(geometry, cone_angle);
+    std::vector<Index> found;
     if(geometry.normal(f).squaredNorm() == 0)
-      return std::vector<Index>();
-    search(f, geometry, query, m_serial_scratch);
-    return std::vector<Index>(m_serial_scratch.queue.begin(), m_serial_scratch.queue.begin() + m_serial_scratch.size);
+      return found;
+    Scratch& s = m_serial_scratch;
+    search(f, geometry, query, s);
+    found.assign(s.faces.begin(), s.faces.begin() + s.number_of_faces);
+    for(std::size_t i = 0; i < s.number_of_patches; ++i)
+      for(Index h = m_mesh.patch_offsets[s.patches[i]]; h != m_mesh.patch_offsets[s.patches[i] + 1]; ++h)
+        found.push_back(h);
+    return found;
   }
 
 private:
   typedef std::array<double, 6> Scatter; // xx, xy, xz, yy, yz, zz of the symmetric A_f
+
+  // Bounds of a patch in the current iterate, turned into thresholds for eq. 1: with c and rho
+  // the centre and radius of a sphere around its barycentres, a and beta the axis and half-angle
+  // of a cone around its normals, every face of the patch passes eq. 1 for the seed f if
+  // |c - b_f| <= r - rho and angle(n_f, a) <= omega - beta (triangle inequalities), and every face
+  // fails it if |c - b_f| > r + rho or angle(n_f, a) > omega + beta. A margin of 1e-9 (relative)
+  // keeps these whole-patch decisions equal to the face-by-face tests despite rounding.
+  struct Patch_bounds
+  {
+    Eigen::Vector3d center;
+    Eigen::Vector3d axis;
+    double inside_squared_distance;  // < 0: never inside
+    double outside_squared_distance;
+    double inside_cosine;  // > 1: never inside
+    double outside_cosine; // < -1: never outside
+  };
 
   struct Query
   {
@@ -125,34 +148,82 @@ private:
     Cone_weight weight;
   };
 
-  Query make_query(double cone_angle) const
+  template <typename ConcurrencyTag>
+  Query make_query(const Face_geometry& g, double cone_angle)
   {
-    return Query{ m_settings.neighborhood_radius * m_settings.neighborhood_radius, std::cos(cone_angle),
-                  Cone_weight(cone_angle, m_settings.weight_falloff) };
+    const double r = m_settings.neighborhood_radius;
+    const double margin = 1e-9;
+    const double pi = 3.14159265358979323846;
+    parallel_loop<ConcurrencyTag>(m_patch_bounds.size(), 1024, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t p = begin; p < end; ++p)
+      {
+        const Index first = m_mesh.patch_offsets[p], last = m_mesh.patch_offsets[p + 1];
+        Patch_bounds& b = m_patch_bounds[p];
+        b.center.setZero();
+        b.axis.setZero();
+        bool degenerate = false;
+        for(Index f = first; f != last; ++f)
+        {
+          b.center += g.samples[f].barycenter;
+          b.axis += g.samples[f].normal;
+          degenerate = degenerate || g.samples[f].normal.squaredNorm() == 0;
+        }
+        b.center /= double(last - first);
+        const double axis_length = b.axis.norm();
+        double rho = 0, cos_beta = 1;
+        if(axis_length > 0)
+          b.axis /= axis_length;
+        for(Index f = first; f != last; ++f)
+        {
+          rho = (std::max)(rho, (g.samples[f].barycenter - b.center).norm());
+          cos_beta = (std::min)(cos_beta, b.axis.dot(g.samples[f].normal));
+        }
+        if(axis_length == 0)
+          cos_beta = -1;
+        const double beta = std::acos((std::max)(-1., (std::min)(1., cos_beta))) + margin;
+        const double inside = r * (1 - margin) - rho * (1 + margin);
+        b.inside_squared_distance = inside > 0 && !degenerate ? inside * inside : -1;
+        const double outside = r * (1 + margin) + rho * (1 + margin);
+        b.outside_squared_distance = outside * outside;
+        b.inside_cosine = beta < cone_angle && !degenerate ? std::cos(cone_angle - beta) + margin : 2;
+        b.outside_cosine = cone_angle + beta < pi ? std::cos(cone_angle + beta) - margin : -2;
+      }
+    });
+    return Query{ r * r, std::cos(cone_angle), Cone_weight(cone_angle, m_settings.weight_falloff) };
   }
 
-  // Per seed, a face is marked accepted (in N_f) or rejected (fails eq. 1) with stamps that grow
-  // from seed to seed, so nothing is cleared between seeds; a vertex is marked once scanned.
+  // Per seed, a face is marked accepted (in N_f) or rejected (fails eq. 1), and a patch inside,
+  // outside or mixed, with marks that grow from seed to seed, so nothing is cleared between seeds;
+  // a vertex is marked once scanned.
   struct Scratch
   {
-    Scratch(std::size_t nf, std::size_t nv) : face_marks(nf, 0), vertex_marks(nv, 0), queue(nf + 1) {}
+    explicit Scratch(const Indexed_mesh& m)
+      : face_marks(m.faces.size(), 0), patch_marks(m.number_of_patches(), 0), vertex_marks(m.points.size(), 0),
+        faces(m.faces.size() + 1), patches(m.number_of_patches() + 1)
+    {}
     std::vector<std::uint32_t> face_marks;
+    std::vector<std::uint32_t> patch_marks;
     std::vector<std::uint32_t> vertex_marks;
-    std::uint32_t accepted = 0; // the current seed's marks: accepted, and accepted + 1 = rejected
-    std::vector<Index> queue; // N_f is queue[0 .. size)
-    std::size_t size = 0;
+    std::uint32_t seed_mark = 0; // this seed's marks: seed_mark + one of the offsets below
+    enum { ACCEPTED = 0, REJECTED = 1, MIXED = 2 };
+    // N_f: faces[0 .. number_of_faces) accepted one by one, and the whole patches
+    // patches[0 .. number_of_patches). Sized for everything, so a push need not check.
+    std::vector<Index> faces;
+    std::size_t number_of_faces = 0;
+    std::vector<Index> patches;
+    std::size_t number_of_patches = 0;
 
     void next_seed()
     {
-      accepted += 2;
-      if(accepted == 0 || accepted + 1 == 0) // wrapped around: forget all marks
+      seed_mark += 4;
+      if(seed_mark == 0 || seed_mark + MIXED < seed_mark) // wrapped around: forget all marks
       {
         std::fill(face_marks.begin(), face_marks.end(), 0);
+        std::fill(patch_marks.begin(), patch_marks.end(), 0);
         std::fill(vertex_marks.begin(), vertex_marks.end(), 0);
-        accepted = 2;
+        seed_mark = 4;
       }
     }
-    std::uint32_t rejected() const { return accepted + 1; }
   };
 
   template <typename ConcurrencyTag, typename PerFace>
@@ -171,69 +242,112 @@ private:
     });
   }
 
-  // Fills s.queue with N_f, in the order found (the seed first).
+  // Fills the scratch with N_f (the seed first, one by one or in its patch).
   void search(std::size_t seed, const Face_geometry& g, const Query& q, Scratch& s) const
   {
     const Face_geometry::Sample& seed_sample = g.samples[seed];
     const Eigen::Vector3d& n_f = seed_sample.normal;
     const Eigen::Vector3d& b_f = seed_sample.barycenter;
     s.next_seed();
-    const std::uint32_t accepted = s.accepted, rejected = s.rejected();
-    s.queue.resize(m_mesh.faces.size() + 1); // room for every face, so a push need not check
-    s.queue[0] = static_cast<Index>(seed);
-    s.face_marks[seed] = accepted;
+    const std::uint32_t accepted = s.seed_mark + Scratch::ACCEPTED, rejected = s.seed_mark + Scratch::REJECTED,
+                        mixed = s.seed_mark + Scratch::MIXED;
+    Index* found_faces = s.faces.data();
+    Index* found_patches = s.patches.data();
+    std::size_t number_of_faces = 0, number_of_patches = 0;
 
-    // eq. 1, both bounds against the seed face f. A degenerate face (zero normal) fails the cone
-    // test for omega < 90 degrees and is excluded explicitly for wider cones. Returns the mark.
-    // Branch-free: whether a face is new for this seed, and whether it passes, are hard to
-    // predict, and a mispredicted branch costs more than testing a face seen before again.
-    Index* queue = s.queue.data();
-    std::size_t size = 1;
-    auto test = [&](Index h) {
+    // eq. 1 for a face h next to N_f, both bounds against the seed face f: first for its whole
+    // patch, then, if the patch is mixed, for h alone (branch-free: whether a face is new and
+    // whether it passes are hard to predict). A degenerate face (zero normal) fails the cone test
+    // for omega < 90 degrees and is excluded explicitly for wider cones. Returns whether h is in N_f.
+    auto consider = [&](Index h) {
+      const Index p = m_mesh.patch_of[h];
+      std::uint32_t patch_mark = s.patch_marks[p];
+      if(patch_mark < s.seed_mark) // not seen for this seed yet
+      {
+        const Patch_bounds& b = m_patch_bounds[p];
+        const double d2 = (b.center - b_f).squaredNorm();
+        const double c = n_f.dot(b.axis);
+        if(d2 <= b.inside_squared_distance && c >= b.inside_cosine)
+        {
+          patch_mark = accepted;
+          found_patches[number_of_patches++] = p;
+        }
+        else
+          patch_mark = d2 > b.outside_squared_distance || c < b.outside_cosine ? rejected : mixed;
+        s.patch_marks[p] = patch_mark;
+      }
+      if(patch_mark != mixed)
+        return patch_mark == accepted;
       const std::uint32_t mark = s.face_marks[h];
       const Face_geometry::Sample& candidate = g.samples[h];
       bool in = ((candidate.barycenter - b_f).squaredNorm() <= q.squared_radius) &
                 (n_f.dot(candidate.normal) >= q.cos_cone_angle);
       if(q.cos_cone_angle <= 0) // a zero normal passes the cone test only then
         in = in && candidate.normal.squaredNorm() > 0;
-      const bool fresh = mark < accepted; // not seen for this seed yet
+      const bool fresh = mark < s.seed_mark;
       const std::uint32_t new_mark = fresh ? (in ? accepted : rejected) : mark;
       s.face_marks[h] = new_mark;
-      queue[size] = h;
-      size += std::size_t(fresh & in);
-      return new_mark;
+      found_faces[number_of_faces] = h;
+      number_of_faces += std::size_t(fresh & in);
+      return new_mark == accepted;
     };
+    const bool through_vertices = m_settings.adjacency == Face_adjacency::SHARED_VERTEX;
     auto scan_vertex = [&](Index v) {
-      if(s.vertex_marks[v] == accepted)
+      if(s.vertex_marks[v] == s.seed_mark)
         return;
-      s.vertex_marks[v] = accepted;
+      s.vertex_marks[v] = s.seed_mark;
       const Compressed_rows& around = m_mesh.vertex_faces;
       for(Index k = around.offsets[v]; k != around.offsets[v + 1]; ++k)
-        test(around.entries[k]);
+        consider(around.entries[k]);
     };
 
-    const bool through_vertices = m_settings.adjacency == Face_adjacency::SHARED_VERTEX;
-    for(std::size_t head = 0; head < size; ++head)
+    // The seed passes eq. 1 by definition (even if rounding says n_f . n_f < cos omega).
+    consider(static_cast<Index>(seed));
+    if(s.patch_marks[m_mesh.patch_of[seed]] != accepted)
     {
-      const Index f = queue[head];
+      s.patch_marks[m_mesh.patch_of[seed]] = mixed;
+      s.face_marks[seed] = accepted;
+      number_of_faces = 0;
+      found_faces[number_of_faces++] = static_cast<Index>(seed);
+    }
+
+    std::size_t face_head = 0, patch_head = 0;
+    while(face_head < number_of_faces || patch_head < number_of_patches)
+    {
+      if(patch_head < number_of_patches)
+      {
+        // A patch inside N_f: only the edges that leave it can lead further.
+        const Index p = found_patches[patch_head++];
+        for(Index k = m_mesh.link_offsets[p]; k != m_mesh.link_offsets[p + 1]; ++k)
+        {
+          const Indexed_mesh::Link& link = m_mesh.links[k];
+          if(!consider(link.neighbor) && through_vertices)
+          {
+            scan_vertex(link.ends[0]);
+            scan_vertex(link.ends[1]);
+          }
+        }
+        if(through_vertices)
+          for(Index k = m_mesh.patch_split_fans.offsets[p]; k != m_mesh.patch_split_fans.offsets[p + 1]; ++k)
+            scan_vertex(m_mesh.patch_split_fans.entries[k]);
+        continue;
+      }
+      const Index f = found_faces[face_head++];
       const Triangle& t = m_mesh.faces[f];
       const std::array<Index, 3>& across = m_mesh.across[f];
       for(int k = 0; k < 3; ++k)
-      {
-        if(across[k] == no_face)
-          continue;
-        if(test(across[k]) == rejected && through_vertices)
+        if(across[k] != no_face && !consider(across[k]) && through_vertices)
         {
           scan_vertex(t[k]);
           scan_vertex(t[(k + 1) % 3]);
         }
-      }
       if(through_vertices)
         for(Index v : t)
           if(m_mesh.has_split_fan[v])
             scan_vertex(v);
     }
-    s.size = size;
+    s.number_of_faces = number_of_faces;
+    s.number_of_patches = number_of_patches;
   }
 
   // The search of one face, then A_f = sum over N_f of w_g n_g n_g^T.
@@ -246,9 +360,7 @@ private:
     search(seed, g, q, s);
     // The six distinct entries, summed as scalars (cheaper than a generic rank-one update).
     double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-    for(std::size_t i = 0; i < s.size; ++i)
-    {
-      const Index f = s.queue[i];
+    auto add = [&](Index f) {
       const Eigen::Vector3d& n_g = g.normal(f);
       // eq. 2: w_g = exp(-(angle(n_f, n_g) / (omega sigma))^2)
       double w = q.weight(n_f.dot(n_g));
@@ -257,9 +369,19 @@ private:
       const double wx = w * n_g.x(), wy = w * n_g.y(), wz = w * n_g.z();
       xx += wx * n_g.x(); xy += wx * n_g.y(); xz += wx * n_g.z();
       yy += wy * n_g.y(); yz += wy * n_g.z(); zz += wz * n_g.z();
+    };
+    std::size_t size = s.number_of_faces;
+    for(std::size_t i = 0; i < s.number_of_faces; ++i)
+      add(s.faces[i]);
+    for(std::size_t i = 0; i < s.number_of_patches; ++i)
+    {
+      const Index first = m_mesh.patch_offsets[s.patches[i]], last = m_mesh.patch_offsets[s.patches[i] + 1];
+      for(Index f = first; f != last; ++f)
+        add(f);
+      size += last - first;
     }
     a = { xx, xy, xz, yy, yz, zz };
-    return static_cast<Index>(s.size);
+    return static_cast<Index>(size);
   }
 
   // The plane through the origin closest to the weighted normals is spanned by the two largest
@@ -287,6 +409,7 @@ private:
   Scratch m_serial_scratch;
   std::vector<Scatter> m_scatters;
   std::vector<Index> m_neighborhood_sizes; // per face, summed serially so the total is exact
+  std::vector<Patch_bounds> m_patch_bounds; // of the current iterate
 #ifdef CGAL_LINKED_WITH_TBB
   tbb::enumerable_thread_specific<Scratch> m_thread_scratch;
 #endif

@@ -72,8 +72,130 @@ struct Indexed_mesh
   // True for a vertex whose incident faces are not one fan of faces joined by the edges at the
   // vertex (a non-manifold vertex): the search cannot reach its faces through edges alone.
   std::vector<char> has_split_fan;
+
+  // Patches: small edge-connected groups of faces with consecutive indices; patch p holds faces
+  // patch_offsets[p] .. patch_offsets[p+1]-1. The search accepts or rejects a whole patch at once
+  // when its bounds lie inside or outside both limits of eq. 1.
+  std::vector<Index> patch_offsets{ 0 };
+  std::vector<Index> patch_of; // per face
+  struct Link // an edge from a face of a patch to a face of another patch
+  {
+    Index neighbor;
+    Index ends[2];
+  };
+  std::vector<Index> link_offsets{ 0 }; // per patch, into links
+  std::vector<Link> links;
+  Compressed_rows patch_split_fans;     // per patch, its vertices that have a split fan
+
+  std::size_t number_of_patches() const { return patch_offsets.size() - 1; }
   Normalization normalization;
 };
+
+// Regroups the faces (already in Hilbert order) into patches of at most `max_size` faces, grown
+// through edges from the first face not yet taken, and renumbers the faces patch by patch.
+inline void group_into_patches(Indexed_mesh& m, std::size_t max_size)
+{
+  const std::size_t nf = m.faces.size();
+  std::vector<Index> order; // new index -> old index
+  order.reserve(nf);
+  std::vector<char> taken(nf, 0);
+  m.patch_offsets.assign(1, 0);
+  for(std::size_t first = 0; first < nf; ++first)
+  {
+    if(taken[first])
+      continue;
+    const std::size_t begin = order.size();
+    order.push_back(static_cast<Index>(first));
+    taken[first] = 1;
+    for(std::size_t head = begin; head < order.size(); ++head)
+      for(Index g : m.across[order[head]])
+        if(g != no_face && !taken[g] && order.size() - begin < max_size)
+        {
+          taken[g] = 1;
+          order.push_back(g);
+        }
+    m.patch_offsets.push_back(static_cast<Index>(order.size()));
+  }
+  std::vector<Index> new_index(nf);
+  for(std::size_t f = 0; f < nf; ++f)
+    new_index[order[f]] = static_cast<Index>(f);
+  std::vector<Triangle> faces(nf);
+  std::vector<Index> user_face(nf);
+  std::vector<std::array<Index, 3> > across(nf);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    faces[f] = m.faces[order[f]];
+    user_face[f] = m.user_face[order[f]];
+    for(int k = 0; k < 3; ++k)
+      across[f][k] = m.across[order[f]][k] == no_face ? no_face : new_index[m.across[order[f]][k]];
+  }
+  m.faces.swap(faces);
+  m.user_face.swap(user_face);
+  m.across.swap(across);
+  m.patch_of.resize(nf);
+  for(std::size_t p = 0; p + 1 < m.patch_offsets.size(); ++p)
+    for(Index f = m.patch_offsets[p]; f != m.patch_offsets[p + 1]; ++f)
+      m.patch_of[f] = static_cast<Index>(p);
+}
+
+// Renumbers the vertices in the order in which the faces first use them, so that the vertices of
+// nearby faces are near each other in memory too. Returns new_index[old index].
+inline std::vector<Index> renumber_vertices(Indexed_mesh& m)
+{
+  const std::size_t nv = m.points.size();
+  std::vector<Index> new_index(nv, no_face);
+  Index next = 0;
+  for(Triangle& t : m.faces)
+    for(Index& v : t)
+    {
+      if(new_index[v] == no_face)
+        new_index[v] = next++;
+      v = new_index[v];
+    }
+  // Vertices of no face are refused by the input checks; number them last all the same.
+  for(Index& n : new_index)
+    if(n == no_face)
+      n = next++;
+  std::vector<Eigen::Vector3d> points(nv);
+  std::vector<char> is_constrained(nv);
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    points[new_index[v]] = m.points[v];
+    is_constrained[new_index[v]] = m.is_constrained[v];
+  }
+  m.points.swap(points);
+  m.is_constrained.swap(is_constrained);
+  return new_index;
+}
+
+// The edges that leave each patch, and each patch's vertices with a split fan (needs
+// has_split_fan).
+inline void find_patch_links(Indexed_mesh& m)
+{
+  m.link_offsets.assign(1, 0);
+  m.links.clear();
+  m.patch_split_fans = Compressed_rows();
+  for(std::size_t p = 0; p < m.number_of_patches(); ++p)
+  {
+    const std::size_t first_fan = m.patch_split_fans.entries.size();
+    for(Index f = m.patch_offsets[p]; f != m.patch_offsets[p + 1]; ++f)
+    {
+      const Triangle& t = m.faces[f];
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index g = m.across[f][k];
+        if(g != no_face && m.patch_of[g] != p)
+          m.links.push_back(Indexed_mesh::Link{ g, { t[k], t[(k + 1) % 3] } });
+        if(m.has_split_fan[t[k]] &&
+           std::find(m.patch_split_fans.entries.begin() + first_fan, m.patch_split_fans.entries.end(), t[k]) ==
+             m.patch_split_fans.entries.end())
+          m.patch_split_fans.entries.push_back(t[k]);
+      }
+    }
+    m.link_offsets.push_back(static_cast<Index>(m.links.size()));
+    m.patch_split_fans.offsets.push_back(static_cast<Index>(m.patch_split_fans.entries.size()));
+  }
+}
 
 // Fills has_split_fan: a small search around each vertex through the edges incident to it.
 inline void find_split_fans(Indexed_mesh& m)
@@ -103,8 +225,10 @@ inline void find_split_fans(Indexed_mesh& m)
   }
 }
 
-// Builds the indexed copy. `vertex_index` and `face_index` are writable maps that receive dense
-// indices in the order of `vertices(tmesh)` and `faces(tmesh)`, so that two meshes built the same
+// Builds the indexed copy. `vertex_index` and `face_index` are writable maps: `face_index`
+// receives the positions in `faces(tmesh)`, and `vertex_index` the internal index of each vertex
+// (`points[get(vertex_index, v)]` is v's point). All orders derive from the order of
+// `vertices(tmesh)` and `faces(tmesh)` and the geometry only, so that two meshes built the same
 // way (a Surface_mesh and a Polyhedron_3 read from one file) get the same indices.
 // Preconditions (checked by the caller): a valid, non-empty triangle mesh with finite coordinates
 // and no isolated vertex.
@@ -206,6 +330,10 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
       m.across[fi_internal][k] = internal_face[get(face_index, g)];
     }
   }
+  group_into_patches(m, 16);
+  const std::vector<Index> new_vertex_index = renumber_vertices(m);
+  for(vertex_descriptor v : vertices(tmesh))
+    put(vertex_index, v, new_vertex_index[get(vertex_index, v)]);
   // The faces around each vertex, from the triangles themselves (every incident face is listed,
   // also around a non-manifold vertex).
   std::vector<Index> degree(m.points.size() + 1, 0);
@@ -221,6 +349,7 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
     for(Index v : m.faces[f])
       m.vertex_faces.entries[fill[v]++] = static_cast<Index>(f);
   find_split_fans(m);
+  find_patch_links(m);
   return m;
 }
 
