@@ -1,5 +1,5 @@
-// What the benchmark programs share: reading a mesh, timing a run, and measuring its result
-// (angle-defect statistics, Hausdorff distance to the input, peak memory).
+// What the benchmark programs share: finding and reading meshes, timing a run (per iteration),
+// and measuring its result (angle-defect statistics, Hausdorff distance to the input, peak memory).
 #ifndef DEVELOPABLE_APPROXIMATION_BENCHMARK_SUPPORT_H
 #define DEVELOPABLE_APPROXIMATION_BENCHMARK_SUPPORT_H
 
@@ -12,11 +12,17 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <sys/resource.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -27,6 +33,22 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
 namespace impl = PMP::internal::Developable_approximation;
 
+// The first of `paths` that exists, or an empty string. Relative paths are from the current
+// folder: the benchmarks are run from the repository (shared/ is ../shared) or its build folder.
+inline std::string first_existing_path(std::initializer_list<const char*> paths)
+{
+  for(const char* path : paths)
+    if(std::filesystem::exists(path))
+      return path;
+  return {};
+}
+
+// The folder of the shared test meshes (bunny_small.off, bunny.off, ...), or "" if absent.
+inline std::string shared_mesh_directory()
+{
+  return first_existing_path({ "../shared/data/meshes", "../../shared/data/meshes", "/work/shared/data/meshes" });
+}
+
 // The meshes to measure: the command line's, else the shared test meshes when they are there,
 // else CGAL's fandisk from the demo data.
 inline std::vector<std::string> input_meshes(int argc, char* argv[], const std::vector<std::string>& shared_names)
@@ -34,13 +56,13 @@ inline std::vector<std::string> input_meshes(int argc, char* argv[], const std::
   std::vector<std::string> files(argv + 1, argv + argc);
   if(!files.empty())
     return files;
-  for(const char* dir : { "../shared/data/meshes", "../../shared/data/meshes", "/work/shared/data/meshes" })
-    if(std::filesystem::exists(dir))
-    {
-      for(const std::string& name : shared_names)
-        files.push_back(std::string(dir) + "/" + name);
-      return files;
-    }
+  const std::string dir = shared_mesh_directory();
+  if(!dir.empty())
+  {
+    for(const std::string& name : shared_names)
+      files.push_back(dir + "/" + name);
+    return files;
+  }
   files.push_back(DEVELOPABLE_DEFAULT_MESH);
   return files;
 }
@@ -55,9 +77,22 @@ inline bool read(const std::string& file, Mesh& mesh)
   return true;
 }
 
+// Seconds per iteration (and mean neighbourhood size) averaged over some iterations of a run.
+struct Iteration_average
+{
+  std::size_t iterations = 0;
+  double neighborhood = 0; // 0 if the library does not split the local step
+  double normal_fit = 0;
+  double local = 0;
+  double global = 0;
+  double total = 0;
+  double mean_neighborhood = 0;
+};
+
 struct Run
 {
   PMP::Developable_approximation_result result;
+  std::vector<PMP::Developable_approximation_iteration> iterations; // as the visitor saw them
   double total_seconds = 0;
   double local_seconds = 0;  // summed over iterations
   double global_seconds = 0; // summed over iterations
@@ -67,6 +102,26 @@ struct Run
   {
     return result.number_of_iterations ? (local_seconds + global_seconds) / double(result.number_of_iterations) : 0;
   }
+  // Averages over the first `count` iterations (all of them if the run has fewer).
+  Iteration_average average_of_first(std::size_t count) const
+  {
+    Iteration_average a;
+    a.iterations = (std::min)(count, iterations.size());
+    for(std::size_t k = 0; k < a.iterations; ++k)
+    {
+      a.neighborhood += iterations[k].neighborhood_seconds;
+      a.normal_fit += iterations[k].normal_fit_seconds;
+      a.local += iterations[k].local_step_seconds;
+      a.global += iterations[k].global_step_seconds;
+      a.mean_neighborhood += iterations[k].mean_neighborhood_size;
+    }
+    if(a.iterations)
+      for(double* x : { &a.neighborhood, &a.normal_fit, &a.local, &a.global, &a.mean_neighborhood })
+        *x /= double(a.iterations);
+    a.total = a.local + a.global;
+    return a;
+  }
+  Iteration_average average() const { return average_of_first(iterations.size()); }
 };
 
 template <typename ConcurrencyTag>
@@ -77,6 +132,7 @@ Run run(Mesh& mesh, const impl::Settings& settings)
     r.local_seconds += it.local_step_seconds;
     r.global_seconds += it.global_step_seconds;
     r.mean_neighborhood += it.mean_neighborhood_size;
+    r.iterations.push_back(it);
     return true;
   };
   const auto start = std::chrono::steady_clock::now();
@@ -110,12 +166,60 @@ inline double hausdorff_percent(const Mesh& input, const Mesh& output)
   return 100. * d / diagonal;
 }
 
+inline bool same_points(const Mesh& a, const Mesh& b)
+{
+  if(num_vertices(a) != num_vertices(b))
+    return false;
+  for(auto v : vertices(a))
+    if(a.point(v) != b.point(v))
+      return false;
+  return true;
+}
+
+// The process's peak resident memory since it started.
 inline double peak_rss_mb()
 {
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   return double(usage.ru_maxrss) / 1024.;
 }
+
+// Peak resident memory of one stretch of work: reset() Linux's high-water mark (writing "5" to
+// /proc/self/clear_refs), then mb() reads VmHWM. Freed heap memory is handed back first (glibc)
+// so that the mark restarts from what is live, not from what earlier runs left in the allocator.
+// Where the kernel refuses the reset, mb() is the process's peak (see since_reset()).
+class Peak_rss_meter
+{
+public:
+  void reset()
+  {
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
+    std::ofstream clear_refs("/proc/self/clear_refs");
+    clear_refs << "5";
+    clear_refs.flush();
+    m_since_reset = bool(clear_refs) && vm_hwm_mb() > 0;
+  }
+  bool since_reset() const { return m_since_reset; }
+  double mb() const { return m_since_reset ? vm_hwm_mb() : peak_rss_mb(); }
+
+private:
+  static double vm_hwm_mb()
+  {
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    while(status >> key)
+    {
+      double kb = 0;
+      if(key == "VmHWM:" && status >> kb)
+        return kb / 1024.;
+      status.ignore(1 << 12, '\n');
+    }
+    return -1;
+  }
+  bool m_since_reset = false;
+};
 
 } // namespace benchmark_support
 

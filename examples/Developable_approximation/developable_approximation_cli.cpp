@@ -51,6 +51,7 @@ int main(int argc, char* argv[])
          decay = defaults.cone_angle_decay, radius = defaults.neighborhood_radius,
          sigma = defaults.weight_falloff, lambda_pos = defaults.position_weight,
          lambda_fair = defaults.fairing_weight, threshold = defaults.convergence_threshold;
+  double radius_in_edges = 0;
   int threads = 0;
   std::string input, output;
 
@@ -62,6 +63,7 @@ int main(int argc, char* argv[])
     ("start-angle", po::value(&start_angle)->default_value(start_angle), "initial cone angle omega_start, degrees")
     ("decay", po::value(&decay)->default_value(decay), "cone angle decay factor per iteration")
     ("radius,r", po::value(&radius)->default_value(radius), "neighbourhood radius r (mesh scaled to a unit-diameter sphere)")
+    ("radius-edges", po::value(&radius_in_edges), "neighbourhood radius in mean edge lengths of the input, instead of --radius (faster on dense meshes)")
     ("sigma", po::value(&sigma)->default_value(sigma), "weight falloff sigma")
     ("lambda-pos", po::value(&lambda_pos)->default_value(lambda_pos), "position weight lambda_pos")
     ("lambda-fair", po::value(&lambda_fair)->default_value(lambda_fair), "fairing weight lambda_fair")
@@ -147,17 +149,19 @@ int main(int argc, char* argv[])
   };
 
   const auto start = std::chrono::steady_clock::now();
-  const PMP::Developable_approximation_result result = PMP::developable_approximation(
-    mesh, CGAL::parameters::minimum_cone_angle(min_angle)
-            .initial_cone_angle(start_angle)
-            .cone_angle_decay(decay)
-            .neighborhood_radius(radius)
-            .weight_falloff(sigma)
-            .position_weight(lambda_pos)
-            .fairing_weight(lambda_fair)
-            .convergence_threshold(threshold)
-            .number_of_iterations(iterations)
-            .visitor(progress));
+  const auto parameters = CGAL::parameters::minimum_cone_angle(min_angle)
+                            .initial_cone_angle(start_angle)
+                            .cone_angle_decay(decay)
+                            .weight_falloff(sigma)
+                            .position_weight(lambda_pos)
+                            .fairing_weight(lambda_fair)
+                            .convergence_threshold(threshold)
+                            .number_of_iterations(iterations)
+                            .visitor(progress);
+  const PMP::Developable_approximation_result result =
+    vm.count("radius-edges")
+      ? PMP::developable_approximation(mesh, parameters.neighborhood_radius_in_edge_lengths(radius_in_edges))
+      : PMP::developable_approximation(mesh, parameters.neighborhood_radius(radius));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if(!result)

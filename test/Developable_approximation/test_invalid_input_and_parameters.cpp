@@ -137,6 +137,9 @@ void invalid_parameters()
   expect_refused("cone_angle_decay(1.5)", mesh, np::cone_angle_decay(1.5), invalid);
   expect_refused("neighborhood_radius(0)", mesh, np::neighborhood_radius(0), invalid);
   expect_refused("neighborhood_radius(inf)", mesh, np::neighborhood_radius(inf), invalid);
+  expect_refused("neighborhood_radius_in_edge_lengths(0)", mesh, np::neighborhood_radius_in_edge_lengths(0), invalid);
+  expect_refused("neighborhood_radius_in_edge_lengths(-2)", mesh, np::neighborhood_radius_in_edge_lengths(-2), invalid);
+  expect_refused("neighborhood_radius_in_edge_lengths(NaN)", mesh, np::neighborhood_radius_in_edge_lengths(nan), invalid);
   expect_refused("weight_falloff(-1)", mesh, np::weight_falloff(-1), invalid);
   expect_refused("weight_falloff(0)", mesh, np::weight_falloff(0), invalid);
   expect_refused("position_weight(-1)", mesh, np::position_weight(-1), invalid);

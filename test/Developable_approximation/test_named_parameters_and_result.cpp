@@ -151,6 +151,31 @@ void chains_take_effect()
     differs("fairing_weight(1e-2)", input, CGAL::parameters::fairing_weight(1e-2).convergence_threshold(0).number_of_iterations(5));
     differs("initial_cone_angle(10)", input, CGAL::parameters::initial_cone_angle(10).convergence_threshold(0).number_of_iterations(5));
     differs("neighborhood_radius(0.2)", input, CGAL::parameters::neighborhood_radius(0.2).convergence_threshold(0).number_of_iterations(5));
+    // A radius in mean edge lengths is that multiple of the mean edge length in the normalised
+    // frame (centroid of the vertices at the origin, farthest vertex at 0.5), measured here.
+    {
+      const std::vector<Vec> points = points_of(input);
+      Vec center = Vec::Zero();
+      for(const Vec& p : points)
+        center += p;
+      center /= double(points.size());
+      double farthest = 0;
+      for(const Vec& p : points)
+        farthest = (std::max)(farthest, (p - center).norm());
+      double length = 0;
+      for(auto e : edges(input))
+        length += (points[source(e, input).idx()] - points[target(e, input).idx()]).norm();
+      const double mean_edge = length / double(num_edges(input)) * 0.5 / farthest;
+      Mesh absolute = input, relative = input;
+      PMP::developable_approximation(absolute, CGAL::parameters::neighborhood_radius(6 * mean_edge)
+                                                 .convergence_threshold(0).number_of_iterations(5));
+      PMP::developable_approximation(relative, CGAL::parameters::neighborhood_radius_in_edge_lengths(6)
+                                                 .neighborhood_radius(0.3) // replaced by the relative radius
+                                                 .convergence_threshold(0).number_of_iterations(5));
+      std::cout << "  mean edge length " << mean_edge << " (normalised), r = 6 of them = " << 6 * mean_edge << "\n";
+      DA_CHECK_LT(max_distance(points_of(absolute), points_of(relative)), 1e-12);
+      DA_CHECK_GT(max_distance(points_of(absolute), expected), 1e-7); // not the default radius
+    }
     // The same values as the defaults give the same points.
     Mesh same = input;
     PMP::developable_approximation(

@@ -104,8 +104,20 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
     return result;
   }
 
+  impl::Settings resolved = settings;
+  if(settings.relative_radius_given)
+  {
+    resolved.neighborhood_radius = settings.neighborhood_radius_in_edge_lengths * impl::mean_edge_length(mesh);
+    if(!(resolved.neighborhood_radius > 0) || !std::isfinite(resolved.neighborhood_radius))
+    {
+      result.status = Developable_approximation_status::INVALID_PARAMETER;
+      result.message = "named parameter neighborhood_radius_in_edge_lengths gives no positive radius on this mesh";
+      return result;
+    }
+  }
+
   const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
-  impl::Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, settings, solver);
+  impl::Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, resolved, solver);
   if(!flow.set_up(result))
     return result;
   flow.run(visitor, result);
@@ -212,6 +224,17 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
  *       of a face of its neighbourhood, in normalised units (the mesh fits a unit-diameter sphere)}
  *     \cgalParamType{`double`, > 0}
  *     \cgalParamDefault{`0.1`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{neighborhood_radius_in_edge_lengths}
+ *     \cgalParamDescription{if given, \f$ r \f$ as a multiple of the mean edge length of the input
+ *       instead (it replaces `neighborhood_radius`). The time per iteration grows with the number
+ *       of faces in a neighbourhood, so at a fixed `neighborhood_radius` it grows about as the
+ *       square of the mesh size; a radius in edge lengths keeps neighbourhoods (and the time per
+ *       face) the same on a denser mesh. The default 0.1 is about 11 mean edge lengths on the 14k-vertex
+ *       Stanford bunny and 22 on its 57k-vertex subdivision; the README gives the measured speed and
+ *       quality of both choices there}
+ *     \cgalParamType{`double`, > 0}
+ *     \cgalParamDefault{not used}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{weight_falloff}
  *     \cgalParamDescription{\f$ \sigma \f$, how slowly the weight of a normal falls off with its

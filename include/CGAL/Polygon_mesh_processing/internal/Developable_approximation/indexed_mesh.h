@@ -353,6 +353,21 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
   return m;
 }
 
+// The mean length of the edges, in the normalised frame (each edge once).
+inline double mean_edge_length(const Indexed_mesh& m)
+{
+  double sum = 0;
+  std::size_t count = 0;
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+    for(int k = 0; k < 3; ++k)
+      if(m.across[f][k] == no_face || m.across[f][k] > f)
+      {
+        sum += (m.points[m.faces[f][k]] - m.points[m.faces[f][(k + 1) % 3]]).norm();
+        ++count;
+      }
+  return count ? sum / double(count) : 0.;
+}
+
 // True if every connected component (through faces) has a constrained vertex; with no data
 // term (position_weight = 0) the Poisson system of a free component is singular.
 inline bool every_component_has_a_constrained_vertex(const Indexed_mesh& m)

@@ -30,6 +30,7 @@ namespace internal_np {
   X(initial_cone_angle_t, initial_cone_angle, initial_cone_angle)     \
   X(cone_angle_decay_t, cone_angle_decay, cone_angle_decay)           \
   X(neighborhood_radius_t, neighborhood_radius, neighborhood_radius)  \
+  X(neighborhood_radius_in_edge_lengths_t, neighborhood_radius_in_edge_lengths, neighborhood_radius_in_edge_lengths) \
   X(weight_falloff_t, weight_falloff, weight_falloff)                 \
   X(position_weight_t, position_weight, position_weight)              \
   X(fairing_weight_t, fairing_weight, fairing_weight)                 \

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
@@ -41,6 +42,10 @@ struct Settings
   double initial_cone_angle = 25;   // degrees
   double cone_angle_decay = 0.95;
   double neighborhood_radius = 0.1; // in units of the mesh scaled to a unit-diameter sphere
+  // If given, r is this many mean edge lengths of the input instead (set by
+  // `developable_approximation_with_settings()` once the mesh is indexed).
+  bool relative_radius_given = false;
+  double neighborhood_radius_in_edge_lengths = 0;
   double weight_falloff = 2;        // sigma of eq. 2
   double position_weight = 1e-3;    // lambda_pos of eq. 7
   double fairing_weight = 1e-5;     // lambda_fair of eq. 7
@@ -80,6 +85,8 @@ struct Settings
           "cone_angle_decay", cone_angle_decay, "in (0, 1]");
     check(finite(neighborhood_radius) && neighborhood_radius > 0,
           "neighborhood_radius", neighborhood_radius, "finite and > 0");
+    check(!relative_radius_given || (finite(neighborhood_radius_in_edge_lengths) && neighborhood_radius_in_edge_lengths > 0),
+          "neighborhood_radius_in_edge_lengths", neighborhood_radius_in_edge_lengths, "finite and > 0");
     check(finite(weight_falloff) && weight_falloff > 0,
           "weight_falloff", weight_falloff, "finite and > 0");
     check(finite(position_weight) && position_weight >= 0,
@@ -106,6 +113,12 @@ Settings settings_from_named_parameters(const NamedParameters& np)
   s.initial_cone_angle = choose_parameter(get_parameter(np, np_tags::initial_cone_angle), s.initial_cone_angle);
   s.cone_angle_decay = choose_parameter(get_parameter(np, np_tags::cone_angle_decay), s.cone_angle_decay);
   s.neighborhood_radius = choose_parameter(get_parameter(np, np_tags::neighborhood_radius), s.neighborhood_radius);
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    np_tags::neighborhood_radius_in_edge_lengths_t, NamedParameters, CGAL::internal_np::Param_not_found>::type Relative_radius;
+  s.relative_radius_given = !std::is_same<Relative_radius, CGAL::internal_np::Param_not_found>::value;
+  if(s.relative_radius_given)
+    s.neighborhood_radius_in_edge_lengths =
+      choose_parameter(get_parameter(np, np_tags::neighborhood_radius_in_edge_lengths), 0.);
   s.weight_falloff = choose_parameter(get_parameter(np, np_tags::weight_falloff), s.weight_falloff);
   s.position_weight = choose_parameter(get_parameter(np, np_tags::position_weight), s.position_weight);
   s.fairing_weight = choose_parameter(get_parameter(np, np_tags::fairing_weight), s.fairing_weight);
