@@ -48,8 +48,15 @@ namespace Developable_approximation {
 // step failed: if g shares vertex v with a face of N_f, walk around v from that face towards g;
 // either every face on the way passes the tests (then edge steps reach g), or the walk meets a face
 // that fails them across an edge at v, and v is scanned. A vertex whose faces do not form one fan
-// (non-manifold) is always scanned. So the set is exactly that of a search through vertices, at
-// about a third of its look-ups; the tests measure it against a plain search.
+// (non-manifold) is always scanned. So the set is exactly that of a search through vertices; the
+// tests compare it, face by face, with a plain search. On the bunny at omega = 25 degrees this
+// costs 4.5 face tests per face of N_f, two thirds of them through edges.
+//
+// The faces are also grouped into small patches (Indexed_mesh): a patch whose bounding sphere and
+// normal cone are inside, or outside, both bounds of eq. 1 for the seed is taken, or rejected, as
+// a whole without testing its faces. On a CAD part with large smooth regions (CGAL's blade.off)
+// this makes the search 1.2x faster; on a scan, whose normals vary from face to face, most
+// patches are mixed and the check costs about 5 %.
 //
 // Choices where the paper is silent (measured by the benchmark `developable_approximation_choices`,
 // 100 iterations, paper defaults otherwise):
@@ -58,7 +65,9 @@ namespace Developable_approximation {
 //   adjacencies differ only where N_f is cut by the cone test: stepping across vertices reaches
 //   faces that the edge-connected search loses behind one rejected face. On fandisk the 90th
 //   percentile of |angle defect| ends 5x lower (5.2e-4 against 2.5e-3) and on the coarse cylinder
-//   13x lower (3.6e-4 against 4.6e-3), for the same Hausdorff distance.
+//   13x lower (3.6e-4 against 4.6e-3), for the same Hausdorff distance. It costs about 1.6x the
+//   time of the shared-edge search (bunny, omega = 25 degrees, one thread: 0.38 s against 0.23 s
+//   for the neighbourhoods of all faces).
 // - Weights (`Settings::area_weighted_fit`). Default: eq. 2 alone, as the paper writes it.
 //   Weighting by face area as well changed the median |angle defect| by less than 2x either way
 //   on the test meshes, with no consistent winner, so the paper's form stays.
@@ -84,7 +93,7 @@ public:
   {
     const std::size_t nf = geometry.samples.size();
     CGAL_precondition(nf == m_neighborhood_sizes.size());
-    const Query query = make_query<ConcurrencyTag>(geometry, cone_angle);
+    const Query query = prepare_query<ConcurrencyTag>(geometry, cone_angle);
     for_each_face<ConcurrencyTag>(nf, [&](std::size_t f, Scratch& s) {
       m_neighborhood_sizes[f] = accumulate(f, geometry, query, s, m_scatters[f]);
     });
@@ -109,7 +118,7 @@ public:
   // The faces of N_f (internal indices, f first) as the search finds them, for the tests.
   std::vector<Index> neighborhood(std::size_t f, const Face_geometry& geometry, double cone_angle)
   {
-    const Query query = make_query<CGAL::Sequential_tag>(geometry, cone_angle);
+    const Query query = prepare_query<CGAL::Sequential_tag>(geometry, cone_angle);
     std::vector<Index> found;
     if(geometry.normal(f).squaredNorm() == 0)
       return found;
@@ -148,8 +157,10 @@ private:
     Cone_weight weight;
   };
 
+  // Computes the patch bounds of the iterate `g`, and returns the thresholds of eq. 1 and the
+  // weight of eq. 2 for the cone angle.
   template <typename ConcurrencyTag>
-  Query make_query(const Face_geometry& g, double cone_angle)
+  Query prepare_query(const Face_geometry& g, double cone_angle)
   {
     const double r = m_settings.neighborhood_radius;
     const double margin = 1e-9;
