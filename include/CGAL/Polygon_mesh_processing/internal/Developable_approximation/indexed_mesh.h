@@ -91,6 +91,10 @@ struct Indexed_mesh
   Normalization normalization;
 };
 
+// The largest patch: 8 and 32 measured the same as 16 (within this machine's noise) on blade,
+// bunny and fandisk.
+constexpr std::size_t max_patch_size = 16;
+
 // Regroups the faces (already in Hilbert order) into patches of at most `max_size` faces, grown
 // through edges from the first face not yet taken, and renumbers the faces patch by patch.
 inline void group_into_patches(Indexed_mesh& m, std::size_t max_size)
@@ -330,7 +334,7 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
       m.across[fi_internal][k] = internal_face[get(face_index, g)];
     }
   }
-  group_into_patches(m, 16);
+  group_into_patches(m, max_patch_size);
   const std::vector<Index> new_vertex_index = renumber_vertices(m);
   for(vertex_descriptor v : vertices(tmesh))
     put(vertex_index, v, new_vertex_index[get(vertex_index, v)]);
