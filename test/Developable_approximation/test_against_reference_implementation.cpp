@@ -86,7 +86,7 @@ void neighborhoods_match(const std::string& name, const Mesh& m)
       {
         const int user_f = int(package.mesh.user_face[f]);
         std::vector<int> ours;
-        for(DA::Index h : thinning.neighborhood(f, package.geometry, omega))
+        for(DA::Index h : thinning.neighborhood(f, package.geometry))
           ours.push_back(int(package.mesh.user_face[h]));
         std::sort(ours.begin(), ours.end());
         const std::vector<int> oracle = ref::neighborhood(user_f, g, adjacency, r, omega);

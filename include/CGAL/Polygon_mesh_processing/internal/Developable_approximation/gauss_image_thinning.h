@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -93,7 +94,8 @@ public:
   {
     const std::size_t nf = geometry.samples.size();
     CGAL_precondition(nf == m_neighborhood_sizes.size());
-    const Query query = prepare_query<ConcurrencyTag>(geometry, cone_angle);
+    m_last_query = prepare_query<ConcurrencyTag>(geometry, cone_angle);
+    const Query& query = *m_last_query;
     for_each_face<ConcurrencyTag>(nf, [&](std::size_t f, Scratch& s) {
       m_neighborhood_sizes[f] = accumulate(f, geometry, query, s, m_scatters[f]);
     });
@@ -115,15 +117,16 @@ public:
     });
   }
 
-  // The faces of N_f (internal indices, f first) as the search finds them, for the tests.
-  std::vector<Index> neighborhood(std::size_t f, const Face_geometry& geometry, double cone_angle)
+  // The faces of N_f (internal indices) as the search of the last collect_neighborhoods() found
+  // them, for the tests; `geometry` must be the one given to it.
+  std::vector<Index> neighborhood(std::size_t f, const Face_geometry& geometry)
   {
-    const Query query = prepare_query<CGAL::Sequential_tag>(geometry, cone_angle);
+    CGAL_precondition(m_last_query.has_value());
     std::vector<Index> found;
     if(geometry.normal(f).squaredNorm() == 0)
       return found;
     Scratch& s = m_serial_scratch;
-    search(f, geometry, query, s);
+    search(f, geometry, *m_last_query, s);
     found.assign(s.faces.begin(), s.faces.begin() + s.number_of_faces);
     for(std::size_t i = 0; i < s.number_of_patches; ++i)
       for(Index h = m_mesh.patch_offsets[s.patches[i]]; h != m_mesh.patch_offsets[s.patches[i] + 1]; ++h)
@@ -421,6 +424,7 @@ private:
   std::vector<Scatter> m_scatters;
   std::vector<Index> m_neighborhood_sizes; // per face, summed serially so the total is exact
   std::vector<Patch_bounds> m_patch_bounds; // of the current iterate
+  std::optional<Query> m_last_query;
 #ifdef CGAL_LINKED_WITH_TBB
   tbb::enumerable_thread_specific<Scratch> m_thread_scratch;
 #endif
