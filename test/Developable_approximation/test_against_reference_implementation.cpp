@@ -4,6 +4,8 @@
 //   angles, both adjacencies, on generated meshes and on a CAD mesh with sharp edges (where the
 //   search must step across vertices); a face may differ only if it lies within rounding distance
 //   of the radius or of the cone angle;
+// - the weight of eq. 2 that the package evaluates by a polynomial is the formula's to 1e-12, for
+//   cone angles from 2.5 to 180 degrees and falloffs from 0.5 to 4;
 // - the target normals of the local step agree to 1e-9 radians;
 // - after full runs (100 iterations, the paper's defaults, with and without constrained vertices)
 //   the vertex positions agree to 1e-8 of the mesh size.
@@ -58,6 +60,27 @@ struct Package_local_step
     settings.adjacency = adjacency;
   }
 };
+
+void weights_match_the_formula()
+{
+  section("weight of eq. 2: polynomial against exp(-(acos(d) / (omega sigma))^2)");
+  for(double degrees : { 2.5, 10., 25., 45., 90., 180. })
+    for(double sigma : { 0.5, 1., 2., 4. })
+    {
+      const double omega = degrees * pi / 180;
+      const DA::Cone_weight weight(omega, sigma);
+      double largest_error = 0;
+      const double low = std::cos(omega);
+      for(int j = 0; j <= 10000; ++j)
+      {
+        const double d = low + (1 - low) * j / 10000.;
+        const double formula = std::exp(-std::pow(std::acos(d) / (omega * sigma), 2));
+        largest_error = (std::max)(largest_error, std::abs(weight(d) - formula));
+      }
+      DA_CHECK_MSG(largest_error <= 1e-12, "omega " << degrees << ", sigma " << sigma << ": degree "
+                                                    << weight.degree() << ", largest error " << largest_error);
+    }
+}
 
 void neighborhoods_match(const std::string& name, const Mesh& m)
 {
@@ -150,6 +173,7 @@ void full_run_matches(const std::string& name, const Mesh& input, bool constrain
 
 int main()
 {
+  weights_match_the_formula();
   const Mesh cylinder = to_surface_mesh<K::Point_3>(add_noise(make_cylinder(32, 16), 0.01));
   const Mesh blob = to_surface_mesh<K::Point_3>(make_blob(3));
   neighborhoods_match("noisy cylinder", cylinder);

@@ -240,8 +240,6 @@ public:
     return true;
   }
 
-  std::size_t number_of_free_vertices() const { return m_free_vertices.size(); }
-
 private:
   // The three back-substitutions, concurrently for the solvers known to solve without writing
   // to shared state (Eigen's direct sparse Cholesky factorisations); any other model of the
