@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
@@ -55,6 +56,38 @@ public:
     for(int k = m_degree - 1; k >= 0; --k)
       w = w * t + m_coefficients[k];
     return w;
+  }
+
+  // Replaces each of the n cosines in `values` by its weight, with the arithmetic of operator()
+  // (so the same figures), but one coefficient at a time over all values: the multiply-adds of
+  // different faces are independent, so they pipeline and vectorise, where one face's Horner
+  // chain waits on each step.
+  void evaluate(double* values, std::size_t n) const
+  {
+    if(m_degree < 0)
+    {
+      for(std::size_t i = 0; i < n; ++i)
+        values[i] = exact(values[i]);
+      return;
+    }
+    constexpr std::size_t block = 64;
+    double t[block];
+    for(std::size_t begin = 0; begin < n; begin += block)
+    {
+      const std::size_t size = (std::min)(block, n - begin);
+      double* w = values + begin;
+      for(std::size_t i = 0; i < size; ++i)
+      {
+        t[i] = (w[i] - m_center) * m_inverse_half_width;
+        w[i] = m_coefficients[m_degree];
+      }
+      for(int k = m_degree - 1; k >= 0; --k)
+      {
+        const double c = m_coefficients[k];
+        for(std::size_t i = 0; i < size; ++i)
+          w[i] = w[i] * t[i] + c;
+      }
+    }
   }
 
   double exact(double d) const

@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/cone_weight.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/neighborhood_search.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
 
 #include <CGAL/tags.h>
@@ -42,22 +43,9 @@ namespace Developable_approximation {
 // the plane of A_f's two largest eigenvectors. Owns the per-thread scratch of the search, so a run
 // allocates it once and the per-face work allocates nothing.
 //
-// The search finds N_f of eq. 1: the faces connected to f through faces that share a vertex
-// (default) or an edge, whose barycentre is within r of f's and whose normal is within omega of
-// n_f. Stepping through edges reaches nearly all of it at three look-ups per face; the faces that
-// only a shared vertex reaches are found by scanning the faces around a vertex only where an edge
-// step failed: if g shares vertex v with a face of N_f, walk around v from that face towards g;
-// either every face on the way passes the tests (then edge steps reach g), or the walk meets a face
-// that fails them across an edge at v, and v is scanned. A vertex whose faces do not form one fan
-// (non-manifold) is always scanned. So the set is exactly that of a search through vertices; the
-// tests compare it, face by face, with a plain search. On the bunny at omega = 25 degrees this
-// costs 4.5 face tests per face of N_f, two thirds of them through edges.
-//
-// The faces are also grouped into small patches (Indexed_mesh): a patch whose bounding sphere and
-// normal cone are inside, or outside, both bounds of eq. 1 for the seed is taken, or rejected, as
-// a whole without testing its faces. On a CAD part with large smooth regions (CGAL's blade.off)
-// this makes the search 1.2x faster; on a scan, whose normals vary from face to face, most
-// patches are mixed and the check costs about 5 %.
+// The search (Neighborhood_search) finds N_f as bit masks over small patches of faces; this class
+// sums the weights of eq. 2 over it in blocks of normals, as arrays, so that the weight polynomial
+// (Cone_weight) and the six sums run as independent, vectorisable multiply-adds.
 //
 // Choices where the paper is silent (measured by the benchmark `developable_approximation_choices`,
 // 100 iterations, paper defaults otherwise):
@@ -77,10 +65,10 @@ class Gauss_image_thinning
 public:
   Gauss_image_thinning(const Indexed_mesh& mesh, const Settings& settings)
     : m_mesh(mesh), m_settings(settings),
+      m_search(mesh, settings.adjacency, settings.neighborhood_radius),
       m_serial_scratch(mesh),
       m_scatters(mesh.faces.size()),
-      m_neighborhood_sizes(mesh.faces.size(), 0),
-      m_patch_bounds(mesh.number_of_patches())
+      m_neighborhood_sizes(mesh.faces.size(), 0)
 #ifdef CGAL_LINKED_WITH_TBB
     , m_thread_scratch(Scratch(mesh))
 #endif
@@ -94,10 +82,11 @@ public:
   {
     const std::size_t nf = geometry.samples.size();
     CGAL_precondition(nf == m_neighborhood_sizes.size());
-    m_last_query = prepare_query<ConcurrencyTag>(geometry, cone_angle);
-    const Query& query = *m_last_query;
+    m_search.prepare<ConcurrencyTag>(geometry, cone_angle);
+    m_weight = Cone_weight(cone_angle, m_settings.weight_falloff);
+    const Cone_weight& weight = *m_weight;
     for_each_face<ConcurrencyTag>(nf, [&](std::size_t f, Scratch& s) {
-      m_neighborhood_sizes[f] = accumulate(f, geometry, query, s, m_scatters[f]);
+      m_neighborhood_sizes[f] = accumulate(f, geometry, weight, s, m_scatters[f]);
     });
     std::size_t total = 0;
     for(Index n : m_neighborhood_sizes)
@@ -121,123 +110,53 @@ public:
   // them, for the tests; `geometry` must be the one given to it.
   std::vector<Index> neighborhood(std::size_t f, const Face_geometry& geometry)
   {
-    CGAL_precondition(m_last_query.has_value());
+    CGAL_precondition(m_weight.has_value());
     std::vector<Index> found;
     if(geometry.normal(f).squaredNorm() == 0)
       return found;
-    Scratch& s = m_serial_scratch;
-    search(f, geometry, *m_last_query, s);
-    found.assign(s.faces.begin(), s.faces.begin() + s.number_of_faces);
-    for(std::size_t i = 0; i < s.number_of_patches; ++i)
-      for(Index h = m_mesh.patch_offsets[s.patches[i]]; h != m_mesh.patch_offsets[s.patches[i] + 1]; ++h)
-        found.push_back(h);
+    Neighborhood_search::Scratch& s = m_serial_scratch.search;
+    m_search.search(f, geometry, s);
+    s.for_each_patch(m_mesh, [&](Index first, Face_mask in) {
+      for(; in; in &= in - 1)
+        found.push_back(first + lowest_face(in));
+    });
     return found;
   }
 
 private:
   typedef std::array<double, 6> Scatter; // xx, xy, xz, yy, yz, zz of the symmetric A_f
 
-  // Bounds of a patch in the current iterate, turned into thresholds for eq. 1: with c and rho
-  // the centre and radius of a sphere around its barycentres, a and beta the axis and half-angle
-  // of a cone around its normals, every face of the patch passes eq. 1 for the seed f if
-  // |c - b_f| <= r - rho and angle(n_f, a) <= omega - beta (triangle inequalities), and every face
-  // fails it if |c - b_f| > r + rho or angle(n_f, a) > omega + beta. A margin of 1e-9 (relative)
-  // keeps these whole-patch decisions equal to the face-by-face tests despite rounding.
-  struct Patch_bounds
+  // Normals of faces of N_f (and the faces), as arrays.
+  struct Normal_block
   {
-    Eigen::Vector3d center;
-    Eigen::Vector3d axis;
-    double inside_squared_distance;  // < 0: never inside
-    double outside_squared_distance;
-    double inside_cosine;  // > 1: never inside
-    double outside_cosine; // < -1: never outside
+    static constexpr std::size_t capacity = 256; // a multiple of Weighted_sums::lanes
+    double x[capacity], y[capacity], z[capacity], w[capacity];
+    Index face[capacity];
+    std::size_t size = 0;
   };
 
-  struct Query
+  // The six distinct entries of A_f (xx, xy, xz, yy, yz, zz), each summed in `lanes` partial sums
+  // that the compiler keeps in vector registers, and combined in a fixed order: the result
+  // depends on N_f and the order of the search only.
+  struct Weighted_sums
   {
-    double squared_radius;
-    double cos_cone_angle;
-    Cone_weight weight;
+    static constexpr std::size_t lanes = 4;
+    double entries[6][lanes] = {};
+
+    Scatter total() const
+    {
+      Scatter a;
+      for(int e = 0; e < 6; ++e)
+        a[e] = (entries[e][0] + entries[e][1]) + (entries[e][2] + entries[e][3]);
+      return a;
+    }
   };
 
-  // Computes the patch bounds of the iterate `g`, and returns the thresholds of eq. 1 and the
-  // weight of eq. 2 for the cone angle.
-  template <typename ConcurrencyTag>
-  Query prepare_query(const Face_geometry& g, double cone_angle)
-  {
-    const double r = m_settings.neighborhood_radius;
-    const double margin = 1e-9;
-    const double pi = 3.14159265358979323846;
-    parallel_loop<ConcurrencyTag>(m_patch_bounds.size(), 1024, [&](std::size_t begin, std::size_t end) {
-      for(std::size_t p = begin; p < end; ++p)
-      {
-        const Index first = m_mesh.patch_offsets[p], last = m_mesh.patch_offsets[p + 1];
-        Patch_bounds& b = m_patch_bounds[p];
-        b.center.setZero();
-        b.axis.setZero();
-        bool degenerate = false;
-        for(Index f = first; f != last; ++f)
-        {
-          b.center += g.samples[f].barycenter;
-          b.axis += g.samples[f].normal;
-          degenerate = degenerate || g.samples[f].normal.squaredNorm() == 0;
-        }
-        b.center /= double(last - first);
-        const double axis_length = b.axis.norm();
-        double rho = 0, cos_beta = 1;
-        if(axis_length > 0)
-          b.axis /= axis_length;
-        for(Index f = first; f != last; ++f)
-        {
-          rho = (std::max)(rho, (g.samples[f].barycenter - b.center).norm());
-          cos_beta = (std::min)(cos_beta, b.axis.dot(g.samples[f].normal));
-        }
-        if(axis_length == 0)
-          cos_beta = -1;
-        const double beta = std::acos((std::max)(-1., (std::min)(1., cos_beta))) + margin;
-        const double inside = r * (1 - margin) - rho * (1 + margin);
-        b.inside_squared_distance = inside > 0 && !degenerate ? inside * inside : -1;
-        const double outside = r * (1 + margin) + rho * (1 + margin);
-        b.outside_squared_distance = outside * outside;
-        b.inside_cosine = beta < cone_angle && !degenerate ? std::cos(cone_angle - beta) + margin : 2;
-        b.outside_cosine = cone_angle + beta < pi ? std::cos(cone_angle + beta) - margin : -2;
-      }
-    });
-    return Query{ r * r, std::cos(cone_angle), Cone_weight(cone_angle, m_settings.weight_falloff) };
-  }
-
-  // Per seed, a face is marked accepted (in N_f) or rejected (fails eq. 1), and a patch inside,
-  // outside or mixed, with marks that grow from seed to seed, so nothing is cleared between seeds;
-  // a vertex is marked once scanned.
   struct Scratch
   {
-    explicit Scratch(const Indexed_mesh& m)
-      : face_marks(m.faces.size(), 0), patch_marks(m.number_of_patches(), 0), vertex_marks(m.points.size(), 0),
-        faces(m.faces.size() + 1), patches(m.number_of_patches() + 1)
-    {}
-    std::vector<std::uint32_t> face_marks;
-    std::vector<std::uint32_t> patch_marks;
-    std::vector<std::uint32_t> vertex_marks;
-    std::uint32_t seed_mark = 0; // this seed's marks: seed_mark + one of the offsets below
-    enum { ACCEPTED = 0, REJECTED = 1, MIXED = 2 };
-    // N_f: faces[0 .. number_of_faces) accepted one by one, and the whole patches
-    // patches[0 .. number_of_patches). Sized for everything, so a push need not check.
-    std::vector<Index> faces;
-    std::size_t number_of_faces = 0;
-    std::vector<Index> patches;
-    std::size_t number_of_patches = 0;
-
-    void next_seed()
-    {
-      seed_mark += 4;
-      if(seed_mark == 0 || seed_mark + MIXED < seed_mark) // wrapped around: forget all marks
-      {
-        std::fill(face_marks.begin(), face_marks.end(), 0);
-        std::fill(patch_marks.begin(), patch_marks.end(), 0);
-        std::fill(vertex_marks.begin(), vertex_marks.end(), 0);
-        seed_mark = 4;
-      }
-    }
+    explicit Scratch(const Indexed_mesh& m) : search(m) {}
+    Neighborhood_search::Scratch search;
+    Normal_block block;
   };
 
   template <typename ConcurrencyTag, typename PerFace>
@@ -256,146 +175,68 @@ private:
     });
   }
 
-  // Fills the scratch with N_f (the seed first, one by one or in its patch).
-  void search(std::size_t seed, const Face_geometry& g, const Query& q, Scratch& s) const
-  {
-    const Face_geometry::Sample& seed_sample = g.samples[seed];
-    const Eigen::Vector3d& n_f = seed_sample.normal;
-    const Eigen::Vector3d& b_f = seed_sample.barycenter;
-    s.next_seed();
-    const std::uint32_t accepted = s.seed_mark + Scratch::ACCEPTED, rejected = s.seed_mark + Scratch::REJECTED,
-                        mixed = s.seed_mark + Scratch::MIXED;
-    Index* found_faces = s.faces.data();
-    Index* found_patches = s.patches.data();
-    std::size_t number_of_faces = 0, number_of_patches = 0;
-
-    // eq. 1 for a face h next to N_f, both bounds against the seed face f: first for its whole
-    // patch, then, if the patch is mixed, for h alone (branch-free: whether a face is new and
-    // whether it passes are hard to predict). A degenerate face (zero normal) fails the cone test
-    // for omega < 90 degrees and is excluded explicitly for wider cones. Returns whether h is in N_f.
-    auto consider = [&](Index h) {
-      const Index p = m_mesh.patch_of[h];
-      std::uint32_t patch_mark = s.patch_marks[p];
-      if(patch_mark < s.seed_mark) // not seen for this seed yet
-      {
-        const Patch_bounds& b = m_patch_bounds[p];
-        const double d2 = (b.center - b_f).squaredNorm();
-        const double c = n_f.dot(b.axis);
-        if(d2 <= b.inside_squared_distance && c >= b.inside_cosine)
-        {
-          patch_mark = accepted;
-          found_patches[number_of_patches++] = p;
-        }
-        else
-          patch_mark = d2 > b.outside_squared_distance || c < b.outside_cosine ? rejected : mixed;
-        s.patch_marks[p] = patch_mark;
-      }
-      if(patch_mark != mixed)
-        return patch_mark == accepted;
-      const std::uint32_t mark = s.face_marks[h];
-      const Face_geometry::Sample& candidate = g.samples[h];
-      bool in = ((candidate.barycenter - b_f).squaredNorm() <= q.squared_radius) &
-                (n_f.dot(candidate.normal) >= q.cos_cone_angle);
-      if(q.cos_cone_angle <= 0) // a zero normal passes the cone test only then
-        in = in && candidate.normal.squaredNorm() > 0;
-      const bool fresh = mark < s.seed_mark;
-      const std::uint32_t new_mark = fresh ? (in ? accepted : rejected) : mark;
-      s.face_marks[h] = new_mark;
-      found_faces[number_of_faces] = h;
-      number_of_faces += std::size_t(fresh & in);
-      return new_mark == accepted;
-    };
-    const bool through_vertices = m_settings.adjacency == Face_adjacency::SHARED_VERTEX;
-    auto scan_vertex = [&](Index v) {
-      if(s.vertex_marks[v] == s.seed_mark)
-        return;
-      s.vertex_marks[v] = s.seed_mark;
-      const Compressed_rows& around = m_mesh.vertex_faces;
-      for(Index k = around.offsets[v]; k != around.offsets[v + 1]; ++k)
-        consider(around.entries[k]);
-    };
-
-    // The seed passes eq. 1 by definition (even if rounding says n_f . n_f < cos omega).
-    consider(static_cast<Index>(seed));
-    if(s.patch_marks[m_mesh.patch_of[seed]] != accepted)
-    {
-      s.patch_marks[m_mesh.patch_of[seed]] = mixed;
-      s.face_marks[seed] = accepted;
-      number_of_faces = 0;
-      found_faces[number_of_faces++] = static_cast<Index>(seed);
-    }
-
-    std::size_t face_head = 0, patch_head = 0;
-    while(face_head < number_of_faces || patch_head < number_of_patches)
-    {
-      if(patch_head < number_of_patches)
-      {
-        // A patch inside N_f: only the edges that leave it can lead further.
-        const Index p = found_patches[patch_head++];
-        for(Index k = m_mesh.link_offsets[p]; k != m_mesh.link_offsets[p + 1]; ++k)
-        {
-          const Indexed_mesh::Link& link = m_mesh.links[k];
-          if(!consider(link.neighbor) && through_vertices)
-          {
-            scan_vertex(link.ends[0]);
-            scan_vertex(link.ends[1]);
-          }
-        }
-        if(through_vertices)
-          for(Index k = m_mesh.patch_split_fans.offsets[p]; k != m_mesh.patch_split_fans.offsets[p + 1]; ++k)
-            scan_vertex(m_mesh.patch_split_fans.entries[k]);
-        continue;
-      }
-      const Index f = found_faces[face_head++];
-      const Triangle& t = m_mesh.faces[f];
-      const std::array<Index, 3>& across = m_mesh.across[f];
-      for(int k = 0; k < 3; ++k)
-        if(across[k] != no_face && !consider(across[k]) && through_vertices)
-        {
-          scan_vertex(t[k]);
-          scan_vertex(t[(k + 1) % 3]);
-        }
-      if(through_vertices)
-        for(Index v : t)
-          if(m_mesh.has_split_fan[v])
-            scan_vertex(v);
-    }
-    s.number_of_faces = number_of_faces;
-    s.number_of_patches = number_of_patches;
-  }
-
   // The search of one face, then A_f = sum over N_f of w_g n_g n_g^T.
-  Index accumulate(std::size_t seed, const Face_geometry& g, const Query& q, Scratch& s, Scatter& a) const
+  Index accumulate(std::size_t seed, const Face_geometry& g, const Cone_weight& weight, Scratch& s, Scatter& a) const
   {
     const Eigen::Vector3d& n_f = g.normal(seed);
     a.fill(0.);
     if(n_f.squaredNorm() == 0) // degenerate now: it has no normal to fit
       return 0;
-    search(seed, g, q, s);
-    // The six distinct entries, summed as scalars (cheaper than a generic rank-one update).
-    double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-    auto add = [&](Index f) {
-      const Eigen::Vector3d& n_g = g.normal(f);
-      // eq. 2: w_g = exp(-(angle(n_f, n_g) / (omega sigma))^2)
-      double w = q.weight(n_f.dot(n_g));
-      if(m_settings.area_weighted_fit)
-        w *= g.areas[f];
-      const double wx = w * n_g.x(), wy = w * n_g.y(), wz = w * n_g.z();
-      xx += wx * n_g.x(); xy += wx * n_g.y(); xz += wx * n_g.z();
-      yy += wy * n_g.y(); yz += wy * n_g.z(); zz += wz * n_g.z();
-    };
-    std::size_t size = s.number_of_faces;
-    for(std::size_t i = 0; i < s.number_of_faces; ++i)
-      add(s.faces[i]);
-    for(std::size_t i = 0; i < s.number_of_patches; ++i)
-    {
-      const Index first = m_mesh.patch_offsets[s.patches[i]], last = m_mesh.patch_offsets[s.patches[i] + 1];
-      for(Index f = first; f != last; ++f)
-        add(f);
-      size += last - first;
-    }
-    a = { xx, xy, xz, yy, yz, zz };
+    m_search.search(seed, g, s.search);
+    Weighted_sums sums;
+    Normal_block& block = s.block;
+    block.size = 0;
+    std::size_t size = 0;
+    s.search.for_each_patch(m_mesh, [&](Index first, Face_mask in) {
+      size += number_of_faces(in);
+      if(block.size + max_patch_size > Normal_block::capacity)
+        add_block(n_f, g, weight, block, sums);
+      for(; in; in &= in - 1)
+      {
+        const Index f = first + lowest_face(in);
+        const Eigen::Vector3d& n = g.normal(f);
+        block.x[block.size] = n.x();
+        block.y[block.size] = n.y();
+        block.z[block.size] = n.z();
+        block.face[block.size++] = f;
+      }
+    });
+    add_block(n_f, g, weight, block, sums);
+    a = sums.total();
     return static_cast<Index>(size);
+  }
+
+  // Adds the faces of the block to the sums and empties it.
+  void add_block(const Eigen::Vector3d& n_f, const Face_geometry& g, const Cone_weight& weight, Normal_block& b,
+                 Weighted_sums& sums) const
+  {
+    if(b.size == 0)
+      return;
+    const std::size_t n = (b.size + Weighted_sums::lanes - 1) / Weighted_sums::lanes * Weighted_sums::lanes;
+    const double fx = n_f.x(), fy = n_f.y(), fz = n_f.z();
+    for(std::size_t i = 0; i < b.size; ++i)
+      b.w[i] = (fx * b.x[i] + fy * b.y[i]) + fz * b.z[i];
+    // eq. 2: w_g = exp(-(angle(n_f, n_g) / (omega sigma))^2)
+    weight.evaluate(b.w, b.size);
+    if(m_settings.area_weighted_fit)
+      for(std::size_t i = 0; i < b.size; ++i)
+        b.w[i] *= g.areas[b.face[i]];
+    // Pad to whole lanes with zero normals and weights, which add nothing.
+    for(std::size_t i = b.size; i < n; ++i)
+      b.x[i] = b.y[i] = b.z[i] = b.w[i] = 0;
+    for(std::size_t i = 0; i < n; i += Weighted_sums::lanes)
+      for(std::size_t l = 0; l < Weighted_sums::lanes; ++l)
+      {
+        const double nx = b.x[i + l], ny = b.y[i + l], nz = b.z[i + l];
+        const double wx = b.w[i + l] * nx, wy = b.w[i + l] * ny, wz = b.w[i + l] * nz;
+        sums.entries[0][l] += wx * nx;
+        sums.entries[1][l] += wx * ny;
+        sums.entries[2][l] += wx * nz;
+        sums.entries[3][l] += wy * ny;
+        sums.entries[4][l] += wy * nz;
+        sums.entries[5][l] += wz * nz;
+      }
+    b.size = 0;
   }
 
   // The plane through the origin closest to the weighted normals is spanned by the two largest
@@ -419,12 +260,12 @@ private:
 
   const Indexed_mesh& m_mesh;
   const Settings& m_settings;
-  // Scratch lives as long as the run, so a thread allocates its marks once, not per iteration.
+  Neighborhood_search m_search;
+  // Scratch lives as long as the run, so a thread allocates it once, not per iteration.
   Scratch m_serial_scratch;
   std::vector<Scatter> m_scatters;
   std::vector<Index> m_neighborhood_sizes; // per face, summed serially so the total is exact
-  std::vector<Patch_bounds> m_patch_bounds; // of the current iterate
-  std::optional<Query> m_last_query;
+  std::optional<Cone_weight> m_weight;     // of the current cone angle
 #ifdef CGAL_LINKED_WITH_TBB
   tbb::enumerable_thread_specific<Scratch> m_thread_scratch;
 #endif

@@ -69,31 +69,19 @@ struct Indexed_mesh
   // across[f][k]: the face across edge (faces[f][k], faces[f][(k+1)%3]), or no_face on a border.
   std::vector<std::array<Index, 3> > across;
   Compressed_rows vertex_faces;     // per vertex: its incident faces, by internal index
-  // True for a vertex whose incident faces are not one fan of faces joined by the edges at the
-  // vertex (a non-manifold vertex): the search cannot reach its faces through edges alone.
-  std::vector<char> has_split_fan;
 
   // Patches: small edge-connected groups of faces with consecutive indices; patch p holds faces
-  // patch_offsets[p] .. patch_offsets[p+1]-1. The search accepts or rejects a whole patch at once
-  // when its bounds lie inside or outside both limits of eq. 1.
+  // patch_offsets[p] .. patch_offsets[p+1]-1. The search tests all faces of a patch at once
+  // (at no cost when its bounds lie inside or outside both limits of eq. 1).
   std::vector<Index> patch_offsets{ 0 };
   std::vector<Index> patch_of; // per face
-  struct Link // an edge from a face of a patch to a face of another patch
-  {
-    Index neighbor;
-    Index ends[2];
-  };
-  std::vector<Index> link_offsets{ 0 }; // per patch, into links
-  std::vector<Link> links;
-  Compressed_rows patch_split_fans;     // per patch, its vertices that have a split fan
-
   std::size_t number_of_patches() const { return patch_offsets.size() - 1; }
   Normalization normalization;
 };
 
-// The largest patch: 8 and 32 measured the same as 16 (within this machine's noise) on blade,
-// bunny and fandisk.
-constexpr std::size_t max_patch_size = 16;
+// The largest patch, at most 64 (one bit per face in a 64-bit mask). Measured on bunny_small,
+// bunny and blade (100 iterations, paper defaults): 64 was 1.1-1.3x faster than 16, 32 in between.
+constexpr std::size_t max_patch_size = 64;
 
 // Regroups the faces (already in Hilbert order) into patches of at most `max_size` faces, grown
 // through edges from the first face not yet taken, and renumbers the faces patch by patch.
@@ -170,63 +158,6 @@ inline std::vector<Index> renumber_vertices(Indexed_mesh& m)
   m.points.swap(points);
   m.is_constrained.swap(is_constrained);
   return new_index;
-}
-
-// The edges that leave each patch, and each patch's vertices with a split fan (needs
-// has_split_fan).
-inline void find_patch_links(Indexed_mesh& m)
-{
-  m.link_offsets.assign(1, 0);
-  m.links.clear();
-  m.patch_split_fans = Compressed_rows();
-  for(std::size_t p = 0; p < m.number_of_patches(); ++p)
-  {
-    const std::size_t first_fan = m.patch_split_fans.entries.size();
-    for(Index f = m.patch_offsets[p]; f != m.patch_offsets[p + 1]; ++f)
-    {
-      const Triangle& t = m.faces[f];
-      for(int k = 0; k < 3; ++k)
-      {
-        const Index g = m.across[f][k];
-        if(g != no_face && m.patch_of[g] != p)
-          m.links.push_back(Indexed_mesh::Link{ g, { t[k], t[(k + 1) % 3] } });
-        if(m.has_split_fan[t[k]] &&
-           std::find(m.patch_split_fans.entries.begin() + first_fan, m.patch_split_fans.entries.end(), t[k]) ==
-             m.patch_split_fans.entries.end())
-          m.patch_split_fans.entries.push_back(t[k]);
-      }
-    }
-    m.link_offsets.push_back(static_cast<Index>(m.links.size()));
-    m.patch_split_fans.offsets.push_back(static_cast<Index>(m.patch_split_fans.entries.size()));
-  }
-}
-
-// Fills has_split_fan: a small search around each vertex through the edges incident to it.
-inline void find_split_fans(Indexed_mesh& m)
-{
-  const std::size_t nv = m.points.size();
-  m.has_split_fan.assign(nv, 0);
-  std::vector<Index> fan;
-  for(std::size_t v = 0; v < nv; ++v)
-  {
-    const Index first = m.vertex_faces.offsets[v], last = m.vertex_faces.offsets[v + 1];
-    if(last == first)
-      continue;
-    fan.assign(1, m.vertex_faces.entries[first]);
-    for(std::size_t head = 0; head < fan.size(); ++head)
-    {
-      const Triangle& t = m.faces[fan[head]];
-      for(int k = 0; k < 3; ++k)
-      {
-        const Index g = m.across[fan[head]][k];
-        if(g == no_face || (t[k] != v && t[(k + 1) % 3] != v) ||
-           std::find(fan.begin(), fan.end(), g) != fan.end())
-          continue;
-        fan.push_back(g);
-      }
-    }
-    m.has_split_fan[v] = fan.size() < std::size_t(last - first) ? 1 : 0;
-  }
 }
 
 // Builds the indexed copy. `vertex_index` and `face_index` are writable maps: `face_index`
@@ -352,8 +283,6 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
   for(std::size_t f = 0; f < m.faces.size(); ++f) // increasing f: every row comes out sorted
     for(Index v : m.faces[f])
       m.vertex_faces.entries[fill[v]++] = static_cast<Index>(f);
-  find_split_fans(m);
-  find_patch_links(m);
   return m;
 }
 
