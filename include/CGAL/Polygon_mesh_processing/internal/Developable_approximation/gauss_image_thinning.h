@@ -188,17 +188,31 @@ private:
     block.size = 0;
     std::size_t size = 0;
     s.search.for_each_patch(m_mesh, [&](Index first, Face_mask in) {
-      size += number_of_faces(in);
       if(block.size + max_patch_size > Normal_block::capacity)
         add_block(n_f, g, weight, block, sums);
+      const Index patch_size = m_mesh.patch_offsets[m_mesh.patch_of[first] + 1] - first;
+      const double* x = m_search.normal_coordinates(first, patch_size, 0);
+      const double* y = m_search.normal_coordinates(first, patch_size, 1);
+      const double* z = m_search.normal_coordinates(first, patch_size, 2);
+      if(in == all_faces_mask(patch_size)) // whole patches are common: copy without bit scans
+      {
+        std::copy(x, x + patch_size, block.x + block.size);
+        std::copy(y, y + patch_size, block.y + block.size);
+        std::copy(z, z + patch_size, block.z + block.size);
+        for(Index i = 0; i < patch_size; ++i)
+          block.face[block.size + i] = first + i;
+        block.size += patch_size;
+        size += patch_size;
+        return;
+      }
+      size += number_of_faces(in);
       for(; in; in &= in - 1)
       {
-        const Index f = first + lowest_face(in);
-        const Eigen::Vector3d& n = g.normal(f);
-        block.x[block.size] = n.x();
-        block.y[block.size] = n.y();
-        block.z[block.size] = n.z();
-        block.face[block.size++] = f;
+        const int i = lowest_face(in);
+        block.x[block.size] = x[i];
+        block.y[block.size] = y[i];
+        block.z[block.size] = z[i];
+        block.face[block.size++] = first + i;
       }
     });
     add_block(n_f, g, weight, block, sums);
@@ -249,6 +263,8 @@ private:
     scatter << a[0], a[1], a[2],
                a[1], a[3], a[4],
                a[2], a[4], a[5];
+    // Not computeDirect(): its closed form put target normals up to 1e-3 rad away from the
+    // iterative solver's on the test meshes (test_against_reference_implementation).
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter, Eigen::ComputeEigenvectors);
     const Eigen::Vector3d e = eigen.eigenvectors().col(0);
     const Eigen::Vector3d projected = n_f - n_f.dot(e) * e;

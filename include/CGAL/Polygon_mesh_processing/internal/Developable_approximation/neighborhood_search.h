@@ -207,35 +207,44 @@ public:
       const Face_mask expanded = state.reached & ~state.pending; // already passed their faces on
       Face_mask frontier = state.pending, in = state.reached;
       state.pending = 0;
-      while(frontier)
-      {
-        const int i = lowest_face(frontier);
-        frontier &= frontier - 1;
-        const Face_mask added = inner[first + i] & pass & ~in;
-        in |= added;
-        frontier |= added;
-      }
-      state.reached = in;
-      // The new faces with neighbours in other patches reach faces there.
-      for(Face_mask leaving = in & ~expanded & m_graph.has_outer[p]; leaving; leaving &= leaving - 1)
-      {
-        const Index f = first + lowest_face(leaving);
-        for(Index k = outer_offsets[f]; k != outer_offsets[f + 1]; ++k)
+      const Face_mask all = all_faces_mask(m_mesh.patch_offsets[p + 1] - first);
+      if(pass == all) // a connected patch: all of it is reached
+        in = all;
+      else
+        // Grow ring by ring: the neighbour masks of a ring are loaded independently of each
+        // other, where growing face by face would wait for each load to choose the next face.
+        while(frontier)
         {
-          const Index q = outer[k].patch;
-          Patch_state& there = states[q];
-          if(there.mark != seed_mark)
-            look_at(q);
-          const Face_mask added = outer[k].faces & there.passing & ~there.reached;
-          if(added)
-          {
-            there.reached |= added;
-            if(!there.pending)
-              worklist[top++] = q;
-            there.pending |= added;
-          }
+          Face_mask ring = 0;
+          for(; frontier; frontier &= frontier - 1)
+            ring |= inner[first + lowest_face(frontier)];
+          frontier = ring & pass & ~in;
+          in |= frontier;
         }
-      }
+      state.reached = in;
+      // The faces reached in other patches through the new faces.
+      auto reach = [&](const Patch_graph::Neighbors_in_patch& next) {
+        Patch_state& there = states[next.patch];
+        if(there.mark != seed_mark)
+          look_at(next.patch);
+        // Branch-free: whether faces are added is hard to predict.
+        const Face_mask added = next.faces & there.passing & ~there.reached;
+        worklist[top] = next.patch;
+        top += std::size_t((added != 0) & (there.pending == 0));
+        there.reached |= added;
+        there.pending |= added;
+      };
+      const Face_mask leaving = in & ~expanded & m_graph.has_outer[p];
+      if(leaving == m_graph.has_outer[p])
+        for(Index k = m_graph.patch_outer_offsets[p]; k != m_graph.patch_outer_offsets[p + 1]; ++k)
+          reach(m_graph.patch_outer[k]);
+      else
+        for(Face_mask faces = leaving; faces; faces &= faces - 1)
+        {
+          const Index f = first + lowest_face(faces);
+          for(Index k = outer_offsets[f]; k != outer_offsets[f + 1]; ++k)
+            reach(outer[k]);
+        }
     }
     s.number_of_touched = number_of_touched;
   }

@@ -58,7 +58,9 @@ inline int number_of_faces(Face_mask mask)
 }
 
 // Face f's neighbours (faces that share a vertex with it, or an edge, as the settings say):
-// those in its own patch as one mask, those in other patches as (patch, mask) pairs. Faces that
+// those in its own patch as one mask, those in other patches as (patch, mask) pairs. Patches are
+// connected (Indexed_mesh grows them through edges), so a patch whose faces all pass eq. 1 is
+// reached whole once one of its faces is. Faces that
 // share a vertex are found from the faces around each vertex, so a non-manifold vertex joins all
 // its faces, as in a plain search through vertices.
 struct Patch_graph
@@ -72,6 +74,11 @@ struct Patch_graph
   std::vector<Face_mask> has_outer;             // per patch: its faces with outer neighbours
   std::vector<Index> outer_offsets{ 0 };        // per face, into outer
   std::vector<Neighbors_in_patch> outer;
+  // Per patch, the union over its faces: the faces of other patches next to the patch, one entry
+  // per patch (about 8, where its faces have about 50 entries together), for a patch whose
+  // faces all join N_f at once.
+  std::vector<Index> patch_outer_offsets{ 0 };  // per patch, into patch_outer
+  std::vector<Neighbors_in_patch> patch_outer;
 
   Patch_graph(const Indexed_mesh& m, Face_adjacency adjacency)
   {
@@ -114,6 +121,20 @@ struct Patch_graph
       if(outer.size() > first_outer)
         has_outer[p] |= Face_mask(1) << (f - m.patch_offsets[p]);
       outer_offsets.push_back(static_cast<Index>(outer.size()));
+    }
+    std::vector<Neighbors_in_patch> merged;
+    for(std::size_t p = 0; p < m.number_of_patches(); ++p)
+    {
+      merged.assign(outer.begin() + outer_offsets[m.patch_offsets[p]],
+                    outer.begin() + outer_offsets[m.patch_offsets[p + 1]]);
+      std::sort(merged.begin(), merged.end(),
+                [](const Neighbors_in_patch& a, const Neighbors_in_patch& b) { return a.patch < b.patch; });
+      for(const Neighbors_in_patch& n : merged)
+        if(patch_outer.size() > patch_outer_offsets.back() && patch_outer.back().patch == n.patch)
+          patch_outer.back().faces |= n.faces;
+        else
+          patch_outer.push_back(n);
+      patch_outer_offsets.push_back(static_cast<Index>(patch_outer.size()));
     }
   }
 };
