@@ -70,15 +70,20 @@ void weights_match_the_formula()
       const double omega = degrees * pi / 180;
       const DA::Cone_weight weight(omega, sigma);
       double largest_error = 0;
+      int differences_of_fixed_degree = 0; // the form the local step uses must give the same figures
       const double low = std::cos(omega);
-      for(int j = 0; j <= 10000; ++j)
-      {
-        const double d = low + (1 - low) * j / 10000.;
-        const double formula = std::exp(-std::pow(std::acos(d) / (omega * sigma), 2));
-        largest_error = (std::max)(largest_error, std::abs(weight(d) - formula));
-      }
+      weight.with_fixed_degree([&](const auto& fixed) {
+        for(int j = 0; j <= 10000; ++j)
+        {
+          const double d = low + (1 - low) * j / 10000.;
+          const double formula = std::exp(-std::pow(std::acos(d) / (omega * sigma), 2));
+          largest_error = (std::max)(largest_error, std::abs(weight(d) - formula));
+          differences_of_fixed_degree += fixed(d) != weight(d) ? 1 : 0;
+        }
+      });
       DA_CHECK_MSG(largest_error <= 1e-12, "omega " << degrees << ", sigma " << sigma << ": degree "
                                                     << weight.degree() << ", largest error " << largest_error);
+      DA_CHECK_EQ(differences_of_fixed_degree, 0);
     }
 }
 

@@ -58,35 +58,23 @@ public:
     return w;
   }
 
-  // Replaces each of the n cosines in `values` by its weight, with the arithmetic of operator()
-  // (so the same figures), but one coefficient at a time over all values: the multiply-adds of
-  // different faces are independent, so they pipeline and vectorise, where one face's Horner
-  // chain waits on each step.
-  void evaluate(double* values, std::size_t n) const
+  // Calls visit(weight) with a function object that computes operator()(d) with the same
+  // arithmetic (so the same figures), but with the degree fixed at compile time: the Horner steps
+  // are unrolled, so a loop over faces that calls it vectorises and pipelines, where a loop over
+  // a run-time degree makes each face wait on its own chain of multiply-adds.
+  template <typename Visit>
+  void with_fixed_degree(const Visit& visit) const
   {
-    if(m_degree < 0)
+    switch(m_degree)
     {
-      for(std::size_t i = 0; i < n; ++i)
-        values[i] = exact(values[i]);
-      return;
-    }
-    constexpr std::size_t block = 64;
-    double t[block];
-    for(std::size_t begin = 0; begin < n; begin += block)
-    {
-      const std::size_t size = (std::min)(block, n - begin);
-      double* w = values + begin;
-      for(std::size_t i = 0; i < size; ++i)
-      {
-        t[i] = (w[i] - m_center) * m_inverse_half_width;
-        w[i] = m_coefficients[m_degree];
-      }
-      for(int k = m_degree - 1; k >= 0; --k)
-      {
-        const double c = m_coefficients[k];
-        for(std::size_t i = 0; i < size; ++i)
-          w[i] = w[i] * t[i] + c;
-      }
+    case 4: visit(Fixed_degree<4>(*this)); break;
+    case 6: visit(Fixed_degree<6>(*this)); break;
+    case 8: visit(Fixed_degree<8>(*this)); break;
+    case 10: visit(Fixed_degree<10>(*this)); break;
+    case 12: visit(Fixed_degree<12>(*this)); break;
+    case 14: visit(Fixed_degree<14>(*this)); break;
+    case 16: visit(Fixed_degree<16>(*this)); break;
+    default: visit(Exact(*this)); break;
     }
   }
 
@@ -97,10 +85,37 @@ public:
     return std::exp(-s * s);
   }
 
-  // The degree of the polynomial in use, or -1 for the exact formula.
+  // The degree of the polynomial in use (even, 4 to max_degree), or -1 for the exact formula.
   int degree() const { return m_degree; }
 
 private:
+  template <int Degree>
+  struct Fixed_degree
+  {
+    explicit Fixed_degree(const Cone_weight& w)
+      : center(w.m_center), inverse_half_width(w.m_inverse_half_width)
+    {
+      std::copy(w.m_coefficients.begin(), w.m_coefficients.begin() + Degree + 1, coefficients.begin());
+    }
+    double operator()(double d) const
+    {
+      const double t = (d - center) * inverse_half_width;
+      double w = coefficients[Degree];
+      for(int k = Degree - 1; k >= 0; --k)
+        w = w * t + coefficients[k];
+      return w;
+    }
+    double center, inverse_half_width;
+    std::array<double, Degree + 1> coefficients;
+  };
+
+  struct Exact
+  {
+    explicit Exact(const Cone_weight& w) : weight(w) {}
+    double operator()(double d) const { return weight.exact(d); }
+    const Cone_weight& weight;
+  };
+
   // Chebyshev interpolation of the given degree on [low, 1], turned into monomial coefficients in
   // t in [-1, 1] (well conditioned at these degrees since the Chebyshev coefficients decay fast);
   // returns whether it meets the tolerance.

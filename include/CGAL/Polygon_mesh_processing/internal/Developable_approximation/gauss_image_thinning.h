@@ -126,28 +126,28 @@ public:
 private:
   typedef std::array<double, 6> Scatter; // xx, xy, xz, yy, yz, zz of the symmetric A_f
 
-  // Normals of faces of N_f (and the faces), as arrays.
+  // Normals (and areas) of faces of N_f that the search found in parts of patches, gathered
+  // into arrays; faces of whole patches are read where they are.
   struct Normal_block
   {
-    static constexpr std::size_t capacity = 256; // a multiple of Weighted_sums::lanes
-    double x[capacity], y[capacity], z[capacity], w[capacity];
-    Index face[capacity];
+    static constexpr std::size_t capacity = 256;
+    double x[capacity], y[capacity], z[capacity], area[capacity];
     std::size_t size = 0;
   };
 
   // The six distinct entries of A_f (xx, xy, xz, yy, yz, zz), each summed in `lanes` partial sums
-  // that the compiler keeps in vector registers, and combined in a fixed order: the result
-  // depends on N_f and the order of the search only.
+  // (vector registers), and combined in a fixed order: the result depends on N_f and the order
+  // of the search only.
   struct Weighted_sums
   {
-    static constexpr std::size_t lanes = 4;
+    static constexpr std::size_t lanes = 2;
     double entries[6][lanes] = {};
 
     Scatter total() const
     {
       Scatter a;
       for(int e = 0; e < 6; ++e)
-        a[e] = (entries[e][0] + entries[e][1]) + (entries[e][2] + entries[e][3]);
+        a[e] = entries[e][0] + entries[e][1];
       return a;
     }
   };
@@ -183,27 +183,41 @@ private:
     if(n_f.squaredNorm() == 0) // degenerate now: it has no normal to fit
       return 0;
     m_search.search(seed, g, s.search);
+    std::size_t size = 0;
+    weight.with_fixed_degree([&](const auto& w) {
+      if(m_settings.area_weighted_fit)
+        size = sum_weighted<true>(n_f, g, w, s, a);
+      else
+        size = sum_weighted<false>(n_f, g, w, s, a);
+    });
+    return static_cast<Index>(size);
+  }
+
+  // A_f over the N_f that the scratch holds; returns |N_f|.
+  template <bool area_weighted, typename Weight>
+  std::size_t sum_weighted(const Eigen::Vector3d& n_f, const Face_geometry& g, const Weight& weight, Scratch& s,
+                           Scatter& a) const
+  {
     Weighted_sums sums;
     Normal_block& block = s.block;
     block.size = 0;
     std::size_t size = 0;
     s.search.for_each_patch(m_mesh, [&](Index first, Face_mask in) {
-      if(block.size + max_patch_size > Normal_block::capacity)
-        add_block(n_f, g, weight, block, sums);
       const Index patch_size = m_mesh.patch_offsets[m_mesh.patch_of[first] + 1] - first;
       const double* x = m_search.normal_coordinates(first, patch_size, 0);
       const double* y = m_search.normal_coordinates(first, patch_size, 1);
       const double* z = m_search.normal_coordinates(first, patch_size, 2);
-      if(in == all_faces_mask(patch_size)) // whole patches are common: copy without bit scans
+      const double* area = g.areas.data() + first;
+      if(in == all_faces_mask(patch_size))
       {
-        std::copy(x, x + patch_size, block.x + block.size);
-        std::copy(y, y + patch_size, block.y + block.size);
-        std::copy(z, z + patch_size, block.z + block.size);
-        for(Index i = 0; i < patch_size; ++i)
-          block.face[block.size + i] = first + i;
-        block.size += patch_size;
+        add_faces<area_weighted>(n_f, weight, x, y, z, area, patch_size, sums);
         size += patch_size;
         return;
+      }
+      if(block.size + max_patch_size > Normal_block::capacity)
+      {
+        add_faces<area_weighted>(n_f, weight, block.x, block.y, block.z, block.area, block.size, sums);
+        block.size = 0;
       }
       size += number_of_faces(in);
       for(; in; in &= in - 1)
@@ -212,45 +226,45 @@ private:
         block.x[block.size] = x[i];
         block.y[block.size] = y[i];
         block.z[block.size] = z[i];
-        block.face[block.size++] = first + i;
+        block.area[block.size++] = area[i];
       }
     });
-    add_block(n_f, g, weight, block, sums);
+    add_faces<area_weighted>(n_f, weight, block.x, block.y, block.z, block.area, block.size, sums);
     a = sums.total();
-    return static_cast<Index>(size);
+    return size;
   }
 
-  // Adds the faces of the block to the sums and empties it.
-  void add_block(const Eigen::Vector3d& n_f, const Face_geometry& g, const Cone_weight& weight, Normal_block& b,
-                 Weighted_sums& sums) const
+  // Adds w_g n_g n_g^T of n faces, given by the coordinates of their normals, to the sums: face i
+  // to lane i mod lanes. One pass, with the weight inlined, so the compiler keeps the lanes in
+  // vector registers.
+  template <bool area_weighted, typename Weight>
+  static void add_faces(const Eigen::Vector3d& n_f, const Weight& weight, const double* x, const double* y,
+                        const double* z, const double* area, std::size_t n, Weighted_sums& sums)
   {
-    if(b.size == 0)
-      return;
-    const std::size_t n = (b.size + Weighted_sums::lanes - 1) / Weighted_sums::lanes * Weighted_sums::lanes;
+    constexpr std::size_t lanes = Weighted_sums::lanes;
+    double e[6][lanes];
+    std::copy(&sums.entries[0][0], &sums.entries[0][0] + 6 * lanes, &e[0][0]);
     const double fx = n_f.x(), fy = n_f.y(), fz = n_f.z();
-    for(std::size_t i = 0; i < b.size; ++i)
-      b.w[i] = (fx * b.x[i] + fy * b.y[i]) + fz * b.z[i];
-    // eq. 2: w_g = exp(-(angle(n_f, n_g) / (omega sigma))^2)
-    weight.evaluate(b.w, b.size);
-    if(m_settings.area_weighted_fit)
-      for(std::size_t i = 0; i < b.size; ++i)
-        b.w[i] *= g.areas[b.face[i]];
-    // Pad to whole lanes with zero normals and weights, which add nothing.
-    for(std::size_t i = b.size; i < n; ++i)
-      b.x[i] = b.y[i] = b.z[i] = b.w[i] = 0;
-    for(std::size_t i = 0; i < n; i += Weighted_sums::lanes)
-      for(std::size_t l = 0; l < Weighted_sums::lanes; ++l)
-      {
-        const double nx = b.x[i + l], ny = b.y[i + l], nz = b.z[i + l];
-        const double wx = b.w[i + l] * nx, wy = b.w[i + l] * ny, wz = b.w[i + l] * nz;
-        sums.entries[0][l] += wx * nx;
-        sums.entries[1][l] += wx * ny;
-        sums.entries[2][l] += wx * nz;
-        sums.entries[3][l] += wy * ny;
-        sums.entries[4][l] += wy * nz;
-        sums.entries[5][l] += wz * nz;
-      }
-    b.size = 0;
+    auto add = [&](std::size_t i, std::size_t l) {
+      // eq. 2: w_g = exp(-(angle(n_f, n_g) / (omega sigma))^2)
+      double w = weight((fx * x[i] + fy * y[i]) + fz * z[i]);
+      if(area_weighted)
+        w *= area[i];
+      const double wx = w * x[i], wy = w * y[i], wz = w * z[i];
+      e[0][l] += wx * x[i];
+      e[1][l] += wx * y[i];
+      e[2][l] += wx * z[i];
+      e[3][l] += wy * y[i];
+      e[4][l] += wy * z[i];
+      e[5][l] += wz * z[i];
+    };
+    std::size_t i = 0;
+    for(; i + lanes <= n; i += lanes)
+      for(std::size_t l = 0; l < lanes; ++l)
+        add(i + l, l);
+    for(std::size_t l = 0; i < n; ++i, ++l)
+      add(i, l);
+    std::copy(&e[0][0], &e[0][0] + 6 * lanes, &sums.entries[0][0]);
   }
 
   // The plane through the origin closest to the weighted normals is spanned by the two largest
