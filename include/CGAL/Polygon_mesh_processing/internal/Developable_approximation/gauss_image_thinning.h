@@ -43,9 +43,10 @@ namespace Developable_approximation {
 // the plane of A_f's two largest eigenvectors. Owns the per-thread scratch of the search, so a run
 // allocates it once and the per-face work allocates nothing.
 //
-// The search (Neighborhood_search) finds N_f as bit masks over small patches of faces; this class
-// sums the weights of eq. 2 over it in blocks of normals, as arrays, so that the weight polynomial
-// (Cone_weight) and the six sums run as independent, vectorisable multiply-adds.
+// The search (Neighborhood_search) finds N_f as bit masks over patches of faces; this class sums
+// eq. 2 over it in one pass over arrays of normals (whole patches where they lie, the faces of
+// partial patches gathered), with the weight polynomial (Cone_weight) inlined at a fixed degree,
+// so that faces are independent multiply-adds that vectorise.
 //
 // Choices where the paper is silent (measured by the benchmark `developable_approximation_choices`,
 // 100 iterations, paper defaults otherwise):
@@ -54,9 +55,9 @@ namespace Developable_approximation {
 //   adjacencies differ only where N_f is cut by the cone test: stepping across vertices reaches
 //   faces that the edge-connected search loses behind one rejected face. On fandisk the 90th
 //   percentile of |angle defect| ends 5x lower (5.2e-4 against 2.5e-3) and on the coarse cylinder
-//   13x lower (3.6e-4 against 4.6e-3), for the same Hausdorff distance. It costs about 1.6x the
-//   time of the shared-edge search (bunny, omega = 25 degrees, one thread: 0.38 s against 0.23 s
-//   for the neighbourhoods of all faces).
+//   13x lower (3.6e-4 against 4.6e-3), for the same Hausdorff distance. It costs about 1.2x the
+//   time of the shared-edge search (bunny, omega = 25 degrees, one thread: 0.138 s against
+//   0.115 s for the neighbourhoods and sums of all faces).
 // - Weights (`Settings::area_weighted_fit`). Default: eq. 2 alone, as the paper writes it.
 //   Weighting by face area as well changed the median |angle defect| by less than 2x either way
 //   on the test meshes, with no consistent winner, so the paper's form stays.

@@ -38,9 +38,10 @@ namespace Developable_approximation {
 // - Flooding. Within a patch, the faces reached so far grow through the precomputed neighbour
 //   masks of the Patch_graph (a few word operations per face); the newly reached faces that have
 //   neighbours in other patches then pass on the faces they reach there.
-// Every face is tested at most once per seed and no per-face mark is written, which made the
-// search about 2x faster than stepping face by face (bunny, paper defaults); the sets are the same,
-// as the tests check face by face against a plain breadth-first search.
+// Every face is tested at most once per seed and no per-face mark is written. With the sums of
+// Gauss_image_thinning, this made the neighbourhood collection 2.3x faster than stepping face by
+// face (bunny, paper defaults, 2 threads: 0.037 against 0.086 s per iteration). The sets are the
+// same: the tests compare them face by face with a plain breadth-first search.
 class Neighborhood_search
 {
 public:
