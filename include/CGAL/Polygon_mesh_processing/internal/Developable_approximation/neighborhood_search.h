@@ -60,7 +60,7 @@ public:
   struct Scratch
   {
     explicit Scratch(const Indexed_mesh& m)
-      : states(m.number_of_patches()), touched(m.number_of_patches()), worklist(m.faces.size() + 1)
+      : states(m.number_of_patches()), touched(m.number_of_patches()), worklist(m.faces.size() + 2)
     {}
     std::vector<Patch_state> states;
     // The patches looked at, in order: N_f is their reached faces. Sized for everything, so a
@@ -68,7 +68,8 @@ public:
     std::vector<Index> touched;
     std::size_t number_of_touched = 0;
     // Patches with pending faces; a patch is pushed when its pending set becomes non-empty, which
-    // adds a reached face, so there are at most as many pushes as faces (plus the seed's).
+    // adds a reached face, so there are at most as many pushes as faces (plus the seed's), and one
+    // more slot for the branch-free push, which writes before it decides.
     std::vector<Index> worklist;
     std::uint32_t seed_mark = 0;
 
