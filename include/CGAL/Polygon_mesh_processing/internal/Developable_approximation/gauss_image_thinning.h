@@ -117,9 +117,9 @@ public:
       return found;
     Neighborhood_search::Scratch& s = m_serial_scratch.search;
     m_search.search(f, geometry, s);
-    s.for_each_patch(m_mesh, [&](Index first, Face_mask in) {
+    s.for_each_patch([&](Index p, Face_mask in) {
       for(; in; in &= in - 1)
-        found.push_back(first + lowest_face(in));
+        found.push_back(m_mesh.patch_offsets[p] + lowest_face(in));
     });
     return found;
   }
@@ -203,8 +203,8 @@ private:
     Normal_block& block = s.block;
     block.size = 0;
     std::size_t size = 0;
-    s.search.for_each_patch(m_mesh, [&](Index first, Face_mask in) {
-      const Index patch_size = m_mesh.patch_offsets[m_mesh.patch_of[first] + 1] - first;
+    s.search.for_each_patch([&](Index p, Face_mask in) {
+      const Index first = m_mesh.patch_offsets[p], patch_size = m_mesh.patch_offsets[p + 1] - first;
       const double* x = m_search.normal_coordinates(first, patch_size, 0);
       const double* y = m_search.normal_coordinates(first, patch_size, 1);
       const double* z = m_search.normal_coordinates(first, patch_size, 2);

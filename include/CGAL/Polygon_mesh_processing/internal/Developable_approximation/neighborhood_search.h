@@ -84,13 +84,14 @@ public:
       number_of_touched = 0;
     }
 
-    // Calls visit(first face index of the patch, mask of its faces in N_f) for each patch of N_f.
+    // Calls visit(patch, mask of its faces in N_f) for each patch with faces in N_f, in the order
+    // of the search.
     template <typename Visit>
-    void for_each_patch(const Indexed_mesh& m, const Visit& visit) const
+    void for_each_patch(const Visit& visit) const
     {
       for(std::size_t t = 0; t < number_of_touched; ++t)
         if(states[touched[t]].reached)
-          visit(m.patch_offsets[touched[t]], states[touched[t]].reached);
+          visit(touched[t], states[touched[t]].reached);
     }
   };
 
@@ -251,8 +252,8 @@ public:
     s.number_of_touched = number_of_touched;
   }
 
-  // Normals of the iterate, by coordinate, patch by patch (k = 0, 1, 2 for x, y, z): face f of the
-  // patch starting at `first` with `size` faces.
+  // Coordinate k (0, 1, 2 for x, y, z) of the normals of the iterate in the patch that starts at
+  // face `first` and has `size` faces, as `size` consecutive values.
   const double* normal_coordinates(Index first, Index size, int k) const
   {
     return m_coordinates.data() + 6 * first + (3 + k) * size;

@@ -29,7 +29,8 @@ inline Face_mask all_faces_mask(Index patch_size)
   return patch_size >= 64 ? ~Face_mask(0) : (Face_mask(1) << patch_size) - 1;
 }
 
-// The index of the lowest set bit of a non-zero mask.
+// The index of the lowest set bit of a non-zero mask (std::countr_zero and std::popcount are
+// C++20; the package builds as C++17).
 inline int lowest_face(Face_mask mask)
 {
 #if defined(__GNUC__) || defined(__clang__)
@@ -58,11 +59,11 @@ inline int number_of_faces(Face_mask mask)
 }
 
 // Face f's neighbours (faces that share a vertex with it, or an edge, as the settings say):
-// those in its own patch as one mask, those in other patches as (patch, mask) pairs. Patches are
-// connected (Indexed_mesh grows them through edges), so a patch whose faces all pass eq. 1 is
-// reached whole once one of its faces is. Faces that
+// those in its own patch as one mask, those in other patches as (patch, mask) pairs. Faces that
 // share a vertex are found from the faces around each vertex, so a non-manifold vertex joins all
-// its faces, as in a plain search through vertices.
+// its faces, as in a plain search through vertices. Patches are connected (Indexed_mesh grows
+// them through edges), so a patch whose faces all pass eq. 1 is reached whole once one of its
+// faces is.
 struct Patch_graph
 {
   struct Neighbors_in_patch
