@@ -4,6 +4,9 @@
 //   angles, both adjacencies, on generated meshes and on a CAD mesh with sharp edges (where the
 //   search must step across vertices); a face may differ only if it lies within rounding distance
 //   of the radius or of the cone angle;
+// - the batched Jacobi eigen-solver of the fit finds the smallest eigenvector of each matrix,
+//   whichever other matrices share its batch, and the one-pass solve with Eigen's LDLT factor
+//   gives Eigen's own solution to the last bit;
 // - the weight of eq. 2 that the package evaluates by a polynomial is the formula's to 1e-12, for
 //   cone angles from 2.5 to 180 degrees and falloffs from 0.5 to 4;
 // - the target normals of the local step agree to 1e-9 radians;
@@ -16,7 +19,14 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/ldlt_column_solve.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/symmetric_eigen_batch.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
+
 #include <filesystem>
+#include <random>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -85,6 +95,127 @@ void weights_match_the_formula()
                                                     << weight.degree() << ", largest error " << largest_error);
       DA_CHECK_EQ(differences_of_fixed_degree, 0);
     }
+}
+
+void eigen_batch_matches_eigen()
+{
+  section("smallest eigenvectors: batched Jacobi rotations against Eigen's SelfAdjointEigenSolver");
+  typedef DA::Symmetric_eigen_batch Batch;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> entry(-1, 1);
+  // Random symmetric matrices (harder than the fit's: eigenvalues of both signs, rotations far
+  // from the identity, some needing more than the fixed sweeps) and nearly rank-1 positive ones
+  // like the fit's.
+  std::vector<Batch::Matrix> matrices;
+  for(int i = 0; i < 2000; ++i)
+  {
+    Batch::Matrix a;
+    if(i % 2 == 0)
+      for(double& x : a)
+        x = entry(random);
+    else
+    {
+      Vec n(entry(random), entry(random), entry(random));
+      n.normalize();
+      Eigen::Matrix3d m = n * n.transpose();
+      for(int k = 0; k < 30; ++k)
+      {
+        const Vec g = (n + 0.05 * Vec(entry(random), 0.1 * entry(random), entry(random))).normalized();
+        m += std::exp(-k / 10.) * g * g.transpose();
+      }
+      a = { m(0, 0), m(0, 1), m(0, 2), m(1, 1), m(1, 2), m(2, 2) };
+    }
+    matrices.push_back(a);
+  }
+  auto solve = [&](std::size_t shift) { // matrix i in lane (i + shift) % width of some batch
+    std::vector<Vec> e(matrices.size());
+    const std::size_t w = Batch::width;
+    Batch batch;
+    for(std::size_t first = 0; first < matrices.size() + w; first += w)
+    {
+      batch.clear();
+      for(std::size_t lane = 0; lane < w; ++lane)
+        if(first + lane >= shift && first + lane - shift < matrices.size())
+          batch.set(lane, matrices[first + lane - shift]);
+      batch.solve();
+      for(std::size_t lane = 0; lane < w; ++lane)
+        if(first + lane >= shift && first + lane - shift < matrices.size())
+          e[first + lane - shift] = batch.smallest_eigenvector(lane);
+    }
+    return e;
+  };
+  const std::vector<Vec> e0 = solve(0), e3 = solve(3);
+  std::size_t lane_dependent = 0;
+  double worst_residual = 0, worst_angle = 0;
+  for(std::size_t i = 0; i < matrices.size(); ++i)
+  {
+    const Batch::Matrix& a = matrices[i];
+    Eigen::Matrix3d m;
+    m << a[0], a[1], a[2], a[1], a[3], a[4], a[2], a[4], a[5];
+    lane_dependent += e0[i] == e3[i] ? 0 : 1;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(m);
+    const double norm = eigen.eigenvalues().cwiseAbs().maxCoeff();
+    worst_residual = (std::max)(worst_residual, (m * e0[i] - eigen.eigenvalues()[0] * e0[i]).norm() / norm);
+    // The eigenvector itself is defined when the two smallest eigenvalues are apart.
+    if(eigen.eigenvalues()[1] - eigen.eigenvalues()[0] > 1e-3 * norm)
+    {
+      const Vec expected = eigen.eigenvectors().col(0);
+      worst_angle = (std::max)(worst_angle, std::atan2(e0[i].cross(expected).norm(), std::abs(e0[i].dot(expected))));
+    }
+  }
+  std::cout << "  " << matrices.size() << " matrices: largest residual " << worst_residual
+            << " of the norm, largest angle to Eigen's eigenvector " << worst_angle << "\n";
+  DA_CHECK_EQ(lane_dependent, std::size_t(0));
+  DA_CHECK_LT(worst_residual, 1e-14);
+  DA_CHECK_LT(worst_angle, 1e-11);
+}
+
+void column_solve_matches_eigen()
+{
+  section("one-pass solve of three right-hand sides against Eigen's SimplicialLDLT::solve");
+  // The system of the global step on a grid: Laplacian, bi-Laplacian fairing, mass.
+  const int side = 30, n = side * side;
+  std::vector<Eigen::Triplet<double>> entries;
+  for(int i = 0; i < side; ++i)
+    for(int j = 0; j < side; ++j)
+    {
+      const int v = i * side + j;
+      entries.emplace_back(v, v, 1e-3);
+      for(int u : { (i + 1 < side) ? v + side : -1, (j + 1 < side) ? v + 1 : -1 })
+        if(u >= 0)
+        {
+          const double w = 1 + 0.5 * std::sin(v + u);
+          entries.emplace_back(v, v, w);
+          entries.emplace_back(u, u, w);
+          entries.emplace_back(v, u, -w);
+          entries.emplace_back(u, v, -w);
+        }
+    }
+  Eigen::SparseMatrix<double> laplacian(n, n);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SparseMatrix<double> system = laplacian + Eigen::SparseMatrix<double>(1e-2 * (laplacian * laplacian));
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(system);
+  DA_CHECK(ldlt.info() == Eigen::Success);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> value(-1, 1);
+  Eigen::MatrixXd b(n, 3), x3(n, 3), x1(n, 3);
+  for(int i = 0; i < n; ++i)
+    for(int c = 0; c < 3; ++c)
+      b(i, c) = value(random);
+  std::vector<double> work;
+  DA_CHECK((DA::solve_columns<3>(ldlt, { b.col(0).data(), b.col(1).data(), b.col(2).data() },
+                                 { x3.col(0).data(), x3.col(1).data(), x3.col(2).data() }, work)));
+  for(int c = 0; c < 3; ++c)
+    DA_CHECK((DA::solve_columns<1>(ldlt, { b.col(c).data() }, { x1.col(c).data() }, work)));
+  std::size_t differ = 0;
+  for(int c = 0; c < 3; ++c)
+  {
+    const Eigen::VectorXd expected = ldlt.solve(b.col(c));
+    for(int i = 0; i < n; ++i)
+      differ += (x3(i, c) != expected[i] ? 1 : 0) + (x1(i, c) != expected[i] ? 1 : 0);
+  }
+  DA_CHECK_EQ(differ, std::size_t(0));
+  DA_CHECK_LT((system * x3 - b).norm() / b.norm(), 1e-10); // and it is a solution
 }
 
 void neighborhoods_match(const std::string& name, const Mesh& m)
@@ -179,6 +310,8 @@ void full_run_matches(const std::string& name, const Mesh& input, bool constrain
 int main()
 {
   weights_match_the_formula();
+  eigen_batch_matches_eigen();
+  column_solve_matches_eigen();
   const Mesh cylinder = to_surface_mesh<K::Point_3>(add_noise(make_cylinder(32, 16), 0.01));
   const Mesh blob = to_surface_mesh<K::Point_3>(make_blob(3));
   neighborhoods_match("noisy cylinder", cylinder);

@@ -14,11 +14,11 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/neighborhood_search.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/symmetric_eigen_batch.h>
 
 #include <CGAL/tags.h>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/enumerable_thread_specific.h>
@@ -96,14 +96,25 @@ public:
   }
 
   // Second pass: fills `targets` (one unit normal per face; a degenerate face keeps its zero
-  // normal) from the sums of the first pass.
+  // normal) from the sums of the first pass, eigen-solving batches of consecutive faces.
   template <typename ConcurrencyTag>
   void fit_normals(const Face_geometry& geometry, std::vector<Eigen::Vector3d>& targets)
   {
+    constexpr std::size_t width = Symmetric_eigen_batch::width;
     const std::size_t nf = geometry.samples.size();
     targets.resize(nf);
-    for_each_face<ConcurrencyTag>(nf, [&](std::size_t f, Scratch&) {
-      targets[f] = fit(geometry.normal(f), m_scatters[f]);
+    parallel_loop<ConcurrencyTag>(nf, 512, [&](std::size_t begin, std::size_t end) {
+      Symmetric_eigen_batch batch;
+      for(std::size_t first = begin; first < end; first += width)
+      {
+        const std::size_t size = (std::min)(width, end - first);
+        batch.clear();
+        for(std::size_t i = 0; i < size; ++i)
+          batch.set(i, m_scatters[first + i]);
+        batch.solve();
+        for(std::size_t i = 0; i < size; ++i)
+          targets[first + i] = project(geometry.normal(first + i), batch.smallest_eigenvector(i));
+      }
     });
   }
 
@@ -269,19 +280,11 @@ private:
   }
 
   // The plane through the origin closest to the weighted normals is spanned by the two largest
-  // eigenvectors of A_f; projecting onto it removes the component along the smallest one.
-  static Eigen::Vector3d fit(const Eigen::Vector3d& n_f, const Scatter& a)
+  // eigenvectors of A_f; projecting n_f onto it removes the component along the smallest one, e.
+  static Eigen::Vector3d project(const Eigen::Vector3d& n_f, const Eigen::Vector3d& e)
   {
     if(n_f.squaredNorm() == 0)
       return n_f;
-    Eigen::Matrix3d scatter;
-    scatter << a[0], a[1], a[2],
-               a[1], a[3], a[4],
-               a[2], a[4], a[5];
-    // Not computeDirect(): its closed form put target normals up to 1e-3 rad away from the
-    // iterative solver's on the test meshes (test_against_reference_implementation).
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter, Eigen::ComputeEigenvectors);
-    const Eigen::Vector3d e = eigen.eigenvectors().col(0);
     const Eigen::Vector3d projected = n_f - n_f.dot(e) * e;
     const double norm = projected.norm();
     // n_f carries weight 1 in A_f, so it is never the smallest eigenvector unless A_f is
