@@ -21,7 +21,16 @@ foreach(name ${DEVELOPABLE_TESTS})
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 
-foreach(name test_mesh_types_and_threads test_against_reference_implementation)
+# The neighbourhood search picks AVX at run time where it can; this build of the oracle test
+# checks its SSE2 path too.
+add_executable(test_against_reference_implementation_sse2 test_against_reference_implementation.cpp)
+target_include_directories(test_against_reference_implementation_sse2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(test_against_reference_implementation_sse2 PRIVATE CGAL_Developable_approximation)
+target_compile_definitions(test_against_reference_implementation_sse2 PRIVATE CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX)
+add_test(NAME test_against_reference_implementation_sse2 COMMAND test_against_reference_implementation_sse2)
+list(APPEND DEVELOPABLE_TESTS test_against_reference_implementation_sse2)
+
+foreach(name test_mesh_types_and_threads test_against_reference_implementation test_against_reference_implementation_sse2)
   target_compile_definitions(${name} PRIVATE DEVELOPABLE_TEST_DATA_DIR="${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes")
 endforeach()
 

@@ -19,6 +19,19 @@
 #include <emmintrin.h>
 #define CGAL_DEVELOPABLE_APPROXIMATION_USE_SSE2
 #endif
+// Four faces per instruction with AVX (6-7 % less time in all on bunny_small and bunny): always
+// when the build enables it, else chosen at run time where the compiler can build one function
+// for AVX (GCC and Clang on x86). Defining CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX keeps SSE2
+// (the tests build both).
+#if defined(CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX)
+#elif defined(__AVX__)
+#include <immintrin.h>
+#define CGAL_DEVELOPABLE_APPROXIMATION_AVX
+#elif defined(CGAL_DEVELOPABLE_APPROXIMATION_USE_SSE2) && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#include <immintrin.h>
+#define CGAL_DEVELOPABLE_APPROXIMATION_AVX __attribute__((target("avx")))
+#define CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -272,14 +285,51 @@ private:
 
   // eq. 1 for each face of a patch, branch-free (whether a face passes is hard to predict). A
   // degenerate face (zero normal) fails the cone test for omega < 90 degrees and is excluded
-  // explicitly for wider cones.
+  // explicitly for wider cones. Every path computes the same sums in the same order, so the
+  // masks do not depend on the instructions used.
   Face_mask test_faces(Index first, Index size, const Eigen::Vector3d& n_f, const Eigen::Vector3d& b_f) const
   {
     const double* bx = m_coordinates.data() + 6 * first;
+    Face_mask in;
+#if defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME)
+    static const bool has_avx = __builtin_cpu_supports("avx");
+    in = has_avx ? test_faces_avx(bx, size, n_f, b_f) : test_faces_sse2(bx, size, n_f, b_f);
+#elif defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX)
+    in = test_faces_avx(bx, size, n_f, b_f);
+#else
+    in = test_faces_sse2(bx, size, n_f, b_f);
+#endif
+    if(m_cos_cone_angle <= 0) // a zero normal passes the cone test only then
+    {
+      const double *nx = bx + 3 * size, *ny = nx + size, *nz = ny + size;
+      for(Index i = 0; i < size; ++i)
+        if(nx[i] == 0 && ny[i] == 0 && nz[i] == 0)
+          in &= ~(Face_mask(1) << i);
+    }
+    return in;
+  }
+
+  // Faces from i on, one at a time.
+  Face_mask test_remaining_faces(const double* bx, Index i, Index size, const Eigen::Vector3d& n_f,
+                                 const Eigen::Vector3d& b_f, Face_mask in) const
+  {
     const double *by = bx + size, *bz = by + size, *nx = bz + size, *ny = nx + size, *nz = ny + size;
+    for(; i < size; ++i)
+    {
+      const double dx = bx[i] - b_f.x(), dy = by[i] - b_f.y(), dz = bz[i] - b_f.z();
+      const double d2 = (dx * dx + dy * dy) + dz * dz;
+      const double dot = (n_f.x() * nx[i] + n_f.y() * ny[i]) + n_f.z() * nz[i];
+      in |= Face_mask((d2 <= m_squared_radius) & (dot >= m_cos_cone_angle)) << i;
+    }
+    return in;
+  }
+
+  Face_mask test_faces_sse2(const double* bx, Index size, const Eigen::Vector3d& n_f, const Eigen::Vector3d& b_f) const
+  {
     Face_mask in = 0;
     Index i = 0;
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_SSE2
+    const double *by = bx + size, *bz = by + size, *nx = bz + size, *ny = nx + size, *nz = ny + size;
     const __m128d fx = _mm_set1_pd(b_f.x()), fy = _mm_set1_pd(b_f.y()), fz = _mm_set1_pd(b_f.z());
     const __m128d gx = _mm_set1_pd(n_f.x()), gy = _mm_set1_pd(n_f.y()), gz = _mm_set1_pd(n_f.z());
     const __m128d r2 = _mm_set1_pd(m_squared_radius), cosine = _mm_set1_pd(m_cos_cone_angle);
@@ -295,19 +345,36 @@ private:
       in |= Face_mask(_mm_movemask_pd(pass)) << i;
     }
 #endif
-    for(; i < size; ++i)
-    {
-      const double dx = bx[i] - b_f.x(), dy = by[i] - b_f.y(), dz = bz[i] - b_f.z();
-      const double d2 = (dx * dx + dy * dy) + dz * dz;
-      const double dot = (n_f.x() * nx[i] + n_f.y() * ny[i]) + n_f.z() * nz[i];
-      in |= Face_mask((d2 <= m_squared_radius) & (dot >= m_cos_cone_angle)) << i;
-    }
-    if(m_cos_cone_angle <= 0) // a zero normal passes the cone test only then
-      for(i = 0; i < size; ++i)
-        if(nx[i] == 0 && ny[i] == 0 && nz[i] == 0)
-          in &= ~(Face_mask(1) << i);
-    return in;
+    return test_remaining_faces(bx, i, size, n_f, b_f, in);
   }
+
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX
+  // Without FMA (which would round differently from the other paths): AVX only.
+  CGAL_DEVELOPABLE_APPROXIMATION_AVX
+  Face_mask test_faces_avx(const double* bx, Index size, const Eigen::Vector3d& n_f, const Eigen::Vector3d& b_f) const
+  {
+    const double *by = bx + size, *bz = by + size, *nx = bz + size, *ny = nx + size, *nz = ny + size;
+    const __m256d fx = _mm256_set1_pd(b_f.x()), fy = _mm256_set1_pd(b_f.y()), fz = _mm256_set1_pd(b_f.z());
+    const __m256d gx = _mm256_set1_pd(n_f.x()), gy = _mm256_set1_pd(n_f.y()), gz = _mm256_set1_pd(n_f.z());
+    const __m256d r2 = _mm256_set1_pd(m_squared_radius), cosine = _mm256_set1_pd(m_cos_cone_angle);
+    Face_mask in = 0;
+    Index i = 0;
+    for(; i + 4 <= size; i += 4)
+    {
+      const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(bx + i), fx);
+      const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(by + i), fy);
+      const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(bz + i), fz);
+      const __m256d d2 =
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
+      const __m256d dot = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(gx, _mm256_loadu_pd(nx + i)), _mm256_mul_pd(gy, _mm256_loadu_pd(ny + i))),
+        _mm256_mul_pd(gz, _mm256_loadu_pd(nz + i)));
+      const __m256d pass = _mm256_and_pd(_mm256_cmp_pd(d2, r2, _CMP_LE_OQ), _mm256_cmp_pd(dot, cosine, _CMP_GE_OQ));
+      in |= Face_mask(_mm256_movemask_pd(pass)) << i;
+    }
+    return test_remaining_faces(bx, i, size, n_f, b_f, in);
+  }
+#endif
 
   const Indexed_mesh& m_mesh;
   Patch_graph m_graph;
