@@ -12,6 +12,7 @@ set(DEVELOPABLE_TESTS
   test_mesh_types_and_threads
   test_invalid_input_and_parameters
   test_named_parameters_and_result
+  test_hostile_input
   test_against_reference_implementation)
 
 foreach(name ${DEVELOPABLE_TESTS})
@@ -30,7 +31,8 @@ target_compile_definitions(test_against_reference_implementation_sse2 PRIVATE CG
 add_test(NAME test_against_reference_implementation_sse2 COMMAND test_against_reference_implementation_sse2)
 list(APPEND DEVELOPABLE_TESTS test_against_reference_implementation_sse2)
 
-foreach(name test_mesh_types_and_threads test_against_reference_implementation test_against_reference_implementation_sse2)
+foreach(name test_mesh_types_and_threads test_hostile_input test_against_reference_implementation
+             test_against_reference_implementation_sse2)
   target_compile_definitions(${name} PRIVATE DEVELOPABLE_TEST_DATA_DIR="${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes")
 endforeach()
 

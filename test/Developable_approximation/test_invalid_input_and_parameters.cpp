@@ -1,5 +1,5 @@
 // Properties:
-// - invalid meshes (empty, not triangles, non-finite, degenerate, non-manifold) and out-of-range
+// - invalid meshes (empty, not triangles, non-finite) and out-of-range
 //   parameters are refused with the right status and a message, and the mesh is left exactly as
 //   it was (every point bit-identical, same numbers of elements); the result converts to false;
 // - a mesh with isolated vertices is refused (INVALID_MESH, with a message saying so);
@@ -90,35 +90,7 @@ void invalid_meshes()
     what << "coordinate " << bad;
     expect_refused(what.str(), mesh, Status::NON_FINITE_COORDINATES);
   }
-  {
-    // In the flat grid of 4 x 4 quads, vertex 6 is moved to the midpoint of vertices 0 and 1: the
-    // corners of the triangle (0, 1, 6) are collinear.
-    Mesh mesh = to_surface_mesh<K::Point_3>(make_plane(4));
-    mesh.point(Vertex(6)) = CGAL::midpoint(mesh.point(Vertex(0)), mesh.point(Vertex(1)));
-    expect_refused("collinear triangle", mesh, Status::DEGENERATE_FACE);
-    Mesh repeated = to_surface_mesh<K::Point_3>(make_plane(4));
-    repeated.point(Vertex(6)) = repeated.point(Vertex(0));
-    expect_refused("triangle with two equal corners", repeated, Status::DEGENERATE_FACE);
-  }
-  {
-    // Two triangle fans that share only their centre vertex.
-    Mesh bowtie;
-    const Vertex c = bowtie.add_vertex(K::Point_3(0, 0, 0));
-    for(double side : { -1., 1. })
-    {
-      std::vector<Vertex> rim;
-      for(int k = 0; k < 4; ++k)
-        rim.push_back(bowtie.add_vertex(K::Point_3(side * (1 + 0.3 * k), 0.6 * (k - 1.5), 0.2 * side)));
-      for(int k = 0; k + 1 < 4; ++k)
-        if(side > 0)
-          bowtie.add_face(c, rim[k], rim[k + 1]);
-        else
-          bowtie.add_face(c, rim[k + 1], rim[k]);
-    }
-    std::cout << "  bowtie: " << num_faces(bowtie) << " faces, valid: " << bowtie.is_valid(false) << "\n";
-    DA_CHECK_EQ(num_faces(bowtie), std::size_t(6));
-    expect_refused("two fans sharing one vertex", bowtie, Status::NON_MANIFOLD_MESH);
-  }
+  // Degenerate faces and non-manifold vertices are processed, not refused: test_hostile_input.
 }
 
 void invalid_parameters()
@@ -133,6 +105,8 @@ void invalid_parameters()
   expect_refused("minimum_cone_angle(181)", mesh, np::minimum_cone_angle(181), invalid);
   expect_refused("initial_cone_angle(200)", mesh, np::initial_cone_angle(200), invalid);
   expect_refused("initial_cone_angle(0)", mesh, np::initial_cone_angle(0), invalid);
+  expect_refused("minimum_cone_angle(30).initial_cone_angle(20)", mesh,
+                 np::minimum_cone_angle(30).initial_cone_angle(20), invalid);
   expect_refused("cone_angle_decay(0)", mesh, np::cone_angle_decay(0), invalid);
   expect_refused("cone_angle_decay(1.5)", mesh, np::cone_angle_decay(1.5), invalid);
   expect_refused("neighborhood_radius(0)", mesh, np::neighborhood_radius(0), invalid);

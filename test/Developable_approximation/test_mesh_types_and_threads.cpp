@@ -126,11 +126,11 @@ void simple_cartesian_matches_epick()
   compare("outputs", points_of(mesh), points_of(sc));
   DA_CHECK_GT(max_distance(soup.points, points_of(sc)), 0.);
   // ... and Simple_cartesian gets the same input checks.
-  SC_mesh degenerate;
-  degenerate.add_face(degenerate.add_vertex(SC::Point_3(0, 0, 0)), degenerate.add_vertex(SC::Point_3(1, 0, 0)),
-                      degenerate.add_vertex(SC::Point_3(2, 0, 0)));
-  const PMP::Developable_approximation_result r3 = PMP::developable_approximation(degenerate);
-  DA_CHECK_MSG(r3.status == PMP::Developable_approximation_status::DEGENERATE_FACE, describe(r3));
+  SC_mesh quad;
+  quad.add_face(quad.add_vertex(SC::Point_3(0, 0, 0)), quad.add_vertex(SC::Point_3(1, 0, 0)),
+                quad.add_vertex(SC::Point_3(1, 1, 0)), quad.add_vertex(SC::Point_3(0, 1, 0)));
+  const PMP::Developable_approximation_result r3 = PMP::developable_approximation(quad);
+  DA_CHECK_MSG(r3.status == PMP::Developable_approximation_status::NOT_TRIANGLE_MESH, describe(r3));
 }
 
 void thread_independence()

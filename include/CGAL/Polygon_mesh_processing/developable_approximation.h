@@ -185,6 +185,12 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
  * `status` says why and the mesh is left exactly as it was; it never writes a non-finite
  * coordinate. The result does not depend on the number of threads.
  *
+ * Meshes with borders, several connected components (normalised together, as one mesh),
+ * non-manifold vertices (where the halfedge structure holds them) and degenerate faces (zero
+ * area, collinear or repeated corners, needles) are processed: a face without a meaningful normal
+ * is neither rotated nor part of any neighbourhood, and its cotangent weights are made
+ * non-negative where the clamped ones would make the system indefinite.
+ *
  * \tparam ConcurrencyTag enables sequential versus parallel computation of the local step.
  *         Possible values are `CGAL::Sequential_tag`, `CGAL::Parallel_tag` and
  *         `CGAL::Parallel_if_available_tag` (the default).
@@ -205,7 +211,7 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
  *   \cgalParamNBegin{minimum_cone_angle}
  *     \cgalParamDescription{\f$ \omega_{min} \f$, the smallest cone angle, in degrees; the main
  *       control of the result: larger values give fewer, larger developable pieces}
- *     \cgalParamType{`double`, in (0, 180]}
+ *     \cgalParamType{`double`, in (0, 180], at most `initial_cone_angle`}
  *     \cgalParamDefault{`2.5`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{initial_cone_angle}

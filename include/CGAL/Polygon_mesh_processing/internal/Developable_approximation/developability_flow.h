@@ -40,15 +40,10 @@ public:
       m_points(mesh.points)
   {}
 
-  // Checks the initial geometry and factors the system. On failure, `result` says why.
+  // Computes the initial geometry and factors the system. On failure, `result` says why.
   bool set_up(Developable_approximation_result& result)
   {
     m_geometry.template compute<ConcurrencyTag>(m_points, m_mesh.faces);
-    for(std::size_t f = 0; f < m_mesh.faces.size(); ++f)
-      if(!(m_geometry.areas[f] > 0))
-        return fail(result, Developable_approximation_status::DEGENERATE_FACE,
-                    "face " + std::to_string(m_mesh.user_face[f]) + " (in the order of faces(tmesh)) has zero area; "
-                    "remove degenerate faces first (CGAL::Polygon_mesh_processing::remove_degenerate_faces())");
     if(!m_stitching.factor())
       return fail(result, Developable_approximation_status::FACTORIZATION_FAILED,
                   "the sparse linear solver could not factor the system matrix");

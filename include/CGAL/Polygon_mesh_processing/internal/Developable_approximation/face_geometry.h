@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <vector>
 
 namespace CGAL {
@@ -26,7 +27,7 @@ struct Face_geometry
 {
   struct Sample
   {
-    Eigen::Vector3d normal;     // unit, or zero for a face that has become degenerate
+    Eigen::Vector3d normal;     // unit, or zero for a degenerate face (see compute())
     Eigen::Vector3d barycenter;
   };
   std::vector<Sample> samples;
@@ -47,7 +48,10 @@ struct Face_geometry
         const Eigen::Vector3d& c = points[faces[f][2]];
         const Eigen::Vector3d cross = (b - a).cross(c - a);
         const double norm = cross.norm();
-        samples[f].normal = norm > 0 ? Eigen::Vector3d(cross / norm) : Eigen::Vector3d::Zero();
+        // A face whose area is at rounding level of its edges' (collinear or repeated corners)
+        // has no meaningful normal: the cross product's direction is noise. It gets none.
+        const double longest = (std::max)({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+        samples[f].normal = norm > 1e-12 * longest ? Eigen::Vector3d(cross / norm) : Eigen::Vector3d::Zero();
         samples[f].barycenter = (a + b + c) / 3.;
         areas[f] = 0.5 * norm;
       }

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Refuses, with a status and a sentence, the meshes the method cannot process, before anything is
-// computed or written: empty, non-triangle, invalid, non-manifold, non-finite or degenerate input.
+// computed or written: empty, non-triangle, invalid or non-finite input. Non-manifold vertices
+// (where the halfedge structure holds them) and degenerate faces are processed, not refused.
 
 #ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H
 #define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H
@@ -10,10 +11,6 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/result.h>
 
 #include <CGAL/boost/graph/helpers.h>
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
-#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
-
-#include <boost/iterator/function_output_iterator.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -43,10 +40,6 @@ bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, cons
      num_faces(tmesh) >= std::numeric_limits<std::uint32_t>::max())
     return refuse(Developable_approximation_status::INVALID_MESH,
                   "the mesh has 2^32 or more vertices or faces");
-  if(!CGAL::is_triangle_mesh(tmesh))
-    return refuse(Developable_approximation_status::NOT_TRIANGLE_MESH,
-                  "the mesh has a face that is not a triangle; triangulate it first "
-                  "(CGAL::Polygon_mesh_processing::triangulate_faces())");
   // CGAL counts a vertex without incident face as invalid; say so precisely.
   std::size_t isolated = 0;
   for(typename Graph_traits::vertex_descriptor v : vertices(tmesh))
@@ -56,17 +49,14 @@ bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, cons
     return refuse(Developable_approximation_status::INVALID_MESH,
                   "the mesh has " + std::to_string(isolated) + " isolated vertices (without incident "
                   "face); remove them first (CGAL::Polygon_mesh_processing::remove_isolated_vertices())");
+  // Before anything walks around faces: a broken structure can make such walks endless.
   if(!CGAL::is_valid_polygon_mesh(tmesh))
     return refuse(Developable_approximation_status::INVALID_MESH,
                   "the halfedge structure of the mesh is not valid (CGAL::is_valid_polygon_mesh())");
-
-  std::size_t non_manifold = 0;
-  CGAL::Polygon_mesh_processing::non_manifold_vertices(
-    tmesh, boost::make_function_output_iterator([&non_manifold](const auto&) { ++non_manifold; }));
-  if(non_manifold > 0)
-    return refuse(Developable_approximation_status::NON_MANIFOLD_MESH,
-                  "the mesh has " + std::to_string(non_manifold) + " non-manifold vertices; "
-                  "split them first (CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices())");
+  if(!CGAL::is_triangle_mesh(tmesh))
+    return refuse(Developable_approximation_status::NOT_TRIANGLE_MESH,
+                  "the mesh has a face that is not a triangle; triangulate it first "
+                  "(CGAL::Polygon_mesh_processing::triangulate_faces())");
 
   const auto x = gt.compute_x_3_object();
   const auto y = gt.compute_y_3_object();
@@ -80,16 +70,6 @@ bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, cons
                     "a vertex has a NaN or infinite coordinate");
   }
 
-  // A fresh pack: the user's may hold this package's tags, which CGAL functions need not accept.
-  std::size_t degenerate = 0;
-  for(typename Graph_traits::face_descriptor f : faces(tmesh))
-    if(CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(
-         f, tmesh, CGAL::parameters::vertex_point_map(vpm).geom_traits(gt)))
-      ++degenerate;
-  if(degenerate > 0)
-    return refuse(Developable_approximation_status::DEGENERATE_FACE,
-                  "the mesh has " + std::to_string(degenerate) + " degenerate (zero-area) faces; "
-                  "remove them first (CGAL::Polygon_mesh_processing::remove_degenerate_faces())");
   return true;
 }
 

@@ -34,6 +34,7 @@
 #include <tbb/parallel_invoke.h>
 #endif
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -46,9 +47,12 @@ namespace internal {
 namespace Developable_approximation {
 
 // cot of the angle at q in triangle (p, q, r), with CGAL's clamping of the cosine to
-// [-0.999, 0.999] so that a nearly degenerate triangle cannot produce a huge weight.
+// [-0.999, 0.999] so that a nearly degenerate triangle cannot produce a huge weight; 0 when an
+// edge at q has zero length (the angle is undefined; CGAL would divide by zero).
 inline double clamped_cotangent(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r)
 {
+  if(p == q || r == q)
+    return 0;
   typedef CGAL::Simple_cartesian<double> K;
   const K::Point_3 pp(p.x(), p.y(), p.z()), qq(q.x(), q.y(), q.z()), rr(r.x(), r.y(), r.z());
 #if CGAL_VERSION_NR < 1060000000
@@ -56,6 +60,46 @@ inline double clamped_cotangent(const Eigen::Vector3d& p, const Eigen::Vector3d&
 #else
   return CGAL::Weights::cotangent_3_clamped(pp, qq, rr, K());
 #endif
+}
+
+// The half cotangent weights of a face make the quadratic form sum_k w_k |v_i - v_j|^2 (over its
+// three edges) positive semi-definite if and only if their sum and the sum of their pairwise
+// products are non-negative. Exact cotangents always do (the products sum to 1/4); clamped ones
+// of a needle or a zero-area face may not, and one such face can make the whole system
+// indefinite. Then the negative weights are set to 0, which leaves a sum of squares.
+inline void make_positive_semidefinite(std::array<double, 3>& w)
+{
+  for(double& x : w)
+    if(!std::isfinite(x))
+      x = 0;
+  const double sum = w[0] + w[1] + w[2];
+  const double products = w[0] * w[1] + w[1] * w[2] + w[2] * w[0];
+  if(sum >= 0 && products >= 0)
+    return;
+  for(double& x : w)
+    x = (std::max)(x, 0.);
+}
+
+// The shortest rotation taking the unit normal n onto the unit target t, by Rodrigues' formula
+// R = c I + [k]x + k k^T / (1 + c) with c = n . t and k = n x t: no square root, where Eigen's
+// Quaternion::FromTwoVectors takes three (it normalises its arguments, which are unit here);
+// 3 % less CPU time over a whole run on bunny_small. When t is (nearly) -n the axis is
+// ill-defined and Eigen's choice of a perpendicular axis is kept. A degenerate face (zero
+// normal) is not rotated.
+inline Eigen::Matrix3d shortest_rotation(const Eigen::Vector3d& n, const Eigen::Vector3d& t)
+{
+  if(!(n.squaredNorm() > 0 && t.squaredNorm() > 0))
+    return Eigen::Matrix3d::Identity();
+  const double c = n.dot(t);
+  if(c < -1 + 1e-6)
+    return Eigen::Quaterniond::FromTwoVectors(n, t).toRotationMatrix();
+  const Eigen::Vector3d k = n.cross(t);
+  const double h = 1 / (1 + c);
+  Eigen::Matrix3d r;
+  r << c + h * k.x() * k.x(), h * k.x() * k.y() - k.z(), h * k.x() * k.z() + k.y(),
+       h * k.y() * k.x() + k.z(), c + h * k.y() * k.y(), h * k.y() * k.z() - k.x(),
+       h * k.z() * k.x() - k.y(), h * k.z() * k.y() + k.x(), c + h * k.z() * k.z();
+  return r;
 }
 
 // Whether concurrent linear_solver() calls on one factorisation are safe.
@@ -112,8 +156,13 @@ public:
       for(int k = 0; k < 3; ++k)
       {
         const Index a = t[k], i = t[(k + 1) % 3], j = t[(k + 2) % 3];
-        const double w = 0.5 * clamped_cotangent(x[i], x[a], x[j]);
-        m_half_cotangents[f][k] = w;
+        m_half_cotangents[f][k] = 0.5 * clamped_cotangent(x[i], x[a], x[j]);
+      }
+      make_positive_semidefinite(m_half_cotangents[f]);
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+        const double w = m_half_cotangents[f][k];
         entries.emplace_back(i, i, w);
         entries.emplace_back(j, j, w);
         entries.emplace_back(i, j, -w);
@@ -126,6 +175,15 @@ public:
     }
     Sparse laplacian(nv, nv);
     laplacian.setFromTriplets(entries.begin(), entries.end());
+    // Every vertex gets a mass, however small: with each face's form positive semi-definite, the
+    // system is then positive definite, also where faces of zero area leave a vertex (or a whole
+    // component) without mass. The floor is far below any mass of a face that has an area.
+    double total_mass = 0;
+    for(double m : m_mass)
+      total_mass += m;
+    const double mass_floor = 1e-12 * (total_mass > 0 ? total_mass / double(nv) : 1.);
+    for(double& m : m_mass)
+      m = (std::max)(m, mass_floor);
 
     Sparse system = laplacian + Sparse(m_settings.fairing_weight * (laplacian.transpose() * laplacian));
     for(std::size_t v = 0; v < nv; ++v)
@@ -245,28 +303,6 @@ public:
   }
 
 private:
-  // The shortest rotation taking the unit normal n onto the unit target t, by Rodrigues' formula
-  // R = c I + [k]x + k k^T / (1 + c) with c = n . t and k = n x t: no square root, where Eigen's
-  // Quaternion::FromTwoVectors takes three (it normalises its arguments, which are unit here);
-  // 3 % less CPU time over a whole run on bunny_small. When t is (nearly) -n the axis is
-  // ill-defined and Eigen's choice of a perpendicular axis is kept. A degenerate face (zero
-  // normal) is not rotated.
-  static Eigen::Matrix3d shortest_rotation(const Eigen::Vector3d& n, const Eigen::Vector3d& t)
-  {
-    if(!(n.squaredNorm() > 0 && t.squaredNorm() > 0))
-      return Eigen::Matrix3d::Identity();
-    const double c = n.dot(t);
-    if(c < -1 + 1e-6)
-      return Eigen::Quaterniond::FromTwoVectors(n, t).toRotationMatrix();
-    const Eigen::Vector3d k = n.cross(t);
-    const double h = 1 / (1 + c);
-    Eigen::Matrix3d r;
-    r << c + h * k.x() * k.x(), h * k.x() * k.y() - k.z(), h * k.x() * k.z() + k.y(),
-         h * k.y() * k.x() + k.z(), c + h * k.y() * k.y(), h * k.y() * k.z() - k.x(),
-         h * k.z() * k.x() - k.y(), h * k.z() * k.y() + k.x(), c + h * k.z() * k.z();
-    return r;
-  }
-
   template <typename ConcurrencyTag>
   bool solve_three()
   {

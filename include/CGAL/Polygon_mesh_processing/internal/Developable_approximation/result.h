@@ -24,8 +24,6 @@ enum class Developable_approximation_status
   EMPTY_MESH,             ///< the mesh has no face
   NOT_TRIANGLE_MESH,      ///< a face is not a triangle
   INVALID_MESH,           ///< the halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`), for instance a vertex has no incident face
-  NON_MANIFOLD_MESH,      ///< a vertex is non-manifold (see `non_manifold_vertices()`)
-  DEGENERATE_FACE,        ///< a face has zero area (see `remove_degenerate_faces()`)
   NON_FINITE_COORDINATES, ///< a vertex has a NaN or infinite coordinate
   INVALID_PARAMETER,      ///< a named parameter is out of its range
   FACTORIZATION_FAILED,   ///< the sparse solver could not factor the system matrix
@@ -34,7 +32,7 @@ enum class Developable_approximation_status
 
 /*!
  * \ingroup PkgDevelopableApproximationRef
- * Returns a short English name of `status`, such as `"degenerate face"`.
+ * Returns a short English name of `status`, such as `"invalid mesh"`.
  */
 inline const char* to_string(Developable_approximation_status status)
 {
@@ -44,8 +42,6 @@ inline const char* to_string(Developable_approximation_status status)
     case Developable_approximation_status::EMPTY_MESH: return "empty mesh";
     case Developable_approximation_status::NOT_TRIANGLE_MESH: return "not a triangle mesh";
     case Developable_approximation_status::INVALID_MESH: return "invalid mesh";
-    case Developable_approximation_status::NON_MANIFOLD_MESH: return "non-manifold mesh";
-    case Developable_approximation_status::DEGENERATE_FACE: return "degenerate face";
     case Developable_approximation_status::NON_FINITE_COORDINATES: return "non-finite coordinates";
     case Developable_approximation_status::INVALID_PARAMETER: return "invalid parameter";
     case Developable_approximation_status::FACTORIZATION_FAILED: return "factorization failed";

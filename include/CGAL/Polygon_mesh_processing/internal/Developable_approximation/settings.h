@@ -81,6 +81,8 @@ struct Settings
           "minimum_cone_angle", minimum_cone_angle, "in (0, 180] degrees");
     check(finite(initial_cone_angle) && initial_cone_angle > 0 && initial_cone_angle <= 180,
           "initial_cone_angle", initial_cone_angle, "in (0, 180] degrees");
+    check(!(minimum_cone_angle > initial_cone_angle), "minimum_cone_angle", minimum_cone_angle,
+          "at most initial_cone_angle");
     check(finite(cone_angle_decay) && cone_angle_decay > 0 && cone_angle_decay <= 1,
           "cone_angle_decay", cone_angle_decay, "in (0, 1]");
     check(finite(neighborhood_radius) && neighborhood_radius > 0,
