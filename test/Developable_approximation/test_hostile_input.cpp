@@ -2,6 +2,8 @@
 // it must get. After every call:
 // - if refused: the status is the expected one, the message says something, and the mesh is
 //   exactly as it was (bit-identical points, same elements);
+// - if a run fails midway (the solver fails or returns a NaN, the visitor throws): the mesh is
+//   exactly as it was too;
 // - if processed: every point is finite, the connectivity is unchanged, and the case's own
 //   property holds (a plane stays planar, constrained vertices stay put, a translated or scaled
 //   mesh gives the translated or scaled result, two copies of a component give the same result).
@@ -15,6 +17,8 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <stdexcept>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -274,6 +278,72 @@ void generated_meshes()
   }
 }
 
+// A model of SparseLinearAlgebraWithFactorTraits_d (Eigen's LDLT inside) whose solve number
+// `fail_at` fails, or returns a NaN.
+struct Failing_solver
+{
+  typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>> Base;
+  typedef Base::Matrix Matrix;
+  typedef Base::Vector Vector;
+  typedef Base::NT NT;
+
+  Base base;
+  std::shared_ptr<int> calls = std::make_shared<int>(0);
+  int fail_at = 0;
+  bool with_nan = false;
+
+  bool factor(const Matrix& a, NT& d) { return base.factor(a, d); }
+  bool linear_solver(const Vector& b, Vector& x)
+  {
+    if(++*calls != fail_at)
+      return base.linear_solver(b, x);
+    if(!with_nan)
+      return false;
+    const bool ok = base.linear_solver(b, x);
+    x.set(0, std::numeric_limits<double>::quiet_NaN());
+    return ok;
+  }
+};
+
+// Strong guarantee: a failure in the middle of a run leaves the mesh exactly as it was (not the
+// last good iterate), and so does an exception thrown by the visitor.
+void failures_mid_run()
+{
+  section("failures in the middle of a run");
+  const Mesh input = noisy_cylinder();
+  for(bool with_nan : { false, true })
+  {
+    Failing_solver solver;
+    solver.fail_at = 3 * 4 + 2; // the second coordinate of iteration 5
+    solver.with_nan = with_nan;
+    const std::shared_ptr<int> calls = solver.calls;
+    check_case(with_nan ? "solver returns a NaN at iteration 5" : "solver fails at iteration 5", input,
+               [solver](Mesh& m) {
+                 return PMP::developable_approximation(m, np::convergence_threshold(0).number_of_iterations(10).sparse_linear_solver(solver));
+               },
+               Status::SOLVE_FAILED);
+    // The NaN is found once the iteration's three solves are done.
+    DA_CHECK_MSG(*calls == (with_nan ? 3 * 5 : 3 * 4 + 2), "the run went as far as the failing solve (" << *calls << " solves)");
+  }
+  Mesh mesh = input;
+  bool thrown = false;
+  try
+  {
+    PMP::developable_approximation(mesh, np::convergence_threshold(0).number_of_iterations(10).visitor(
+                                           [](const PMP::Developable_approximation_iteration& it) -> bool {
+                                             if(it.iteration == 4)
+                                               throw std::runtime_error("stop");
+                                             return true;
+                                           }));
+  }
+  catch(const std::runtime_error&)
+  {
+    thrown = true;
+  }
+  DA_CHECK(thrown);
+  DA_CHECK_MSG(bitwise_equal(points_of(input), points_of(mesh)), "an exception from the visitor leaves the mesh untouched");
+}
+
 // The shortest rotation onto the opposite normal is still a rotation that maps n to -n.
 void opposite_target_normal()
 {
@@ -326,6 +396,7 @@ int main()
 {
   generated_meshes();
   opposite_target_normal();
+  failures_mid_run();
 #ifdef DEVELOPABLE_TEST_DATA_DIR
   demo_meshes();
 #endif

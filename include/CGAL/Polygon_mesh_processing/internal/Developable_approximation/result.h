@@ -61,7 +61,8 @@ struct Developable_approximation_result
   Developable_approximation_status status = Developable_approximation_status::SUCCESS;
   /// a sentence for the user, empty on success
   std::string message;
-  /// the number of local-global iterations done
+  /// the number of local-global iterations done (with `SOLVE_FAILED`: those before the failing
+  /// one, none of which is applied to the mesh)
   std::size_t number_of_iterations = 0;
   /// `true` if the run stopped because the largest vertex displacement of an iteration fell
   /// below the convergence threshold
