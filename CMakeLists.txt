@@ -9,6 +9,14 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer for everything built here (`.ci/run` runs the
+# tests so too); any report makes the program fail.
+option(DEVELOPABLE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(DEVELOPABLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 QUIET)
 include(CGAL_Eigen3_support)
@@ -43,4 +51,7 @@ set(DEVELOPABLE_DEFAULT_MESH "${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes/fandisk.o
 enable_testing()
 add_subdirectory(examples/Developable_approximation)
 add_subdirectory(test/Developable_approximation)
-add_subdirectory(benchmark/Developable_approximation)
+option(DEVELOPABLE_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+if(DEVELOPABLE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Developable_approximation)
+endif()

@@ -23,10 +23,28 @@ if(EXISTS "${DEVELOPABLE_DEFAULT_MESH}")
   add_test(NAME example_developable_approximation_constrained_polyhedron
            COMMAND developable_approximation_constrained_polyhedron)
   add_test(NAME cli_runs_on_default_mesh COMMAND developable_approximation --quiet --iterations 5)
-  add_test(NAME cli_refuses_bad_option COMMAND developable_approximation --no-such-option)
-  set_tests_properties(cli_refuses_bad_option PROPERTIES WILL_FAIL TRUE)
-  add_test(NAME cli_refuses_missing_file COMMAND developable_approximation /nonexistent/mesh.off)
-  set_tests_properties(cli_refuses_missing_file PROPERTIES WILL_FAIL TRUE)
-  add_test(NAME cli_refuses_invalid_parameter COMMAND developable_approximation --min-angle -1)
-  set_tests_properties(cli_refuses_invalid_parameter PROPERTIES WILL_FAIL TRUE)
+  # Each failure: a non-zero exit code, one line naming the problem, no output file left.
+  set(cli_output "${CMAKE_CURRENT_BINARY_DIR}/cli_test_output.off")
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off" "this is not an OFF file\n")
+  # Arguments separated by commas (a CMake list would split the table's entries).
+  set(cli_failures
+    "bad_option|--no-such-option"
+    "bad_option_value|--iterations,many"
+    "invalid_parameter|--min-angle,-1,${DEVELOPABLE_DEFAULT_MESH},${cli_output}"
+    "missing_file|/nonexistent/mesh.off,${cli_output}"
+    "directory|${CMAKE_CURRENT_BINARY_DIR},${cli_output}"
+    "wrong_format|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off,${cli_output}"
+    "polygons|${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes/cube_poly.off,${cli_output}"
+    "output_is_a_directory|--iterations,1,${DEVELOPABLE_DEFAULT_MESH},${CMAKE_CURRENT_BINARY_DIR}"
+    "unwritable_output|--iterations,1,${DEVELOPABLE_DEFAULT_MESH},/nonexistent/folder/out.off"
+    "unknown_output_format|--iterations,1,${DEVELOPABLE_DEFAULT_MESH},${CMAKE_CURRENT_BINARY_DIR}/out.unknown")
+  foreach(failure ${cli_failures})
+    string(FIND "${failure}" "|" bar)
+    string(SUBSTRING "${failure}" 0 ${bar} name)
+    math(EXPR first "${bar} + 1")
+    string(SUBSTRING "${failure}" ${first} -1 arguments)
+    add_test(NAME cli_refuses_${name}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:developable_approximation> -DARGS=${arguments}
+                     -DOUTPUT=${cli_output} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake)
+  endforeach()
 endif()

@@ -20,9 +20,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <system_error>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -31,6 +33,13 @@ namespace po = boost::program_options;
 namespace impl = PMP::internal::Developable_approximation;
 
 namespace {
+
+// Every failure is one line on stderr, naming the problem, and exit code 1.
+int fail(const std::string& what)
+{
+  std::cerr << "developable_approximation: " << what << "\n";
+  return 1;
+}
 
 void print_defects(const char* label, const Mesh& mesh)
 {
@@ -85,7 +94,7 @@ int main(int argc, char* argv[])
   }
   catch(const std::exception& e)
   {
-    std::cerr << "developable_approximation: " << e.what() << "\nTry --help.\n";
+    std::cerr << "developable_approximation: " << e.what() << " (try --help)\n";
     return 2;
   }
   if(vm.count("help"))
@@ -100,10 +109,7 @@ int main(int argc, char* argv[])
     return 0;
   }
   if(threads < 0)
-  {
-    std::cerr << "developable_approximation: --threads must be >= 0\n";
-    return 2;
-  }
+    return fail("--threads must be >= 0");
   if(input.empty())
   {
     input = DEVELOPABLE_DEFAULT_MESH;
@@ -125,17 +131,19 @@ int main(int argc, char* argv[])
 #endif
 
   Mesh mesh;
-  if(!std::filesystem::exists(input))
-  {
-    std::cerr << "developable_approximation: " << input << ": no such file\n";
-    return 1;
-  }
+  std::error_code error;
+  if(!std::filesystem::exists(input, error))
+    return fail(input + ": no such file");
+  if(std::filesystem::is_directory(input, error))
+    return fail(input + ": is a directory, not a mesh file");
+  if(!std::ifstream(input))
+    return fail(input + ": cannot be opened for reading (permissions?)");
+  if(std::filesystem::is_directory(output, error))
+    return fail(output + ": the output is a directory; give a file name");
   if(!CGAL::IO::read_polygon_mesh(input, mesh) || is_empty(mesh))
-  {
-    std::cerr << "developable_approximation: cannot read a polygon mesh from " << input
-              << " (unknown format, unreadable, or not a valid polygon mesh)\n";
-    return 1;
-  }
+    return fail("cannot read a polygon mesh from " + input +
+                " (not a mesh in a format known by its extension: OFF, OBJ, PLY, STL, ...; or not a "
+                "valid polygon mesh)");
   std::cerr << "Read " << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
   const Mesh original = mesh;
 
@@ -165,11 +173,7 @@ int main(int argc, char* argv[])
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if(!result)
-  {
-    std::cerr << "developable_approximation: " << input << ": " << PMP::to_string(result.status)
-              << ": " << result.message << "\n";
-    return 1;
-  }
+    return fail(input + ": " + PMP::to_string(result.status) + ": " + result.message);
 
   std::fprintf(stderr, "Done: %zu iterations in %.2f s (%.4f s per iteration), %s, last max displacement %.3e\n",
                result.number_of_iterations, seconds,
@@ -178,10 +182,23 @@ int main(int argc, char* argv[])
   print_defects("input ", original);
   print_defects("output", mesh);
 
-  if(!CGAL::IO::write_polygon_mesh(output, mesh, CGAL::parameters::stream_precision(17)))
+  // Written beside the output under a temporary name (same extension: it selects the format),
+  // then renamed, so a failed or interrupted write never leaves a partial output file.
+  const std::filesystem::path target(output);
+  const std::filesystem::path temporary =
+    target.parent_path() / ("." + target.stem().string() + ".partial-" +
+                            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) +
+                            target.extension().string());
+  if(!CGAL::IO::write_polygon_mesh(temporary.string(), mesh, CGAL::parameters::stream_precision(17)))
   {
-    std::cerr << "developable_approximation: cannot write " << output << "\n";
-    return 1;
+    std::filesystem::remove(temporary, error);
+    return fail("cannot write " + output + " (unknown extension, or the folder is missing or not writable)");
+  }
+  std::filesystem::rename(temporary, target, error);
+  if(error)
+  {
+    std::filesystem::remove(temporary, error);
+    return fail("cannot write " + output + " (renaming the written file failed)");
   }
   std::cerr << "Wrote " << std::filesystem::absolute(output).string() << "\n";
   return 0;

@@ -13,6 +13,7 @@ set(DEVELOPABLE_TESTS
   test_invalid_input_and_parameters
   test_named_parameters_and_result
   test_hostile_input
+  test_fuzz_hostile_input
   test_against_reference_implementation)
 
 foreach(name ${DEVELOPABLE_TESTS})

@@ -36,10 +36,11 @@ bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, cons
 
   if(faces(tmesh).empty())
     return refuse(Developable_approximation_status::EMPTY_MESH, "the mesh has no face");
-  if(num_vertices(tmesh) >= std::numeric_limits<std::uint32_t>::max() ||
-     num_faces(tmesh) >= std::numeric_limits<std::uint32_t>::max())
+  // Eigen's sparse matrices index with int.
+  if(num_vertices(tmesh) >= std::size_t((std::numeric_limits<int>::max)()) ||
+     num_faces(tmesh) >= std::size_t((std::numeric_limits<int>::max)()))
     return refuse(Developable_approximation_status::INVALID_MESH,
-                  "the mesh has 2^32 or more vertices or faces");
+                  "the mesh has 2^31 or more vertices or faces");
   // CGAL counts a vertex without incident face as invalid; say so precisely.
   std::size_t isolated = 0;
   for(typename Graph_traits::vertex_descriptor v : vertices(tmesh))

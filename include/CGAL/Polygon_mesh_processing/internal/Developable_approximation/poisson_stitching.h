@@ -204,7 +204,9 @@ public:
     if(n == 0)
       return true;
 
-    m_matrix.reset(new Solver_matrix(n, n));
+    // The square constructor of the concept: CGAL 5.5's Eigen_sparse_matrix(rows, columns)
+    // reads a member before it sets it (UndefinedBehaviorSanitizer reports it).
+    m_matrix.reset(new Solver_matrix(static_cast<int>(n)));
     for(int col = 0; col < system.outerSize(); ++col)
       for(Sparse::InnerIterator it(system, col); it; ++it)
       {

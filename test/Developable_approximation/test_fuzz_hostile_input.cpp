@@ -1,0 +1,208 @@
+// Randomised hostile input: random small meshes (triangle soups made into meshes the way a user
+// would, with CGAL's soup repair and orientation, and generated meshes with noise, collapsed
+// vertices, offsets, scales and the odd NaN) and random parameters (some out of range). For
+// every case:
+// - nothing crashes or throws;
+// - out-of-range parameters give INVALID_PARAMETER, a NaN coordinate NON_FINITE_COORDINATES;
+// - a refused or failed run leaves the mesh bit-identical;
+// - a successful run leaves finite points and the same connectivity.
+//
+//   test_fuzz_hostile_input [CASES [SEED]]     (ctest: 300 cases, seed 1)
+
+#include "developable_test_meshes.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+
+#include <cstdlib>
+#include <map>
+#include <random>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef Mesh::Vertex_index Vertex;
+using namespace developable_test;
+typedef PMP::Developable_approximation_status Status;
+namespace np = CGAL::parameters;
+
+namespace {
+
+struct Fuzzer
+{
+  std::mt19937_64 random;
+  explicit Fuzzer(std::uint64_t seed) : random(seed) {}
+
+  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(random); }
+  std::size_t below(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(random); }
+  bool chance(double p) { return uniform(0, 1) < p; }
+
+  // A random soup, repaired, oriented and made a mesh (possibly empty, possibly with borders,
+  // non-manifold vertices split by the orientation, several components).
+  Mesh soup_mesh()
+  {
+    std::vector<K::Point_3> points;
+    const std::size_t n = 3 + below(30);
+    for(std::size_t i = 0; i < n; ++i)
+      points.emplace_back(uniform(-1, 1), uniform(-1, 1), chance(0.3) ? 0. : uniform(-1, 1));
+    std::vector<std::vector<std::size_t>> polygons;
+    const std::size_t m = 1 + below(3 * n);
+    for(std::size_t t = 0; t < m; ++t)
+      polygons.push_back({ below(n), below(n), below(n) });
+    PMP::repair_polygon_soup(points, polygons);
+    PMP::orient_polygon_soup(points, polygons);
+    Mesh mesh;
+    if(PMP::is_polygon_soup_a_polygon_mesh(polygons))
+      PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+    return mesh;
+  }
+
+  Mesh generated_mesh()
+  {
+    Soup soup;
+    switch(below(3))
+    {
+      case 0: soup = make_plane(2 + below(6)); break;
+      case 1: soup = make_cylinder(3 + below(12), 1 + below(6)); break;
+      default: soup = make_icosphere(int(below(2)));
+    }
+    soup = add_noise(soup, uniform(0, 0.05), std::uint32_t(random()));
+    Mesh mesh = to_surface_mesh<K::Point_3>(soup);
+    // Collapsed vertices: onto a neighbour, or onto the midpoint of an edge.
+    const std::size_t collapsed = chance(0.5) ? below(4) : 0;
+    for(std::size_t k = 0; k < collapsed; ++k)
+    {
+      const Vertex v(Mesh::size_type(below(num_vertices(mesh))));
+      const Mesh::Halfedge_index h = halfedge(v, mesh);
+      const K::Point_3 a = mesh.point(source(h, mesh)), b = mesh.point(target(next(h, mesh), mesh));
+      mesh.point(v) = chance(0.5) ? a : CGAL::midpoint(a, b);
+    }
+    return mesh;
+  }
+
+  void transform(Mesh& mesh)
+  {
+    const double scale = chance(0.2) ? std::pow(10., uniform(-6, 6)) : 1.;
+    const K::Vector_3 offset = chance(0.2) ? K::Vector_3(uniform(-1e7, 1e7), uniform(-1e7, 1e7), uniform(-1e7, 1e7))
+                                           : K::Vector_3(0, 0, 0);
+    for(Vertex v : vertices(mesh))
+      mesh.point(v) = CGAL::ORIGIN + scale * (mesh.point(v) - CGAL::ORIGIN) + offset;
+  }
+};
+
+// Random parameters; `valid` tells whether all are in range.
+struct Parameters
+{
+  long long iterations;
+  double minimum, initial, decay, radius, falloff, position, fairing;
+  bool valid;
+
+  explicit Parameters(Fuzzer& z)
+  {
+    const bool wild = z.chance(0.25);
+    iterations = wild && z.chance(0.2) ? -1 : (long long)(z.below(6));
+    initial = wild ? z.uniform(-10, 200) : z.uniform(5, 60);
+    minimum = wild ? z.uniform(-10, 200) : z.uniform(1, initial);
+    decay = wild ? z.uniform(-0.2, 1.2) : z.uniform(0.5, 1);
+    radius = wild ? z.uniform(-0.1, 1) : z.uniform(0.02, 0.5);
+    falloff = wild ? z.uniform(-1, 4) : z.uniform(0.5, 4);
+    position = wild ? z.uniform(-1e-3, 1e-2) : z.uniform(1e-5, 1e-2);
+    fairing = wild ? z.uniform(-1e-5, 1e-3) : z.uniform(0, 1e-3);
+    valid = iterations >= 0 && minimum > 0 && minimum <= 180 && initial > 0 && initial <= 180 &&
+            minimum <= initial && decay > 0 && decay <= 1 && radius > 0 && falloff > 0 && position > 0 &&
+            fairing >= 0;
+  }
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const std::size_t cases = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 300;
+  const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  section("fuzzing: " + std::to_string(cases) + " cases, seed " + std::to_string(seed));
+  Fuzzer z(seed);
+  std::map<std::string, std::size_t> statuses;
+  std::size_t broken = 0;
+  for(std::size_t c = 0; c < cases; ++c)
+  {
+    Mesh mesh = z.chance(0.5) ? z.soup_mesh() : z.generated_mesh();
+    z.transform(mesh);
+    bool has_nan = false;
+    if(!is_empty(mesh) && z.chance(0.05))
+    {
+      mesh.point(Vertex(Mesh::size_type(z.below(num_vertices(mesh))))) = K::Point_3(0, std::nan(""), 0);
+      has_nan = true;
+    }
+    const Parameters p(z);
+    auto constrained = mesh.add_property_map<Vertex, bool>("v:constrained", false).first;
+    const double fraction = z.chance(0.3) ? z.uniform(0, 1) : 0.;
+    for(Vertex v : vertices(mesh))
+      constrained[v] = z.chance(fraction);
+
+    const std::vector<Vec> before = points_of(mesh);
+    std::vector<std::array<std::size_t, 3>> connectivity;
+    for(auto f : faces(mesh))
+    {
+      std::array<std::size_t, 3> t{ 0, 0, 0 };
+      int k = 0;
+      for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
+        t[std::size_t(k++ % 3)] = v.idx();
+      connectivity.push_back(t);
+    }
+    PMP::Developable_approximation_result result;
+    try
+    {
+      result = PMP::developable_approximation(
+        mesh, np::minimum_cone_angle(p.minimum).initial_cone_angle(p.initial).cone_angle_decay(p.decay)
+                .neighborhood_radius(p.radius).weight_falloff(p.falloff).position_weight(p.position)
+                .fairing_weight(p.fairing).number_of_iterations(p.iterations).convergence_threshold(0)
+                .vertex_is_constrained_map(constrained));
+    }
+    catch(const std::exception& e)
+    {
+      DA_CHECK_MSG(false, "case " << c << " threw: " << e.what());
+      ++broken;
+      continue;
+    }
+    ++statuses[PMP::to_string(result.status)];
+    const std::vector<Vec> after = points_of(mesh);
+    bool ok = true;
+    if(!p.valid)
+      ok = result.status == Status::INVALID_PARAMETER;
+    else if(has_nan)
+      ok = result.status == Status::NON_FINITE_COORDINATES;
+    if(!result)
+      ok = ok && bitwise_equal(before, after);
+    else
+    {
+      std::size_t f = 0;
+      for(auto face : faces(mesh))
+      {
+        std::array<std::size_t, 3> t{ 0, 0, 0 };
+        int k = 0;
+        for(auto v : vertices_around_face(halfedge(face, mesh), mesh))
+          t[std::size_t(k++ % 3)] = v.idx();
+        ok = ok && f < connectivity.size() && t == connectivity[f++];
+      }
+      for(const Vec& q : after)
+        ok = ok && q.allFinite();
+    }
+    if(!ok)
+    {
+      ++broken;
+      DA_CHECK_MSG(false, "case " << c << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh)
+                                   << " faces, parameters " << (p.valid ? "valid" : "invalid") << ": "
+                                   << describe(result));
+    }
+  }
+  std::cout << "  statuses:";
+  for(const auto& s : statuses)
+    std::cout << " " << s.first << " " << s.second << ";";
+  std::cout << "\n";
+  DA_CHECK_EQ(broken, std::size_t(0));
+  // The corpus reaches the interesting outcomes, not only refusals.
+  DA_CHECK_GT(statuses["success"], cases / 4);
+  return exit_code();
+}
