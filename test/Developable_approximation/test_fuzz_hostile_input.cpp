@@ -7,7 +7,7 @@
 // - a refused or failed run leaves the mesh bit-identical;
 // - a successful run leaves finite points and the same connectivity.
 //
-//   test_fuzz_hostile_input [CASES [SEED]]     (ctest: 300 cases, seed 1)
+//   test_fuzz_hostile_input [CASES [SEED]]     (ctest: 2000 cases, seed 1)
 
 #include "developable_test_meshes.h"
 
@@ -119,7 +119,7 @@ struct Parameters
 
 int main(int argc, char** argv)
 {
-  const std::size_t cases = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 300;
+  const std::size_t cases = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 2000;
   const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
   section("fuzzing: " + std::to_string(cases) + " cases, seed " + std::to_string(seed));
   Fuzzer z(seed);
