@@ -143,17 +143,7 @@ void generated_meshes()
 
   // Refused.
   check_case("empty mesh", Mesh(), defaults(), Status::EMPTY_MESH);
-  {
-    Mesh quads;
-    std::vector<Vertex> v;
-    for(int j = 0; j < 3; ++j)
-      for(int i = 0; i < 3; ++i)
-        v.push_back(quads.add_vertex(K::Point_3(i, j, 0.1 * i * j)));
-    for(int j = 0; j < 2; ++j)
-      for(int i = 0; i < 2; ++i)
-        quads.add_face(v[3 * j + i], v[3 * j + i + 1], v[3 * (j + 1) + i + 1], v[3 * (j + 1) + i]);
-    check_case("quads", quads, defaults(), Status::NOT_TRIANGLE_MESH);
-  }
+  check_case("quads", make_quad_mesh<K::Point_3>(), defaults(), Status::NOT_TRIANGLE_MESH);
   {
     // A halfedge whose next pointer skips a halfedge: the face cycle is broken.
     Mesh broken = grid(3);

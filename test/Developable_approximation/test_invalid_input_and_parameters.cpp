@@ -64,15 +64,7 @@ void invalid_meshes()
     expect_refused("vertices without face", only_vertices, Status::EMPTY_MESH);
   }
   {
-    Mesh quads;
-    std::vector<Vertex> v;
-    for(int j = 0; j < 3; ++j)
-      for(int i = 0; i < 3; ++i)
-        v.push_back(quads.add_vertex(K::Point_3(i, j, 0.1 * i * j)));
-    for(int j = 0; j < 2; ++j)
-      for(int i = 0; i < 2; ++i)
-        quads.add_face(v[3 * j + i], v[3 * j + i + 1], v[3 * (j + 1) + i + 1], v[3 * (j + 1) + i]);
-    expect_refused("quad mesh", quads, Status::NOT_TRIANGLE_MESH);
+    expect_refused("quad mesh", make_quad_mesh<K::Point_3>(), Status::NOT_TRIANGLE_MESH);
     // A single quad among triangles.
     Mesh mixed = to_surface_mesh<K::Point_3>(make_plane(4));
     const Vertex a = mixed.add_vertex(K::Point_3(5, 5, 0)), b = mixed.add_vertex(K::Point_3(6, 5, 0)),

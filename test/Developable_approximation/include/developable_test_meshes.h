@@ -294,6 +294,22 @@ CGAL::Surface_mesh<Point> to_surface_mesh(const Soup& s)
   return m;
 }
 
+// A 2 x 2 grid of quads (not triangulated), slightly bent.
+template <typename Point>
+CGAL::Surface_mesh<Point> make_quad_mesh()
+{
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  Mesh quads;
+  std::vector<typename Mesh::Vertex_index> v;
+  for(int j = 0; j < 3; ++j)
+    for(int i = 0; i < 3; ++i)
+      v.push_back(quads.add_vertex(Point(i, j, 0.1 * i * j)));
+  for(int j = 0; j < 2; ++j)
+    for(int i = 0; i < 2; ++i)
+      quads.add_face(v[3 * j + i], v[3 * j + i + 1], v[3 * (j + 1) + i + 1], v[3 * (j + 1) + i]);
+  return quads;
+}
+
 // ------------------------------------------------------------------------------------------------
 // Measurements on meshes.
 

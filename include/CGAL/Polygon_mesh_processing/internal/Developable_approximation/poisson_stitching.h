@@ -177,7 +177,7 @@ public:
     laplacian.setFromTriplets(entries.begin(), entries.end());
     // Every vertex gets a mass, however small: with each face's form positive semi-definite, the
     // system is then positive definite, also where faces of zero area leave a vertex (or a whole
-    // component) without mass. The floor is far below any mass of a face that has an area.
+    // component) without mass. The floor, 1e-12 of the mean mass, changes no ordinary vertex.
     double total_mass = 0;
     for(double m : m_mass)
       total_mass += m;
