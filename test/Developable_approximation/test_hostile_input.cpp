@@ -334,6 +334,28 @@ void failures_mid_run()
   DA_CHECK_MSG(bitwise_equal(points_of(input), points_of(mesh)), "an exception from the visitor leaves the mesh untouched");
 }
 
+// Cotangent weights of a face are kept when their quadratic form is positive semi-definite and
+// lose their negative entries otherwise.
+void face_weights_stay_positive_semidefinite()
+{
+  section("cotangent weights of a face: positive semi-definite forms");
+  // Exact half cotangents of a triangle with angles 110, 40 and 30 degrees: kept as they are.
+  const double d = pi / 180;
+  std::array<double, 3> exact{ 0.5 / std::tan(110 * d), 0.5 / std::tan(40 * d), 0.5 / std::tan(30 * d) };
+  const std::array<double, 3> kept = exact;
+  DA::make_positive_semidefinite(exact);
+  DA_CHECK(exact == kept);
+  // The clamped weights of a collinear triangle (angles 180, 0, 0): indefinite, so the negative
+  // one goes.
+  std::array<double, 3> collinear{ -0.5 * 22.34, 0.5 * 22.34, 0.5 * 22.34 };
+  DA::make_positive_semidefinite(collinear);
+  DA_CHECK_MSG(collinear[0] == 0 && collinear[1] == 0.5 * 22.34 && collinear[2] == 0.5 * 22.34,
+               collinear[0] << " " << collinear[1] << " " << collinear[2]);
+  std::array<double, 3> undefined{ std::numeric_limits<double>::quiet_NaN(), 1., 1. };
+  DA::make_positive_semidefinite(undefined);
+  DA_CHECK(undefined[0] == 0 && undefined[1] == 1 && undefined[2] == 1);
+}
+
 // The shortest rotation onto the opposite normal is still a rotation that maps n to -n.
 void opposite_target_normal()
 {
@@ -385,6 +407,7 @@ void demo_meshes()
 int main()
 {
   generated_meshes();
+  face_weights_stay_positive_semidefinite();
   opposite_target_normal();
   failures_mid_run();
 #ifdef DEVELOPABLE_TEST_DATA_DIR
