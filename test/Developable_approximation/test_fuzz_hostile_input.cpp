@@ -1,11 +1,11 @@
 // Randomised hostile input: random small meshes (triangle soups made into meshes the way a user
 // would, with CGAL's soup repair and orientation, and generated meshes with noise, collapsed
-// vertices, offsets, scales and the odd NaN) and random parameters (some out of range). For
-// every case:
+// vertices, isolated vertices, offsets, scales and the odd NaN) and random parameters (some out
+// of range). For every case:
 // - nothing crashes or throws;
 // - out-of-range parameters give INVALID_PARAMETER, a NaN coordinate NON_FINITE_COORDINATES;
 // - a refused or failed run leaves the mesh bit-identical;
-// - a successful run leaves finite points and the same connectivity.
+// - a successful run leaves finite points, the same connectivity and isolated vertices in place.
 //
 //   test_fuzz_hostile_input [CASES [SEED]]     (ctest: 2000 cases, seed 1)
 
@@ -129,6 +129,13 @@ int main(int argc, char** argv)
   {
     Mesh mesh = z.chance(0.5) ? z.soup_mesh() : z.generated_mesh();
     z.transform(mesh);
+    // Vertices of no face, some far away: they must keep their points.
+    if(!is_empty(mesh) && z.chance(0.1))
+      for(std::size_t k = 1 + z.below(3); k > 0; --k)
+      {
+        const double far = z.chance(0.3) ? 1e300 : 1.;
+        mesh.add_vertex(K::Point_3(far * z.uniform(-1, 1), z.uniform(-1, 1), z.uniform(-1, 1)));
+      }
     bool has_nan = false;
     if(!is_empty(mesh) && z.chance(0.05))
     {
@@ -188,6 +195,8 @@ int main(int argc, char** argv)
       }
       for(const Vec& q : after)
         ok = ok && q.allFinite();
+      for(Vertex v : vertices(mesh))
+        ok = ok && (halfedge(v, mesh) != Mesh::null_halfedge() || before[v.idx()] == after[v.idx()]);
     }
     if(!ok)
     {

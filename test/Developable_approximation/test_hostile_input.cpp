@@ -150,6 +150,12 @@ void generated_meshes()
     const Mesh::Halfedge_index h = halfedge(*faces(broken).begin(), broken);
     broken.set_next(h, next(next(h, broken), broken));
     check_case("broken halfedge cycle", broken, defaults(), Status::INVALID_MESH);
+    // Isolated vertices are allowed, but not a halfedge that points to one: that vertex is not
+    // isolated, its halfedge pointer is wrong.
+    Mesh dangling = grid(3);
+    const Vertex lone = dangling.add_vertex(K::Point_3(5, 5, 5));
+    dangling.set_target(halfedge(*faces(dangling).begin(), dangling), lone);
+    check_case("halfedge to a vertex without halfedge", dangling, defaults(), Status::INVALID_MESH);
   }
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   check_case("NaN coordinate", with_point(cylinder, 7, K::Point_3(0, nan, 0)), defaults(), Status::NON_FINITE_COORDINATES);
@@ -217,6 +223,49 @@ void generated_meshes()
         side > 0 ? bowtie.add_face(c, rim[k], rim[k + 1]) : bowtie.add_face(c, rim[k + 1], rim[k]);
     }
     check_case("non-manifold vertex (two fans)", bowtie, defaults(), Status::SUCCESS);
+  }
+  {
+    // Vertices of no face before, among and after the others, one of them huge: they keep their
+    // exact points, and the others get exactly the result of the mesh without them (the
+    // normalisation and every order ignore them).
+    const Soup soup = add_noise(make_cylinder(24, 12), 0.015);
+    const std::size_t n = soup.points.size();
+    const std::vector<Vec> isolated = { Vec(1e300, -1e300, 0), Vec(0.1, 0.2, 0.3), Vec(-5e7, 2, 1), Vec(0, 0, 0) };
+    const std::vector<std::size_t> insert_before = { 0, n / 2, n / 2, n }; // positions in the soup
+    Soup with_isolated;
+    std::vector<std::size_t> new_index(n);
+    std::vector<std::size_t> isolated_index;
+    for(std::size_t i = 0, k = 0; i <= n; ++i)
+    {
+      for(; k < isolated.size() && insert_before[k] == i; ++k)
+      {
+        isolated_index.push_back(with_isolated.points.size());
+        with_isolated.points.push_back(isolated[k]);
+      }
+      if(i < n)
+      {
+        new_index[i] = with_isolated.points.size();
+        with_isolated.points.push_back(soup.points[i]);
+      }
+    }
+    for(const auto& t : soup.triangles)
+      with_isolated.triangles.push_back({ new_index[t[0]], new_index[t[1]], new_index[t[2]] });
+    Mesh reference = to_surface_mesh<K::Point_3>(soup);
+    defaults()(reference);
+    const std::vector<Vec> expected = points_of(reference);
+    const Mesh mesh = to_surface_mesh<K::Point_3>(with_isolated);
+    check_case("isolated vertices (one at 1e300)", mesh, defaults(), Status::SUCCESS,
+               [&](const Mesh& before, const Mesh& after) {
+                 const std::vector<Vec> a = points_of(before), b = points_of(after);
+                 std::size_t different = 0;
+                 for(std::size_t i = 0; i < n; ++i)
+                   different += b[new_index[i]] != expected[i] ? 1 : 0;
+                 DA_CHECK_MSG(different == 0, different << " vertices differ from the result without isolated vertices");
+                 for(std::size_t i : isolated_index)
+                   DA_CHECK_MSG(a[i] == b[i], "isolated vertex " << i << " moved");
+               });
+    check_case("isolated vertex with a NaN coordinate", with_point(mesh, isolated_index[1], K::Point_3(nan, 0, 0)),
+               defaults(), Status::NON_FINITE_COORDINATES);
   }
   check_case("open mesh (border)", cylinder, defaults(), Status::SUCCESS);
   {

@@ -2,7 +2,6 @@
 // - invalid meshes (empty, not triangles, non-finite) and out-of-range
 //   parameters are refused with the right status and a message, and the mesh is left exactly as
 //   it was (every point bit-identical, same numbers of elements); the result converts to false;
-// - a mesh with isolated vertices is refused (INVALID_MESH, with a message saying so);
 // - position_weight = 0 needs a constrained vertex in every connected component;
 // - number_of_iterations(0) succeeds and changes nothing;
 // - the visitor sees every iteration with the cone angle of eq. 3 and can stop the run.
@@ -71,6 +70,11 @@ void invalid_meshes()
                  c = mixed.add_vertex(K::Point_3(6, 6, 0)), d = mixed.add_vertex(K::Point_3(5, 6, 0));
     mixed.add_face(a, b, c, d);
     expect_refused("triangles and one quad", mixed, Status::NOT_TRIANGLE_MESH);
+    // The message says which face (the quad comes after the 2 * 4 * 4 triangles) and what to do.
+    const PMP::Developable_approximation_result r = PMP::developable_approximation(mixed);
+    DA_CHECK_MSG(r.message.find("1 face is not a triangle, the first at position 32 in faces(mesh), with 4 sides") == 0 &&
+                   r.message.find("triangulate_faces") != std::string::npos,
+                 r.message);
   }
   for(double bad : { nan, inf, -inf })
   {
@@ -81,8 +85,10 @@ void invalid_meshes()
     std::ostringstream what;
     what << "coordinate " << bad;
     expect_refused(what.str(), mesh, Status::NON_FINITE_COORDINATES);
+    const PMP::Developable_approximation_result r = PMP::developable_approximation(mesh);
+    DA_CHECK_MSG(r.message.find("vertex at position 100 ") != std::string::npos, r.message);
   }
-  // Degenerate faces and non-manifold vertices are processed, not refused: test_hostile_input.
+  // Degenerate faces, isolated and non-manifold vertices are processed, not refused: test_hostile_input.
 }
 
 void invalid_parameters()
@@ -169,20 +175,6 @@ void zero_position_weight()
   first_only[Vertex(std::uint32_t(offset + 3))] = true;
   expect_accepted("position_weight(0), two components, each with a constrained vertex", pair,
                   CGAL::parameters::position_weight(0).number_of_iterations(5).vertex_is_constrained_map(first_only));
-}
-
-void vertices_without_face()
-{
-  section("isolated vertices");
-  // A Surface_mesh with vertices without incident face is valid for Surface_mesh::is_valid(), not
-  // for CGAL::is_valid_polygon_mesh(): it is refused, with a message that names the problem.
-  Mesh mesh = small_cylinder();
-  mesh.add_vertex(K::Point_3(1000, 2000, -3000));
-  mesh.add_vertex(K::Point_3(0.1, 0.2, 0.3));
-  expect_refused("a mesh with two isolated vertices", mesh, Status::INVALID_MESH);
-  Mesh copy = mesh;
-  const PMP::Developable_approximation_result r = PMP::developable_approximation(copy);
-  DA_CHECK_MSG(r.message.find("isolated") != std::string::npos, "message: " << r.message);
 }
 
 void zero_iterations()
@@ -276,7 +268,6 @@ int main()
   invalid_meshes();
   invalid_parameters();
   zero_position_weight();
-  vertices_without_face();
   zero_iterations();
   visitor();
   return exit_code();

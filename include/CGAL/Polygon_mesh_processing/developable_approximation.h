@@ -181,15 +181,50 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
  * coordinates. Only vertex positions change: connectivity, the order of the elements and every
  * property attached to the mesh are preserved.
  *
- * If the mesh or a parameter is invalid, or the solver fails, the function returns a result whose
- * `status` says why and the mesh is left exactly as it was; it never writes a non-finite
- * coordinate. The result does not depend on the number of threads.
+ * <b>Refused input.</b> The function checks its input before it computes anything and refuses,
+ * with a `Developable_approximation_status` and a `message` and without touching the mesh:
+ * - a mesh without face (`EMPTY_MESH`);
+ * - an invalid halfedge structure, as `CGAL::is_valid_polygon_mesh()` finds it on the mesh
+ *   without its isolated vertices (`INVALID_MESH`; checked first, since walking a broken structure
+ *   may never end);
+ * - a face that is not a triangle (`NOT_TRIANGLE_MESH`; the message gives the number of such
+ *   faces and the position and size of the first, and suggests
+ *   `CGAL::Polygon_mesh_processing::triangulate_faces()`);
+ * - a NaN or infinite coordinate, isolated vertices included (`NON_FINITE_COORDINATES`);
+ * - a named parameter out of the range given below, `minimum_cone_angle` above
+ *   `initial_cone_angle`, or `position_weight` 0 with a connected component without constrained
+ *   vertex (`INVALID_PARAMETER`). `number_of_iterations(0)` is valid: it succeeds and changes
+ *   nothing.
  *
- * Meshes with borders, several connected components (normalised together, as one mesh),
- * non-manifold vertices (where the halfedge structure holds them) and degenerate faces (zero
- * area, collinear or repeated corners, needles) are processed: a face without a meaningful normal
- * is neither rotated nor part of any neighbourhood, and its cotangent weights are made
- * non-negative where the clamped ones would make the system indefinite.
+ * <b>Processed input.</b> Everything else is processed, with finite results:
+ * - borders (open meshes);
+ * - several connected components, normalised together (one centre and one scale for the whole
+ *   mesh, so that radii mean the same in every component);
+ * - isolated vertices, which keep their exact point and count for nothing (not even the
+ *   normalisation): the other vertices get exactly the result of the mesh without them;
+ * - degenerate faces (zero area, collinear or repeated corners, a face collapsed to a point) and
+ *   needles: a face whose area is at rounding level of its squared edge lengths has no normal, is
+ *   neither rotated nor part of any neighbourhood; a cotangent at a corner between zero-length
+ *   edges is 0; the negative weights of a face whose clamped cotangent weights would make the
+ *   system indefinite are set to 0; and every vertex has a mass of at least \f$ 10^{-12} \f$ of the
+ *   mean, so the system stays positive definite;
+ * - non-manifold vertices, where the halfedge structure holds them (their faces join the
+ *   neighbourhoods through the vertex);
+ * - a single triangle; a planar mesh (a neighbourhood of zero spread leaves the normal as it
+ *   is, and the mesh stays planar); a face whose target normal is opposite to its normal (a
+ *   rotation by \f$ \pi \f$);
+ * - coordinates far from the origin (a mesh centred at \f$ 10^7 \f$) and tiny or huge meshes
+ *   (\f$ 10^{-6} \f$ or \f$ 10^6 \f$ across): the run takes place in the normalised frame;
+ * - any set of constrained vertices, all of them (nothing moves) or all but one.
+ *
+ * <b>Failures and stopping.</b> If the solver fails to factor the system (`FACTORIZATION_FAILED`)
+ * or a solve fails or gives a non-finite value at some iteration (`SOLVE_FAILED`), the mesh is
+ * left exactly as it was before the call, not at the last good iterate: the iterations work on a
+ * copy, and the result is checked before anything is written. An exception thrown by the visitor
+ * or the solver propagates and leaves the mesh as it was too. The function never writes a
+ * non-finite coordinate. The visitor can stop a run after any iteration by returning `false`,
+ * which is not a failure: the mesh then holds that iteration's result. The result does not depend
+ * on the number of threads.
  *
  * \tparam ConcurrencyTag enables sequential versus parallel computation of the local step.
  *         Possible values are `CGAL::Sequential_tag`, `CGAL::Parallel_tag` and

@@ -25,7 +25,7 @@ namespace internal {
 namespace Developable_approximation {
 
 // The angle defect of every interior vertex of a triangle mesh, in radians, in the order of
-// vertices(tmesh); border vertices are skipped.
+// vertices(tmesh); border and isolated vertices are skipped.
 template <typename TriangleMesh, typename VertexPointMap>
 std::vector<double> interior_angle_defects(const TriangleMesh& tmesh, const VertexPointMap& vpm)
 {
@@ -37,7 +37,8 @@ std::vector<double> interior_angle_defects(const TriangleMesh& tmesh, const Vert
   std::vector<double> defects;
   for(typename Graph_traits::vertex_descriptor v : vertices(tmesh))
   {
-    if(CGAL::is_border(v, tmesh) || halfedge(v, tmesh) == Graph_traits::null_halfedge())
+    // isolated first: CGAL::is_border() walks around halfedge(v), which an isolated vertex has not
+    if(halfedge(v, tmesh) == Graph_traits::null_halfedge() || CGAL::is_border(v, tmesh))
       continue;
     const Eigen::Vector3d o = position(v);
     double angles = 0;

@@ -44,7 +44,7 @@ struct Compressed_rows
 };
 
 // Maps the user's coordinates to the frame of the paper (vertex centroid at the origin, farthest
-// vertex at distance 0.5, as the authors' code does), and back.
+// vertex at distance 0.5, as the authors' code does; isolated vertices do not count), and back.
 struct Normalization
 {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
@@ -144,7 +144,7 @@ inline std::vector<Index> renumber_vertices(Indexed_mesh& m)
         new_index[v] = next++;
       v = new_index[v];
     }
-  // Vertices of no face are refused by the input checks; number them last all the same.
+  // Isolated vertices last: the order of the others is that of the same mesh without them.
   for(Index& n : new_index)
     if(n == no_face)
       n = next++;
@@ -166,7 +166,7 @@ inline std::vector<Index> renumber_vertices(Indexed_mesh& m)
 // `vertices(tmesh)` and `faces(tmesh)` and the geometry only, so that two meshes built the same
 // way (a Surface_mesh and a Polyhedron_3 read from one file) get the same indices.
 // Preconditions (checked by the caller): a valid, non-empty triangle mesh with finite coordinates
-// and no isolated vertex.
+// (isolated vertices allowed).
 template <typename TriangleMesh, typename VertexPointMap, typename VertexIsConstrainedMap,
           typename VertexIndexMap, typename FaceIndexMap, typename GeomTraits>
 Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
@@ -211,17 +211,33 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
     user_triangles.push_back(t);
   }
 
-  // Normalisation: the centroid of the vertices, and their farthest distance from it.
+  // Isolated vertices (of no face) take no part: they are held fixed, keep their exact point and
+  // sit at the origin of the normalised frame, so that a far or huge one changes nothing.
+  std::vector<char> of_a_face(m.points.size(), 0);
+  for(const Triangle& t : user_triangles)
+    for(Index v : t)
+      of_a_face[v] = 1;
+  // Normalisation: the centroid of the vertices of the faces, and their farthest distance from it.
   Normalization& n = m.normalization;
-  for(const Eigen::Vector3d& p : m.points)
-    n.center += p;
-  n.center /= double(m.points.size());
+  std::size_t count = 0;
+  for(std::size_t v = 0; v < m.points.size(); ++v)
+    if(of_a_face[v])
+    {
+      n.center += m.points[v];
+      ++count;
+    }
+  n.center /= double(count);
   double radius = 0;
-  for(const Eigen::Vector3d& p : m.points)
-    radius = (std::max)(radius, (p - n.center).norm());
+  for(std::size_t v = 0; v < m.points.size(); ++v)
+    if(of_a_face[v])
+      radius = (std::max)(radius, (m.points[v] - n.center).norm());
   n.scale = radius > 0 ? 0.5 / radius : 1.;
-  for(Eigen::Vector3d& p : m.points)
-    p = n.to_normalized(p);
+  for(std::size_t v = 0; v < m.points.size(); ++v)
+  {
+    m.points[v] = of_a_face[v] ? n.to_normalized(m.points[v]) : Eigen::Vector3d::Zero();
+    if(!of_a_face[v])
+      m.is_constrained[v] = 1;
+  }
 
   // Internal face order: CGAL's Hilbert sort of the barycentres (deterministic: the median
   // policy depends on the input sequence only).

@@ -3,14 +3,17 @@
 //
 // Refuses, with a status and a sentence, the meshes the method cannot process, before anything is
 // computed or written: empty, non-triangle, invalid or non-finite input. Non-manifold vertices
-// (where the halfedge structure holds them) and degenerate faces are processed, not refused.
+// (where the halfedge structure holds them), isolated vertices and degenerate faces are processed,
+// not refused.
 
 #ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H
 #define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/without_isolated_vertices.h>
 
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
 
 #include <cmath>
 #include <cstdint>
@@ -41,34 +44,43 @@ bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, cons
      num_faces(tmesh) >= std::size_t((std::numeric_limits<int>::max)()))
     return refuse(Developable_approximation_status::INVALID_MESH,
                   "the mesh has 2^31 or more vertices or faces");
-  // CGAL counts a vertex without incident face as invalid; say so precisely.
-  std::size_t isolated = 0;
-  for(typename Graph_traits::vertex_descriptor v : vertices(tmesh))
-    if(halfedge(v, tmesh) == Graph_traits::null_halfedge())
-      ++isolated;
-  if(isolated > 0)
-    return refuse(Developable_approximation_status::INVALID_MESH,
-                  "the mesh has " + std::to_string(isolated) + " isolated vertices (without incident "
-                  "face); remove them first (CGAL::Polygon_mesh_processing::remove_isolated_vertices())");
   // Before anything walks around faces: a broken structure can make such walks endless.
-  if(!CGAL::is_valid_polygon_mesh(tmesh))
+  // Isolated vertices are allowed (they are left where they are).
+  if(!is_valid_polygon_mesh_but_isolated_vertices(tmesh))
     return refuse(Developable_approximation_status::INVALID_MESH,
                   "the halfedge structure of the mesh is not valid (CGAL::is_valid_polygon_mesh())");
-  if(!CGAL::is_triangle_mesh(tmesh))
+  // As CGAL::is_triangle_mesh(), but saying which face (the structure is valid: walks end).
+  std::size_t position = 0, non_triangles = 0, first_position = 0, first_sides = 0;
+  for(typename Graph_traits::face_descriptor f : faces(tmesh))
+  {
+    const std::size_t sides = halfedges_around_face(halfedge(f, tmesh), tmesh).size();
+    if(sides != 3 && non_triangles++ == 0)
+    {
+      first_position = position;
+      first_sides = sides;
+    }
+    ++position;
+  }
+  if(non_triangles > 0)
     return refuse(Developable_approximation_status::NOT_TRIANGLE_MESH,
-                  "the mesh has a face that is not a triangle; triangulate it first "
-                  "(CGAL::Polygon_mesh_processing::triangulate_faces())");
+                  std::to_string(non_triangles) + " face" + (non_triangles > 1 ? "s are not triangles" : " is not a triangle") +
+                    ", the first at position " + std::to_string(first_position) +
+                    " in faces(mesh), with " + std::to_string(first_sides) +
+                    " sides; triangulate the mesh first (CGAL::Polygon_mesh_processing::triangulate_faces())");
 
   const auto x = gt.compute_x_3_object();
   const auto y = gt.compute_y_3_object();
   const auto z = gt.compute_z_3_object();
+  std::size_t vertex_position = 0;
   for(typename Graph_traits::vertex_descriptor v : vertices(tmesh))
   {
     const auto p = get(vpm, v);
     if(!std::isfinite(CGAL::to_double(x(p))) || !std::isfinite(CGAL::to_double(y(p))) ||
        !std::isfinite(CGAL::to_double(z(p))))
       return refuse(Developable_approximation_status::NON_FINITE_COORDINATES,
-                    "a vertex has a NaN or infinite coordinate");
+                    "the vertex at position " + std::to_string(vertex_position) +
+                      " in vertices(mesh) has a NaN or infinite coordinate");
+    ++vertex_position;
   }
 
   return true;

@@ -178,10 +178,15 @@ public:
     // Every vertex gets a mass, however small: with each face's form positive semi-definite, the
     // system is then positive definite, also where faces of zero area leave a vertex (or a whole
     // component) without mass. The floor, 1e-12 of the mean mass, changes no ordinary vertex.
+    // The mean is over the vertices of faces, so that isolated vertices (held fixed) change nothing.
     double total_mass = 0;
-    for(double m : m_mass)
-      total_mass += m;
-    const double mass_floor = 1e-12 * (total_mass > 0 ? total_mass / double(nv) : 1.);
+    std::size_t vertices_of_faces = 0;
+    for(std::size_t v = 0; v < nv; ++v)
+    {
+      total_mass += m_mass[v];
+      vertices_of_faces += m_mesh.vertex_faces.offsets[v + 1] != m_mesh.vertex_faces.offsets[v];
+    }
+    const double mass_floor = 1e-12 * (total_mass > 0 ? total_mass / double(vertices_of_faces) : 1.);
     for(double& m : m_mass)
       m = (std::max)(m, mass_floor);
 

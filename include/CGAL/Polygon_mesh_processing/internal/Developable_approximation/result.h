@@ -23,7 +23,7 @@ enum class Developable_approximation_status
   SUCCESS = 0,            ///< the mesh was deformed (possibly stopped early by the visitor)
   EMPTY_MESH,             ///< the mesh has no face
   NOT_TRIANGLE_MESH,      ///< a face is not a triangle
-  INVALID_MESH,           ///< the halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`), for instance a vertex has no incident face
+  INVALID_MESH,           ///< the halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`; isolated vertices are allowed)
   NON_FINITE_COORDINATES, ///< a vertex has a NaN or infinite coordinate
   INVALID_PARAMETER,      ///< a named parameter is out of its range
   FACTORIZATION_FAILED,   ///< the sparse solver could not factor the system matrix
