@@ -11,6 +11,7 @@
 #include "developable_test_meshes.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -266,6 +267,17 @@ void generated_meshes()
                });
     check_case("isolated vertex with a NaN coordinate", with_point(mesh, isolated_index[1], K::Point_3(nan, 0, 0)),
                defaults(), Status::NON_FINITE_COORDINATES);
+  }
+  {
+    // Removed but not collected elements (as editing leaves them): the garbage is skipped.
+    Mesh edited = grid(8);
+    Mesh::Halfedge_index corner = *halfedges(edited).begin();
+    for(Mesh::Halfedge_index h : halfedges(edited))
+      if(is_border(h, edited))
+        corner = opposite(h, edited);
+    CGAL::Euler::remove_face(corner, edited);
+    DA_CHECK(edited.has_garbage());
+    check_case("Surface_mesh with removed elements not collected", edited, defaults(), Status::SUCCESS);
   }
   check_case("open mesh (border)", cylinder, defaults(), Status::SUCCESS);
   {
