@@ -124,13 +124,14 @@ int main(int argc, char** argv)
   section("fuzzing: " + std::to_string(cases) + " cases, seed " + std::to_string(seed));
   Fuzzer z(seed);
   std::map<std::string, std::size_t> statuses;
-  std::size_t broken = 0;
+  std::size_t broken = 0, processed_with_isolated_vertices = 0;
   for(std::size_t c = 0; c < cases; ++c)
   {
     Mesh mesh = z.chance(0.5) ? z.soup_mesh() : z.generated_mesh();
     z.transform(mesh);
     // Vertices of no face, some far away: they must keep their points.
-    if(!is_empty(mesh) && z.chance(0.1))
+    const bool with_isolated_vertices = !is_empty(mesh) && z.chance(0.1);
+    if(with_isolated_vertices)
       for(std::size_t k = 1 + z.below(3); k > 0; --k)
       {
         const double far = z.chance(0.3) ? 1e300 : 1.;
@@ -174,6 +175,7 @@ int main(int argc, char** argv)
       continue;
     }
     ++statuses[PMP::to_string(result.status)];
+    processed_with_isolated_vertices += with_isolated_vertices && result ? 1 : 0;
     const std::vector<Vec> after = points_of(mesh);
     bool ok = true;
     if(!p.valid)
@@ -209,7 +211,7 @@ int main(int argc, char** argv)
   std::cout << "  statuses:";
   for(const auto& s : statuses)
     std::cout << " " << s.first << " " << s.second << ";";
-  std::cout << "\n";
+  std::cout << "\n  processed with isolated vertices: " << processed_with_isolated_vertices << "\n";
   DA_CHECK_EQ(broken, std::size_t(0));
   // The corpus reaches the interesting outcomes, not only refusals.
   DA_CHECK_GT(statuses["success"], cases / 4);
