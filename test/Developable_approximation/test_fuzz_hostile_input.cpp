@@ -150,15 +150,7 @@ int main(int argc, char** argv)
       constrained[v] = z.chance(fraction);
 
     const std::vector<Vec> before = points_of(mesh);
-    std::vector<std::array<std::size_t, 3>> connectivity;
-    for(auto f : faces(mesh))
-    {
-      std::array<std::size_t, 3> t{ 0, 0, 0 };
-      int k = 0;
-      for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
-        t[std::size_t(k++ % 3)] = v.idx();
-      connectivity.push_back(t);
-    }
+    const std::vector<std::array<std::size_t, 3>> connectivity = faces_of(mesh);
     PMP::Developable_approximation_result result;
     try
     {
@@ -186,15 +178,7 @@ int main(int argc, char** argv)
       ok = ok && bitwise_equal(before, after);
     else
     {
-      std::size_t f = 0;
-      for(auto face : faces(mesh))
-      {
-        std::array<std::size_t, 3> t{ 0, 0, 0 };
-        int k = 0;
-        for(auto v : vertices_around_face(halfedge(face, mesh), mesh))
-          t[std::size_t(k++ % 3)] = v.idx();
-        ok = ok && f < connectivity.size() && t == connectivity[f++];
-      }
+      ok = ok && faces_of(mesh) == connectivity;
       for(const Vec& q : after)
         ok = ok && q.allFinite();
       for(Vertex v : vertices(mesh))

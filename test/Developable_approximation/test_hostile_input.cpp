@@ -31,21 +31,6 @@ namespace np = CGAL::parameters;
 
 namespace {
 
-std::vector<std::array<std::size_t, 3>> faces_of(const Mesh& m)
-{
-  std::vector<std::array<std::size_t, 3>> out;
-  for(auto f : faces(m))
-  {
-    std::array<std::size_t, 3> t{ 0, 0, 0 };
-    int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, m), m))
-      if(k < 3)
-        t[k++] = v.idx();
-    out.push_back(t);
-  }
-  return out;
-}
-
 bool all_finite(const std::vector<Vec>& points)
 {
   for(const Vec& p : points)
@@ -269,7 +254,8 @@ void generated_meshes()
                defaults(), Status::NON_FINITE_COORDINATES);
   }
   {
-    // Removed but not collected elements (as editing leaves them): the garbage is skipped.
+    // Removed but not collected elements (as editing leaves them): the garbage is skipped, and
+    // the result is that of the collected mesh (collect_garbage() keeps the order of the rest).
     Mesh edited = grid(8);
     Mesh::Halfedge_index corner = *halfedges(edited).begin();
     for(Mesh::Halfedge_index h : halfedges(edited))
@@ -277,7 +263,15 @@ void generated_meshes()
         corner = opposite(h, edited);
     CGAL::Euler::remove_face(corner, edited);
     DA_CHECK(edited.has_garbage());
-    check_case("Surface_mesh with removed elements not collected", edited, defaults(), Status::SUCCESS);
+    Mesh collected = edited;
+    collected.collect_garbage();
+    defaults()(collected);
+    const std::vector<Vec> expected = points_of(collected);
+    check_case("Surface_mesh with removed elements not collected", edited, defaults(), Status::SUCCESS,
+               [expected](const Mesh&, const Mesh& after) {
+                 DA_CHECK_MSG(bitwise_equal(points_of(after), expected),
+                              "differs from the collected mesh's result by " << max_distance(points_of(after), expected));
+               });
   }
   check_case("open mesh (border)", cylinder, defaults(), Status::SUCCESS);
   {

@@ -325,6 +325,24 @@ std::vector<Vec> points_of(const Mesh& m)
   return out;
 }
 
+// The vertex indices of every face, in the order of faces(m): equal before and after a call
+// exactly when the connectivity is unchanged (Surface_mesh indices).
+template <typename Mesh>
+std::vector<std::array<std::size_t, 3>> faces_of(const Mesh& m)
+{
+  std::vector<std::array<std::size_t, 3>> out;
+  for(auto f : faces(m))
+  {
+    std::array<std::size_t, 3> t{ 0, 0, 0 };
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, m), m))
+      if(k < 3)
+        t[std::size_t(k++)] = v.idx();
+    out.push_back(t);
+  }
+  return out;
+}
+
 // True if the two lists have the same size and bit-identical coordinates.
 inline bool bitwise_equal(const std::vector<Vec>& a, const std::vector<Vec>& b)
 {

@@ -233,11 +233,13 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
       radius = (std::max)(radius, (m.points[v] - n.center).norm());
   n.scale = radius > 0 ? 0.5 / radius : 1.;
   for(std::size_t v = 0; v < m.points.size(); ++v)
-  {
-    m.points[v] = of_a_face[v] ? n.to_normalized(m.points[v]) : Eigen::Vector3d::Zero();
-    if(!of_a_face[v])
+    if(of_a_face[v])
+      m.points[v] = n.to_normalized(m.points[v]);
+    else
+    {
+      m.points[v] = Eigen::Vector3d::Zero();
       m.is_constrained[v] = 1;
-  }
+    }
 
   // Internal face order: CGAL's Hilbert sort of the barycentres (deterministic: the median
   // policy depends on the input sequence only).
