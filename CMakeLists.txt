@@ -1,57 +1,112 @@
 # Developable_approximation: a header-only CGAL Polygon Mesh Processing package.
-# Builds the examples (with the command-line program), the tests and the benchmarks.
+#
+# As the top-level project, this builds the examples (with the command-line program), the tests
+# and the benchmarks. Included by another project with add_subdirectory(), it defines only the
+# library target CGAL::Developable_approximation (the options below are then off by default).
+# `cmake --install` installs the headers and a package configuration, so that another project
+# finds it with find_package(Developable_approximation) and links CGAL::Developable_approximation.
 cmake_minimum_required(VERSION 3.16)
-project(Developable_approximation LANGUAGES CXX)
+project(Developable_approximation VERSION 1.0.0 LANGUAGES CXX)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(DEVELOPABLE_APPROXIMATION_TOP_LEVEL ON)
+else()
+  set(DEVELOPABLE_APPROXIMATION_TOP_LEVEL OFF)
+endif()
+option(DEVELOPABLE_APPROXIMATION_BUILD_EXAMPLES "Build the examples and the command-line program" ${DEVELOPABLE_APPROXIMATION_TOP_LEVEL})
+option(DEVELOPABLE_APPROXIMATION_BUILD_TESTS "Build the tests (ctest)" ${DEVELOPABLE_APPROXIMATION_TOP_LEVEL})
+option(DEVELOPABLE_APPROXIMATION_BUILD_BENCHMARKS "Build the benchmark programs" ${DEVELOPABLE_APPROXIMATION_TOP_LEVEL})
+option(DEVELOPABLE_APPROXIMATION_SANITIZE "Build the examples, tests and benchmarks with -fsanitize=address,undefined" OFF)
+option(DEVELOPABLE_APPROXIMATION_TEST_CONSUMER "Test that a project builds against the installed package and through add_subdirectory()" ON)
+option(DEVELOPABLE_APPROXIMATION_WARNINGS_AS_ERRORS "With GCC or Clang, build the examples, tests and benchmarks with -Wall -Wextra -Wshadow -Werror" ${DEVELOPABLE_APPROXIMATION_TOP_LEVEL})
+
+if(DEVELOPABLE_APPROXIMATION_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-# AddressSanitizer and UndefinedBehaviorSanitizer for everything built here (`.ci/run` runs the
-# tests so too); any report makes the program fail.
-option(DEVELOPABLE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-if(DEVELOPABLE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+# CGAL's demo meshes (Debian package libcgal-demo) are the examples' default inputs and the tests'
+# data. Unpacked once into the build tree; CGAL's configuration then makes CGAL::data_file_path()
+# find them (through CGAL_DATA_DIR), unless the user points CGAL_DATA_DIR elsewhere.
+if(DEVELOPABLE_APPROXIMATION_BUILD_EXAMPLES OR DEVELOPABLE_APPROXIMATION_BUILD_TESTS OR DEVELOPABLE_APPROXIMATION_BUILD_BENCHMARKS)
+  if(NOT CGAL_DATA_DIR AND NOT DEFINED ENV{CGAL_DATA_DIR})
+    set(DEVELOPABLE_APPROXIMATION_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
+        "CGAL's demo data archive (Debian package libcgal-demo)")
+    set(unpacked "${PROJECT_BINARY_DIR}/cgal_data")
+    if(NOT EXISTS "${unpacked}/data/meshes")
+      if(NOT EXISTS "${DEVELOPABLE_APPROXIMATION_CGAL_DATA_ARCHIVE}")
+        message(FATAL_ERROR "The examples and tests need CGAL's demo data: install the Debian package "
+                            "libcgal-demo, or set CGAL_DATA_DIR to a folder that holds meshes/fandisk.off.")
+      endif()
+      file(ARCHIVE_EXTRACT INPUT "${DEVELOPABLE_APPROXIMATION_CGAL_DATA_ARCHIVE}" DESTINATION "${unpacked}"
+           PATTERNS "data/meshes/*.off")
+    endif()
+    set(CGAL_DATA_DIR "${unpacked}/data" CACHE PATH "CGAL's data folder, the default of CGAL::data_file_path()")
+  endif()
 endif()
 
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 QUIET)
 include(CGAL_Eigen3_support)
-find_package(TBB QUIET)
-include(CGAL_TBB_support)
 if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "Developable_approximation needs Eigen 3.3 or later (Debian: libeigen3-dev).")
 endif()
-message(STATUS "CGAL ${CGAL_VERSION} from ${CGAL_DIR}")
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+message(STATUS "Developable_approximation: CGAL ${CGAL_VERSION} from ${CGAL_DIR}")
 
-# The package itself: headers only, with what they need.
+# The package: headers only, with what they need.
 add_library(CGAL_Developable_approximation INTERFACE)
-target_include_directories(CGAL_Developable_approximation INTERFACE ${PROJECT_SOURCE_DIR}/include)
+add_library(CGAL::Developable_approximation ALIAS CGAL_Developable_approximation)
+target_include_directories(CGAL_Developable_approximation INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_compile_features(CGAL_Developable_approximation INTERFACE cxx_std_17)
 target_link_libraries(CGAL_Developable_approximation INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(CGAL_Developable_approximation INTERFACE CGAL::TBB_support)
 else()
-  message(STATUS "TBB not found: the local step runs sequentially.")
+  message(STATUS "Developable_approximation: TBB not found, the function runs sequentially.")
 endif()
 
-# CGAL's demo meshes (Debian package libcgal-demo), unpacked once into the build tree, serve as
-# the command-line program's default input and as test data.
-set(DEVELOPABLE_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
-    "CGAL's demo data archive (Debian package libcgal-demo)")
-set(DEVELOPABLE_CGAL_DATA_DIR "${PROJECT_BINARY_DIR}/cgal_data")
-if(EXISTS "${DEVELOPABLE_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes")
-  file(ARCHIVE_EXTRACT INPUT "${DEVELOPABLE_CGAL_DATA_ARCHIVE}" DESTINATION "${DEVELOPABLE_CGAL_DATA_DIR}"
-       PATTERNS "data/meshes/*.off")
-endif()
-set(DEVELOPABLE_DEFAULT_MESH "${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes/fandisk.off")
+# Installation: the headers and a package configuration that makes CGAL::Developable_approximation
+# from the CGAL, Eigen and TBB found where the package is used.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(DEVELOPABLE_APPROXIMATION_CONFIG_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Developable_approximation")
+install(DIRECTORY include/CGAL DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+configure_package_config_file(cmake/Developable_approximationConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/Developable_approximationConfig.cmake"
+  INSTALL_DESTINATION "${DEVELOPABLE_APPROXIMATION_CONFIG_DIR}"
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/Developable_approximationConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES "${PROJECT_BINARY_DIR}/Developable_approximationConfig.cmake"
+              "${PROJECT_BINARY_DIR}/Developable_approximationConfigVersion.cmake"
+        DESTINATION "${DEVELOPABLE_APPROXIMATION_CONFIG_DIR}")
 
-enable_testing()
-add_subdirectory(examples/Developable_approximation)
-add_subdirectory(test/Developable_approximation)
-option(DEVELOPABLE_BUILD_BENCHMARKS "Build the benchmark programs" ON)
-if(DEVELOPABLE_BUILD_BENCHMARKS)
+if(NOT (DEVELOPABLE_APPROXIMATION_BUILD_EXAMPLES OR DEVELOPABLE_APPROXIMATION_BUILD_TESTS OR
+        DEVELOPABLE_APPROXIMATION_BUILD_BENCHMARKS))
+  return()
+endif()
+
+# What is built below (not the users' code): sanitizers on request, and no warning from the
+# package's headers with GCC's or Clang's usual warnings.
+if(DEVELOPABLE_APPROXIMATION_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(DEVELOPABLE_APPROXIMATION_WARNINGS_AS_ERRORS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wshadow -Werror)
+endif()
+
+if(DEVELOPABLE_APPROXIMATION_BUILD_TESTS)
+  enable_testing()
+endif()
+if(DEVELOPABLE_APPROXIMATION_BUILD_EXAMPLES)
+  add_subdirectory(examples/Developable_approximation)
+endif()
+if(DEVELOPABLE_APPROXIMATION_BUILD_TESTS)
+  add_subdirectory(test/Developable_approximation)
+endif()
+if(DEVELOPABLE_APPROXIMATION_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Developable_approximation)
 endif()

@@ -6,7 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/developable_approximation.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/angle_defects.h>
+#include <CGAL/Polygon_mesh_processing/angle_defects.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -46,7 +46,7 @@ inline std::string first_existing_path(std::initializer_list<const char*> paths)
 // The folder of the shared test meshes (bunny_small.off, bunny.off, ...), or "" if absent.
 inline std::string shared_mesh_directory()
 {
-  return first_existing_path({ "../shared/data/meshes", "../../shared/data/meshes", "/work/shared/data/meshes" });
+  return first_existing_path({ "../shared/data/meshes", "../../shared/data/meshes" });
 }
 
 // The meshes to measure: the command line's, else the shared test meshes when they are there,
@@ -63,7 +63,7 @@ inline std::vector<std::string> input_meshes(int argc, char* argv[], const std::
       files.push_back(dir + "/" + name);
     return files;
   }
-  files.push_back(DEVELOPABLE_DEFAULT_MESH);
+  files.push_back(CGAL::data_file_path("meshes/fandisk.off"));
   return files;
 }
 
@@ -81,7 +81,7 @@ inline bool read(const std::string& file, Mesh& mesh)
 struct Iteration_average
 {
   std::size_t iterations = 0;
-  double neighborhood = 0; // 0 if the library does not split the local step
+  double neighborhood = 0;
   double normal_fit = 0;
   double local = 0;
   double global = 0;
@@ -144,10 +144,7 @@ Run run(Mesh& mesh, const impl::Settings& settings)
   return r;
 }
 
-inline impl::Angle_defect_statistics defects(const Mesh& mesh)
-{
-  return impl::Angle_defect_statistics::of(impl::interior_angle_defects(mesh));
-}
+inline PMP::Angle_defect_statistics defects(const Mesh& mesh) { return PMP::angle_defect_statistics(mesh); }
 
 inline double bbox_diagonal(const Mesh& mesh)
 {

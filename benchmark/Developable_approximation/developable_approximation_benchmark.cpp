@@ -18,7 +18,7 @@ namespace {
 
 void print_run(const char* label, const Mesh& input, const Mesh& output, const Run& r)
 {
-  const impl::Angle_defect_statistics out = defects(output);
+  const PMP::Angle_defect_statistics out = defects(output);
   std::printf("  %-22s %4zu it %-13s setup %.3f s  %.4f s/it (local %.4f, global %.4f)  total %.2f s  "
               "N_f %.0f  |K| median %.2e mean %.2e  Hausdorff %.3f %%\n",
               label, r.result.number_of_iterations, r.result.converged ? "(converged)" : "(limit)",
@@ -46,10 +46,10 @@ int main(int argc, char* argv[])
     Mesh input;
     if(!read(file, input))
       return 1;
-    const impl::Angle_defect_statistics in = defects(input);
+    const PMP::Angle_defect_statistics in = defects(input);
     std::printf("\n%s: %zu vertices, %zu faces; input |K| median %.2e mean %.2e max %.2e\n",
-                std::filesystem::path(file).filename().c_str(), num_vertices(input), num_faces(input),
-                in.median, in.mean, in.max);
+                std::filesystem::path(file).filename().c_str(), std::size_t(num_vertices(input)),
+                std::size_t(num_faces(input)), in.median, in.mean, in.max);
 
     impl::Settings defaults;
     Mesh m1 = input;

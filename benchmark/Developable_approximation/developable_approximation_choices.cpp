@@ -29,9 +29,9 @@ int main(int argc, char* argv[])
     Mesh input;
     if(!read(file, input))
       return 1;
-    const impl::Angle_defect_statistics in = defects(input);
+    const PMP::Angle_defect_statistics in = defects(input);
     std::printf("\n%s: %zu vertices; input |K| median %.2e mean %.2e 90%% %.2e\n",
-                std::filesystem::path(file).filename().c_str(), num_vertices(input), in.median, in.mean,
+                std::filesystem::path(file).filename().c_str(), std::size_t(num_vertices(input)), in.median, in.mean,
                 in.percentile_90);
     for(const Variant& variant : variants)
     {
@@ -40,7 +40,7 @@ int main(int argc, char* argv[])
       variant.apply(s);
       Mesh output = input;
       const Run r = run<CGAL::Parallel_if_available_tag>(output, s);
-      const impl::Angle_defect_statistics out = defects(output);
+      const PMP::Angle_defect_statistics out = defects(output);
       std::printf("  %-42s %.4f s/it  N_f %5.0f  |K| median %.2e mean %.2e 90%% %.2e  Hausdorff %.3f %%\n",
                   variant.name, r.per_iteration(), r.mean_neighborhood, out.median, out.mean,
                   out.percentile_90, hausdorff_percent(input, output));

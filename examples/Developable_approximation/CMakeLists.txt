@@ -1,50 +1,103 @@
-# Example programs and the command-line program `developable_approximation`.
-find_package(Boost REQUIRED COMPONENTS program_options)
+# The examples and the command-line program `developable_approximation`. This folder also builds on
+# its own, like CGAL's example folders:
+#   cmake -S examples/Developable_approximation -B build-examples
+# against an installed package (find_package(Developable_approximation)), else against the
+# package of this source tree. The programs take their input as an argument, or else read CGAL's
+# demo data through CGAL::data_file_path() (set CGAL_DATA_DIR to CGAL's data folder).
+cmake_minimum_required(VERSION 3.16)
+project(Developable_approximation_Examples CXX)
 
-add_executable(developable_approximation_example developable_approximation_example.cpp)
-target_link_libraries(developable_approximation_example PRIVATE CGAL_Developable_approximation)
-target_compile_definitions(developable_approximation_example PRIVATE
-  DEVELOPABLE_DEFAULT_MESH="${DEVELOPABLE_DEFAULT_MESH}")
-
-add_executable(developable_approximation_constrained_polyhedron developable_approximation_constrained_polyhedron.cpp)
-target_link_libraries(developable_approximation_constrained_polyhedron PRIVATE CGAL_Developable_approximation)
-target_compile_definitions(developable_approximation_constrained_polyhedron PRIVATE
-  DEVELOPABLE_CONSTRAINED_EXAMPLE_MESH="${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes/three_peaks.off")
-
-# The command-line program.
-add_executable(developable_approximation developable_approximation_cli.cpp)
-target_link_libraries(developable_approximation PRIVATE CGAL_Developable_approximation Boost::program_options)
-target_compile_definitions(developable_approximation PRIVATE
-  DEVELOPABLE_DEFAULT_MESH="${DEVELOPABLE_DEFAULT_MESH}"
-  DEVELOPABLE_DEFAULT_OUTPUT="${PROJECT_BINARY_DIR}/developable_output.off")
-
-# The examples run on CGAL's demo data as part of the test suite.
-if(EXISTS "${DEVELOPABLE_DEFAULT_MESH}")
-  add_test(NAME example_developable_approximation_constrained_polyhedron
-           COMMAND developable_approximation_constrained_polyhedron)
-  add_test(NAME cli_runs_on_default_mesh COMMAND developable_approximation --quiet --iterations 5)
-  # Each failure: a non-zero exit code, one line naming the problem, no output file left.
-  set(cli_output "${CMAKE_CURRENT_BINARY_DIR}/cli_test_output.off")
-  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off" "this is not an OFF file\n")
-  # Arguments separated by commas (a CMake list would split the table's entries).
-  set(cli_failures
-    "bad_option|--no-such-option"
-    "bad_option_value|--iterations,many"
-    "invalid_parameter|--min-angle,-1,${DEVELOPABLE_DEFAULT_MESH},${cli_output}"
-    "missing_file|/nonexistent/mesh.off,${cli_output}"
-    "directory|${CMAKE_CURRENT_BINARY_DIR},${cli_output}"
-    "wrong_format|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off,${cli_output}"
-    "polygons|${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes/cube_poly.off,${cli_output}"
-    "output_is_a_directory|--iterations,1,${DEVELOPABLE_DEFAULT_MESH},${CMAKE_CURRENT_BINARY_DIR}"
-    "unwritable_output|--iterations,1,${DEVELOPABLE_DEFAULT_MESH},/nonexistent/folder/out.off"
-    "unknown_output_format|--iterations,1,${DEVELOPABLE_DEFAULT_MESH},${CMAKE_CURRENT_BINARY_DIR}/out.unknown")
-  foreach(failure ${cli_failures})
-    string(FIND "${failure}" "|" bar)
-    string(SUBSTRING "${failure}" 0 ${bar} name)
-    math(EXPR first "${bar} + 1")
-    string(SUBSTRING "${failure}" ${first} -1 arguments)
-    add_test(NAME cli_refuses_${name}
-             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:developable_approximation> -DARGS=${arguments}
-                     -DOUTPUT=${cli_output} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake)
-  endforeach()
+find_package(CGAL REQUIRED)
+if(NOT TARGET CGAL::Developable_approximation)
+  find_package(Developable_approximation CONFIG QUIET)
+  if(Developable_approximation_FOUND)
+    message(STATUS "Using the installed Developable_approximation in ${Developable_approximation_DIR}")
+  else()
+    message(STATUS "Using the Developable_approximation of this source tree")
+    add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../.." "${CMAKE_CURRENT_BINARY_DIR}/Developable_approximation")
+  endif()
 endif()
+
+create_single_source_cgal_program("developable_approximation_example.cpp")
+target_link_libraries(developable_approximation_example PRIVATE CGAL::Developable_approximation)
+create_single_source_cgal_program("developable_approximation_constrained_polyhedron.cpp")
+target_link_libraries(developable_approximation_constrained_polyhedron PRIVATE CGAL::Developable_approximation)
+
+find_package(Boost QUIET COMPONENTS program_options)
+if(NOT TARGET Boost::program_options)
+  message(STATUS "NOTICE: the command-line program needs Boost.Program_options (Debian: "
+                 "libboost-program-options-dev) and will not be built.")
+  return()
+endif()
+create_single_source_cgal_program("developable_approximation_cli.cpp")
+set_target_properties(developable_approximation_cli PROPERTIES OUTPUT_NAME developable_approximation)
+target_link_libraries(developable_approximation_cli PRIVATE CGAL::Developable_approximation Boost::program_options)
+
+# Tests of the programs on CGAL's demo data (as part of the package's test suite, or with
+# -DBUILD_TESTING=ON when this folder is built on its own).
+if(NOT (DEVELOPABLE_APPROXIMATION_BUILD_TESTS OR BUILD_TESTING))
+  return()
+endif()
+set(meshes "${CGAL_DATA_DIR}/meshes")
+if(NOT EXISTS "${meshes}/fandisk.off")
+  message(FATAL_ERROR "The tests of the examples need CGAL's demo data: ${meshes}/fandisk.off is missing "
+                      "(install libcgal-demo, or set CGAL_DATA_DIR).")
+endif()
+enable_testing()
+set(cli $<TARGET_FILE:developable_approximation_cli>)
+add_test(NAME example_developable_approximation COMMAND developable_approximation_example "${meshes}/elephant.off"
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME example_developable_approximation_constrained_polyhedron
+         COMMAND developable_approximation_constrained_polyhedron "${meshes}/three_peaks.off"
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME cli_runs_on_default_mesh COMMAND ${cli} --quiet --iterations 5
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+# The defaults of --help are the library's, and the default output is <input stem>_developable.off.
+add_test(NAME cli_help_defaults_are_the_library_defaults
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DMESH=${meshes}/helmet.off
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_help_defaults
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_help_defaults.cmake")
+# Each failure: its exit code, one line naming the problem, no output file left. The bad outputs
+# come with a huge iteration count: check_failed_run.cmake allows 10 s, so they must be found
+# before the computation.
+set(cli_output "${CMAKE_CURRENT_BINARY_DIR}/cli_test_output.off")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off" "this is not an OFF file\n")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.obj" "this is not an OBJ file\n")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/mesh.unknown" "OFF\n0 0 0\n")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/no_face.off" "OFF\n0 0 0\n")
+# name|expected exit code|arguments separated by commas (a CMake list would split the entries)
+# [|regular expression the error line must match].
+set(cli_failures
+  "bad_option|2|--no-such-option"
+  "bad_option_value|2|--iterations,many"
+  "too_many_arguments|2|a.off,b.off,c.off"
+  "negative_threads|2|--threads,-2"
+  "invalid_parameter|2|--min-angle,-1,${meshes}/fandisk.off,${cli_output}|minimum_cone_angle"
+  "invalid_parameters_together|2|--start-angle,1,${meshes}/fandisk.off,${cli_output}|initial_cone_angle"
+  "negative_iterations|2|--iterations,-1,${meshes}/fandisk.off,${cli_output}|number_of_iterations"
+  "missing_file|1|/nonexistent/mesh.off,${cli_output}"
+  "directory|1|${CMAKE_CURRENT_BINARY_DIR},${cli_output}"
+  "unknown_input_format|1|${CMAKE_CURRENT_BINARY_DIR}/mesh.unknown,${cli_output}"
+  "wrong_format|1|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off,${cli_output}"
+  "message_of_cgal_on_the_same_line|1|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.obj,${cli_output}|\\(error: unrecognized line: this\\)$"
+  "no_face|1|${CMAKE_CURRENT_BINARY_DIR}/no_face.off,${cli_output}|empty mesh"
+  "polygons|1|${meshes}/cube_poly.off,${cli_output}|not a triangle mesh"
+  "output_is_a_directory|1|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}"
+  "unwritable_output|1|--iterations,100000,${meshes}/fandisk.off,/nonexistent/folder/out.off"
+  "unknown_output_format|1|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out.unknown"
+  "output_without_extension|1|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out")
+foreach(failure ${cli_failures})
+  string(REPLACE "|" ";" fields "${failure}")
+  list(GET fields 0 name)
+  list(GET fields 1 code)
+  list(GET fields 2 arguments)
+  set(message_check "")
+  list(LENGTH fields count)
+  if(count GREATER 3)
+    list(GET fields 3 message)
+    set(message_check "-DMESSAGE=${message}")
+  endif()
+  add_test(NAME cli_refuses_${name}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DARGS=${arguments} -DEXIT_CODE=${code}
+                   -DOUTPUT=${cli_output} ${message_check} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake")
+endforeach()

@@ -2,27 +2,35 @@
 //
 //   developable_approximation [options] [INPUT [OUTPUT]]
 //
-// Reads any mesh format CGAL::IO::read_polygon_mesh() reads (OFF, OBJ, PLY, STL, ...), makes it
+// Reads any mesh format CGAL::IO::read_polygon_mesh() reads (OFF, OBJ, PLY, STL, TS), makes it
 // piecewise developable with CGAL::Polygon_mesh_processing::developable_approximation(), and
 // writes it with CGAL::IO::write_polygon_mesh(). Run with --help for the options.
+//
+// Only the package's public API is used: the program is also an example of it.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/developable_approximation.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/angle_defects.h>
+#include <CGAL/Polygon_mesh_processing/angle_defects.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <boost/lexical_cast.hpp>
 #include <boost/program_options.hpp>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
 #endif
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
+#include <sstream>
 #include <string>
 #include <system_error>
 
@@ -30,176 +38,371 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
 namespace po = boost::program_options;
-namespace impl = PMP::internal::Developable_approximation;
+namespace fs = std::filesystem;
 
 namespace {
 
-// Every failure is one line on stderr, naming the problem, and exit code 1.
-int fail(const std::string& what)
+// The exit codes, as the help lists them.
+const int exit_failure = 1; // the input cannot be read or is refused, or the output cannot be written
+const int exit_usage = 2;   // a bad command line
+
+// The extensions CGAL::IO::read_polygon_mesh() and write_polygon_mesh() know, in lower case
+// (CGAL/boost/graph/IO/polygon_mesh_io.h: the same list for both).
+const char* const mesh_formats[] = { "off", "obj", "ply", "stl", "ts",
+#ifdef CGAL_USE_VTK
+                                     "vtp",
+#endif
+};
+
+// Every failure is one line on stderr that starts with the program's name.
+int fail(const std::string& what, int exit_code = exit_failure)
 {
   std::cerr << "developable_approximation: " << what << "\n";
-  return 1;
+  return exit_code;
+}
+
+std::string format_list()
+{
+  std::string list;
+  for(const char* format : mesh_formats)
+    list += (list.empty() ? "" : ", ") + std::string(format);
+  return list;
+}
+
+bool has_known_format(const fs::path& file)
+{
+  std::string extension = file.extension().string();
+  if(extension.empty())
+    return false;
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return std::find(std::begin(mesh_formats), std::end(mesh_formats), extension.substr(1)) != std::end(mesh_formats);
+}
+
+// `text` on one line: runs of white space (line breaks included) become one space, trimmed.
+std::string one_line(const std::string& text)
+{
+  std::istringstream words(text);
+  std::string line, word;
+  while(words >> word)
+    line += (line.empty() ? "" : " ") + word;
+  return line;
+}
+
+// Calls `io`, a CGAL reader or writer, with std::cerr and std::cout captured: CGAL prints its
+// reasons on std::cerr (and, being verbose, a few notes on std::cout), which would break the
+// program's one-line messages. Returns what `io` returns; `printed` gets what it printed, for the
+// caller to add to its message on failure.
+template <typename IO>
+bool call_capturing_output(IO io, std::string& printed)
+{
+  std::ostringstream captured;
+  struct Restore
+  {
+    std::streambuf* saved_cerr;
+    std::streambuf* saved_cout;
+    ~Restore() // also if `io` throws
+    {
+      std::cerr.rdbuf(saved_cerr);
+      std::cout.rdbuf(saved_cout);
+    }
+  } restore{ std::cerr.rdbuf(captured.rdbuf()), std::cout.rdbuf(captured.rdbuf()) };
+  const bool ok = io();
+  printed = captured.str();
+  return ok;
+}
+
+// What a CGAL reader printed, on one line. Its "File doesn't exist." is left out: CGAL's readers
+// say it of any stream that failed before they start (an OFF file with a bad header does), which
+// is wrong here since the program has checked that the file exists and opens.
+std::string reader_details(std::string printed)
+{
+  const std::string misleading = "File doesn't exist.";
+  for(std::size_t at = printed.find(misleading); at != std::string::npos; at = printed.find(misleading))
+    printed.erase(at, misleading.size());
+  return one_line(printed);
+}
+
+std::string with_details(const std::string& message, const std::string& details)
+{
+  return details.empty() ? message : message + " (" + details + ")";
+}
+
+// Why `input` cannot be read, or "" (the reader itself tells the rest).
+std::string input_problem(const fs::path& input)
+{
+  std::error_code error;
+  if(!fs::exists(input, error))
+    return input.string() + ": no such file";
+  if(fs::is_directory(input, error))
+    return input.string() + ": is a directory, not a mesh file";
+  if(!has_known_format(input))
+    return input.string() + ": unknown mesh format (the extension must be one of " + format_list() + ")";
+  if(!std::ifstream(input))
+    return input.string() + ": cannot be opened for reading (permissions?)";
+  return "";
+}
+
+// Why `output` cannot be written, or "". Checked before the run, which may take long. Whether the
+// folder is writable is only known by trying, so this creates `temporary` and removes it.
+std::string output_problem(const fs::path& output, const fs::path& temporary)
+{
+  std::error_code error;
+  if(fs::is_directory(output, error))
+    return output.string() + ": the output is a directory; give a file name";
+  if(!has_known_format(output))
+    return output.string() + ": cannot write this format (the extension must be one of " + format_list() + ")";
+  const fs::path folder = output.has_parent_path() ? output.parent_path() : fs::path(".");
+  if(!fs::is_directory(folder, error))
+    return output.string() + ": the folder " + folder.string() + " does not exist";
+  if(!std::ofstream(temporary))
+    return output.string() + ": the folder " + folder.string() + " is not writable";
+  fs::remove(temporary, error);
+  return "";
+}
+
+// The file the result is written to before it is renamed to `output`, beside it so that the
+// rename does not copy, and with the same extension, which selects the format: a failed or
+// interrupted write never leaves a partial output file.
+fs::path temporary_beside(const fs::path& output)
+{
+  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+  return output.parent_path() / ("." + output.stem().string() + ".partial-" + std::to_string(stamp) +
+                                 output.extension().string());
+}
+
+// An option whose default is that of developable_approximation()'s documentation, spelled as a
+// user types it ("0.95", not 0.94999999999999996). `value` gets it too, for the runs in which the
+// user sets some parameters but not this one.
+template <typename T>
+po::typed_value<T>* documented_default(T* value, const char* text)
+{
+  *value = boost::lexical_cast<T>(text);
+  return po::value(value)->default_value(*value, text);
+}
+
+bool given(const po::variables_map& vm, const char* option)
+{
+  return vm.count(option) > 0 && !vm[option].defaulted();
+}
+
+// What the command line asks for.
+struct Options
+{
+  long long iterations = 0;
+  double min_angle = 0, start_angle = 0, decay = 0, radius = 0, radius_in_edges = 0, sigma = 0,
+         lambda_pos = 0, lambda_fair = 0, threshold = 0;
+  int threads = 0;
+  bool quiet = false;
+  bool method_given = false; // a parameter of the method, which all then get passed: see approximate()
+  bool radius_in_edges_given = false;
+  std::string input, output;
+};
+
+// The options --help shows, bound to the members of `o`.
+po::options_description visible_options(Options& o)
+{
+  po::options_description options("Options (in brackets: the named parameter of developable_approximation())",
+                                  100, 50);
+  options.add_options()
+    ("help,h", "print this help and exit")
+    ("iterations,n", documented_default(&o.iterations, "100"), "maximum number of iterations [number_of_iterations]")
+    ("min-angle", documented_default(&o.min_angle, "2.5"), "minimum cone angle omega_min, degrees [minimum_cone_angle]")
+    ("start-angle", documented_default(&o.start_angle, "25"), "initial cone angle omega_start, degrees [initial_cone_angle]")
+    ("decay", documented_default(&o.decay, "0.95"), "cone angle decay factor per iteration [cone_angle_decay]")
+    ("radius,r", documented_default(&o.radius, "0.1"), "neighbourhood radius r (mesh scaled to a unit-diameter sphere) [neighborhood_radius]")
+    ("radius-edges", po::value(&o.radius_in_edges), "neighbourhood radius in mean edge lengths of the input, instead of --radius (faster on dense meshes) [neighborhood_radius_in_edge_lengths]")
+    ("sigma", documented_default(&o.sigma, "2"), "weight falloff sigma [weight_falloff]")
+    ("lambda-pos", documented_default(&o.lambda_pos, "0.001"), "position weight lambda_pos [position_weight]")
+    ("lambda-fair", documented_default(&o.lambda_fair, "1e-5"), "fairing weight lambda_fair [fairing_weight]")
+    ("threshold", documented_default(&o.threshold, "0.001"), "stop when the max vertex displacement (normalised) is below this; 0: never [convergence_threshold]")
+    ("threads", documented_default(&o.threads, "0"), "number of threads; 0: all")
+    ("quiet,q", po::bool_switch(&o.quiet), "no progress line per iteration");
+  return options;
+}
+
+// Fills `o` from the command line. Throws on a bad one.
+void parse(int argc, char* argv[], const po::options_description& visible, po::variables_map& vm, Options& o)
+{
+  po::options_description all;
+  all.add(visible).add_options()("input", po::value(&o.input))("output", po::value(&o.output));
+  po::positional_options_description positional;
+  positional.add("input", 1).add("output", 1);
+  po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+  po::notify(vm);
+  if(o.threads < 0)
+    throw std::invalid_argument("--threads must be >= 0");
+  const char* const method_options[] = { "min-angle", "start-angle", "decay", "radius", "radius-edges",
+                                         "sigma", "lambda-pos", "lambda-fair", "threshold" };
+  o.method_given = std::any_of(std::begin(method_options), std::end(method_options),
+                               [&vm](const char* option) { return given(vm, option); });
+  o.radius_in_edges_given = given(vm, "radius-edges");
+}
+
+void print_help(const po::options_description& visible)
+{
+  std::cout << "Usage: developable_approximation [options] [INPUT [OUTPUT]]\n\n"
+               "Deforms a triangle mesh into a nearby piecewise developable surface by Gauss image\n"
+               "thinning (Binninger et al., SGP 2021). Reads and writes the formats " << format_list() << ".\n"
+               "Without INPUT, runs on CGAL's demo mesh meshes/fandisk.off (CGAL::data_file_path()).\n"
+               "Without OUTPUT, writes INPUT's name with _developable added, in the current folder.\n\n"
+            << visible << "\n"
+               "Exit status: 0 success; 1 the input cannot be read or is refused, or the output\n"
+               "cannot be written; 2 a bad command line (unknown option, or a value out of range).\n";
+}
+
+// Runs the method on `mesh` as `o` says. Without a parameter of the method on the command line,
+// none is passed, so that the library's own defaults apply; with one, all are, the others with
+// the defaults of --help. The test cli_help_defaults_are_the_library_defaults compares the two, so
+// that these cannot drift from the library's. (Passing exactly the given parameters would make a
+// type of named parameters, and an instantiation of the function, per subset.)
+PMP::Developable_approximation_result approximate(Mesh& mesh, const Options& o)
+{
+  auto progress = [&o](const PMP::Developable_approximation_iteration& it) {
+    if(!o.quiet)
+      std::fprintf(stderr, "iteration %zu/%lld  cone %.2f deg  max displacement %.3e  "
+                   "neighbourhood %.0f faces  local %.3f s  global %.3f s\n",
+                   it.iteration, o.iterations, it.cone_angle, it.max_displacement,
+                   it.mean_neighborhood_size, it.local_step_seconds, it.global_step_seconds);
+    return true;
+  };
+  const auto common = CGAL::parameters::developable_approximation_parameters()
+                        .number_of_iterations(o.iterations)
+                        .visitor(progress);
+  if(!o.method_given)
+    return PMP::developable_approximation(mesh, common);
+  const auto method = common.minimum_cone_angle(o.min_angle)
+                        .initial_cone_angle(o.start_angle)
+                        .cone_angle_decay(o.decay)
+                        .weight_falloff(o.sigma)
+                        .position_weight(o.lambda_pos)
+                        .fairing_weight(o.lambda_fair)
+                        .convergence_threshold(o.threshold);
+  return o.radius_in_edges_given
+           ? PMP::developable_approximation(mesh, method.neighborhood_radius_in_edge_lengths(o.radius_in_edges))
+           : PMP::developable_approximation(mesh, method.neighborhood_radius(o.radius));
 }
 
 void print_defects(const char* label, const Mesh& mesh)
 {
-  const impl::Angle_defect_statistics s =
-    impl::Angle_defect_statistics::of(impl::interior_angle_defects(mesh));
-  std::fprintf(stderr, "  %s |angle defect| over %zu interior vertices: mean %.3g, median %.3g, "
-               "90%% %.3g, max %.3g, total %.4g rad\n",
-               label, s.count, s.mean, s.median, s.percentile_90, s.max, s.sum);
+  const PMP::Angle_defect_statistics s = PMP::angle_defect_statistics(mesh);
+  std::fprintf(stderr, "  %s |angle defect| over %zu interior vertices: developable fraction %.1f%%, "
+               "mean %.3g, median %.3g, 90%% %.3g, max %.3g, total %.4g rad\n",
+               label, s.number_of_interior_vertices, 100 * s.developable_fraction, s.mean, s.median,
+               s.percentile_90, s.max, s.total);
+}
+
+void print_summary(const PMP::Developable_approximation_result& result, double seconds,
+                   const Mesh& input, const Mesh& output)
+{
+  std::fprintf(stderr, "Done: %zu iterations in %.2f s (%.4f s per iteration), %s, final cone angle %.2f deg, "
+               "largest displacement of the last iteration %.3e (mesh units)\n",
+               result.number_of_iterations, seconds,
+               result.number_of_iterations ? seconds / double(result.number_of_iterations) : 0.,
+               result.converged ? "converged" : "not converged (iteration limit)", result.final_cone_angle,
+               result.max_displacement_in_mesh_units());
+  print_defects("input ", input);
+  print_defects("output", output);
+}
+
+// Writes `mesh` to `temporary`, then renames it to `output` (see temporary_beside()). Returns why
+// this failed, or "".
+std::string write_via(const fs::path& temporary, const Mesh& mesh, const std::string& output)
+{
+  std::string printed;
+  std::error_code error;
+  if(!call_capturing_output([&] { return CGAL::IO::write_polygon_mesh(temporary.string(), mesh,
+                                                                       CGAL::parameters::stream_precision(17).verbose(true)); },
+                            printed))
+  {
+    fs::remove(temporary, error);
+    return with_details("cannot write " + output, one_line(printed));
+  }
+  fs::rename(temporary, output, error);
+  if(!error)
+    return "";
+  const std::string reason = error.message();
+  fs::remove(temporary, error);
+  return "cannot write " + output + " (renaming the written file failed: " + reason + ")";
+}
+
+int run(int argc, char* argv[])
+{
+  Options o;
+  const po::options_description visible = visible_options(o);
+  po::variables_map vm;
+  try
+  {
+    parse(argc, argv, visible, vm, o);
+  }
+  catch(const std::exception& e)
+  {
+    return fail(std::string(e.what()) + " (try --help)", exit_usage);
+  }
+  if(vm.count("help"))
+  {
+    print_help(visible);
+    return 0;
+  }
+  if(o.input.empty())
+  {
+    o.input = CGAL::data_file_path("meshes/fandisk.off");
+    std::cerr << "No input given: using the default mesh " << o.input << "\n";
+  }
+  if(o.output.empty())
+  {
+    const fs::path in(o.input);
+    o.output = in.stem().string() + "_developable" + in.extension().string();
+  }
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> thread_limit;
+  if(o.threads > 0)
+    thread_limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, o.threads));
+#endif
+
+  // Both paths are checked before the mesh is read: a bad output must not be found after the run.
+  const fs::path temporary = temporary_beside(o.output);
+  std::string problem = input_problem(o.input);
+  if(problem.empty())
+    problem = output_problem(o.output, temporary);
+  if(!problem.empty())
+    return fail(problem);
+
+  Mesh mesh;
+  std::string printed;
+  if(!call_capturing_output([&] { return CGAL::IO::read_polygon_mesh(o.input, mesh, CGAL::parameters::verbose(true)); },
+                            printed))
+    return fail(with_details(o.input + ": not a polygon mesh in the format of its extension", reader_details(printed)));
+  std::cerr << "Read " << o.input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
+  const Mesh original = mesh;
+
+  const auto start = std::chrono::steady_clock::now();
+  const PMP::Developable_approximation_result result = approximate(mesh, o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(!result)
+    return result.status == PMP::Developable_approximation_status::INVALID_PARAMETER
+             ? fail(result.message + " (try --help)", exit_usage)
+             : fail(o.input + ": " + PMP::to_string(result.status) + ": " + result.message);
+  print_summary(result, seconds, original, mesh);
+
+  problem = write_via(temporary, mesh, o.output);
+  if(!problem.empty())
+    return fail(problem);
+  std::cerr << "Wrote " << fs::absolute(o.output).string() << "\n";
+  return 0;
 }
 
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  impl::Settings defaults;
-  long long iterations = defaults.number_of_iterations;
-  double min_angle = defaults.minimum_cone_angle, start_angle = defaults.initial_cone_angle,
-         decay = defaults.cone_angle_decay, radius = defaults.neighborhood_radius,
-         sigma = defaults.weight_falloff, lambda_pos = defaults.position_weight,
-         lambda_fair = defaults.fairing_weight, threshold = defaults.convergence_threshold;
-  double radius_in_edges = 0;
-  int threads = 0;
-  std::string input, output;
-
-  po::options_description options("Options");
-  options.add_options()
-    ("help,h", "print this help and exit")
-    ("iterations,n", po::value(&iterations)->default_value(iterations), "maximum number of iterations")
-    ("min-angle", po::value(&min_angle)->default_value(min_angle), "minimum cone angle omega_min, degrees")
-    ("start-angle", po::value(&start_angle)->default_value(start_angle), "initial cone angle omega_start, degrees")
-    ("decay", po::value(&decay)->default_value(decay), "cone angle decay factor per iteration")
-    ("radius,r", po::value(&radius)->default_value(radius), "neighbourhood radius r (mesh scaled to a unit-diameter sphere)")
-    ("radius-edges", po::value(&radius_in_edges), "neighbourhood radius in mean edge lengths of the input, instead of --radius (faster on dense meshes)")
-    ("sigma", po::value(&sigma)->default_value(sigma), "weight falloff sigma")
-    ("lambda-pos", po::value(&lambda_pos)->default_value(lambda_pos), "position weight lambda_pos")
-    ("lambda-fair", po::value(&lambda_fair)->default_value(lambda_fair), "fairing weight lambda_fair")
-    ("threshold", po::value(&threshold)->default_value(threshold), "stop when the max vertex displacement (normalised) is below this; 0: never")
-    ("threads", po::value(&threads)->default_value(threads), "number of threads; 0: all")
-    ("quiet,q", "no progress line per iteration");
-  po::options_description hidden;
-  hidden.add_options()("input", po::value(&input))("output", po::value(&output));
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("input", 1).add("output", 1);
-
-  po::variables_map vm;
+  // An exception (out of memory, a file system error) still ends in one line.
   try
   {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
-    po::notify(vm);
+    return run(argc, argv);
   }
   catch(const std::exception& e)
   {
-    std::cerr << "developable_approximation: " << e.what() << " (try --help)\n";
-    return 2;
+    return fail(e.what());
   }
-  if(vm.count("help"))
-  {
-    std::cout << "Usage: developable_approximation [options] [INPUT [OUTPUT]]\n\n"
-                 "Deforms a triangle mesh into a nearby piecewise developable surface by Gauss image\n"
-                 "thinning (Binninger et al., SGP 2021). Reads and writes OFF, OBJ, PLY, STL.\n"
-                 "Without INPUT, runs on " DEVELOPABLE_DEFAULT_MESH ".\n"
-                 "Without OUTPUT, writes INPUT's name with _developable added, in the current folder\n"
-                 "(" DEVELOPABLE_DEFAULT_OUTPUT " for the default input).\n\n"
-              << options << "\n";
-    return 0;
-  }
-  if(threads < 0)
-    return fail("--threads must be >= 0");
-  if(input.empty())
-  {
-    input = DEVELOPABLE_DEFAULT_MESH;
-    if(output.empty())
-      output = DEVELOPABLE_DEFAULT_OUTPUT;
-    std::cerr << "No input given: using the default mesh " << input << "\n";
-  }
-  if(output.empty())
-  {
-    const std::filesystem::path in(input);
-    output = (in.stem().string() + "_developable") + (in.has_extension() ? in.extension().string() : ".off");
-  }
-  const bool quiet = vm.count("quiet") > 0;
-
-#ifdef CGAL_LINKED_WITH_TBB
-  std::unique_ptr<tbb::global_control> thread_limit;
-  if(threads > 0)
-    thread_limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, threads));
-#endif
-
-  Mesh mesh;
-  std::error_code error;
-  if(!std::filesystem::exists(input, error))
-    return fail(input + ": no such file");
-  if(std::filesystem::is_directory(input, error))
-    return fail(input + ": is a directory, not a mesh file");
-  if(!std::ifstream(input))
-    return fail(input + ": cannot be opened for reading (permissions?)");
-  if(std::filesystem::is_directory(output, error))
-    return fail(output + ": the output is a directory; give a file name");
-  if(!CGAL::IO::read_polygon_mesh(input, mesh) || is_empty(mesh))
-    return fail("cannot read a polygon mesh from " + input +
-                " (not a mesh in a format known by its extension: OFF, OBJ, PLY, STL, ...; or not a "
-                "valid polygon mesh)");
-  std::cerr << "Read " << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
-  const Mesh original = mesh;
-
-  auto progress = [quiet, iterations](const PMP::Developable_approximation_iteration& it) {
-    if(!quiet)
-      std::fprintf(stderr, "iteration %zu/%lld  cone %.2f deg  max displacement %.3e  "
-                   "neighbourhood %.0f faces  local %.3f s  global %.3f s\n",
-                   it.iteration, iterations, it.cone_angle, it.max_displacement,
-                   it.mean_neighborhood_size, it.local_step_seconds, it.global_step_seconds);
-    return true;
-  };
-
-  const auto start = std::chrono::steady_clock::now();
-  const auto parameters = CGAL::parameters::minimum_cone_angle(min_angle)
-                            .initial_cone_angle(start_angle)
-                            .cone_angle_decay(decay)
-                            .weight_falloff(sigma)
-                            .position_weight(lambda_pos)
-                            .fairing_weight(lambda_fair)
-                            .convergence_threshold(threshold)
-                            .number_of_iterations(iterations)
-                            .visitor(progress);
-  const PMP::Developable_approximation_result result =
-    vm.count("radius-edges")
-      ? PMP::developable_approximation(mesh, parameters.neighborhood_radius_in_edge_lengths(radius_in_edges))
-      : PMP::developable_approximation(mesh, parameters.neighborhood_radius(radius));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  if(!result)
-    return fail(input + ": " + PMP::to_string(result.status) + ": " + result.message);
-
-  std::fprintf(stderr, "Done: %zu iterations in %.2f s (%.4f s per iteration), %s, last max displacement %.3e\n",
-               result.number_of_iterations, seconds,
-               result.number_of_iterations ? seconds / double(result.number_of_iterations) : 0.,
-               result.converged ? "converged" : "not converged (iteration limit)", result.max_displacement);
-  print_defects("input ", original);
-  print_defects("output", mesh);
-
-  // Written beside the output under a temporary name (same extension: it selects the format),
-  // then renamed, so a failed or interrupted write never leaves a partial output file.
-  const std::filesystem::path target(output);
-  const std::filesystem::path temporary =
-    target.parent_path() / ("." + target.stem().string() + ".partial-" +
-                            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) +
-                            target.extension().string());
-  if(!CGAL::IO::write_polygon_mesh(temporary.string(), mesh, CGAL::parameters::stream_precision(17)))
-  {
-    std::filesystem::remove(temporary, error);
-    return fail("cannot write " + output + " (unknown extension, or the folder is missing or not writable)");
-  }
-  std::filesystem::rename(temporary, target, error);
-  if(error)
-  {
-    std::filesystem::remove(temporary, error);
-    return fail("cannot write " + output + " (renaming the written file failed)");
-  }
-  std::cerr << "Wrote " << std::filesystem::absolute(output).string() << "\n";
-  return 0;
 }

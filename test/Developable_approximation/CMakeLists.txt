@@ -1,9 +1,8 @@
-# Tests of developable_approximation(). Each executable checks a few properties, prints every
-# check with its measured value, and returns non-zero if one fails.
+# Tests of the package. Each executable checks a few properties, prints every check with its
+# measured value, and returns non-zero if one fails.
 #
-# The meshes are generated in code (include/developable_test_meshes.h). One test also reads a
-# CGAL demo mesh if the top-level CMakeLists.txt could unpack them (Debian package libcgal-demo);
-# without it, that part is skipped.
+# The meshes are generated in code (include/developable_test_meshes.h), or are CGAL's demo meshes
+# (Debian package libcgal-demo), found through CGAL::data_file_path(); a missing demo mesh fails.
 
 set(DEVELOPABLE_TESTS
   test_noisy_developables
@@ -19,7 +18,7 @@ set(DEVELOPABLE_TESTS
 foreach(name ${DEVELOPABLE_TESTS})
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PRIVATE CGAL_Developable_approximation)
+  target_link_libraries(${name} PRIVATE CGAL::Developable_approximation CGAL::Data)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 
@@ -27,15 +26,32 @@ endforeach()
 # checks its SSE2 path too.
 add_executable(test_against_reference_implementation_sse2 test_against_reference_implementation.cpp)
 target_include_directories(test_against_reference_implementation_sse2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(test_against_reference_implementation_sse2 PRIVATE CGAL_Developable_approximation)
+target_link_libraries(test_against_reference_implementation_sse2 PRIVATE CGAL::Developable_approximation CGAL::Data)
 target_compile_definitions(test_against_reference_implementation_sse2 PRIVATE CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX)
 add_test(NAME test_against_reference_implementation_sse2 COMMAND test_against_reference_implementation_sse2)
 list(APPEND DEVELOPABLE_TESTS test_against_reference_implementation_sse2)
 
-foreach(name test_mesh_types_and_threads test_hostile_input test_against_reference_implementation
-             test_against_reference_implementation_sse2)
-  target_compile_definitions(${name} PRIVATE DEVELOPABLE_TEST_DATA_DIR="${DEVELOPABLE_CGAL_DATA_DIR}/data/meshes")
-endforeach()
-
 # A test runs in a few seconds at most; this bounds a hang.
 set_tests_properties(${DEVELOPABLE_TESTS} PROPERTIES TIMEOUT 120)
+
+# A project of a user's, built against this package both ways: installed (cmake --install into a
+# temporary prefix, then find_package) and as a subdirectory; and the examples folder built on its
+# own against the installed package. Each builds and runs a program.
+if(DEVELOPABLE_APPROXIMATION_TEST_CONSUMER)
+  foreach(way install subdirectory examples)
+    add_test(NAME consumer_project_${way}
+             COMMAND ${CMAKE_COMMAND} -DWAY=${way} -DPACKAGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DPACKAGE_BINARY_DIR=${PROJECT_BINARY_DIR} -DCGAL_DIR=${CGAL_DIR}
+                     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${way}
+                     -DDEMO_MESH=${CGAL_DATA_DIR}/meshes/elephant.off
+                     -DCMAKE_GENERATOR=${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/build_and_run_consumer.cmake)
+    set_tests_properties(consumer_project_${way} PROPERTIES TIMEOUT 900)
+  endforeach()
+endif()
+
+# The named parameters and command-line options the code accepts are those the documentation lists.
+add_test(NAME documented_parameters_and_options
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/doc/Developable_approximation/check_documented_parameters.cmake)

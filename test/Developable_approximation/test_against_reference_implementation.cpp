@@ -316,14 +316,9 @@ int main()
   const Mesh blob = to_surface_mesh<K::Point_3>(make_blob(3));
   neighborhoods_match("noisy cylinder", cylinder);
   neighborhoods_match("blob", blob);
-#ifdef DEVELOPABLE_TEST_DATA_DIR
   Mesh fandisk;
-  const std::string file = std::string(DEVELOPABLE_TEST_DATA_DIR) + "/fandisk.off";
-  if(std::filesystem::exists(file) && CGAL::IO::read_polygon_mesh(file, fandisk))
-    neighborhoods_match("fandisk.off (CGAL demo data)", fandisk);
-  else
-    std::cout << "[skipped: " << file << " not found]\n";
-#endif
+  DA_CHECK(CGAL::IO::read_polygon_mesh(demo_mesh_path("fandisk.off"), fandisk));
+  neighborhoods_match("fandisk.off (CGAL demo data)", fandisk);
   full_run_matches("noisy cylinder", cylinder, false);
   full_run_matches("noisy cylinder", cylinder, true);
   full_run_matches("blob", blob, false);

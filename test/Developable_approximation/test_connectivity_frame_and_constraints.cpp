@@ -115,7 +115,7 @@ void constrained_vertices()
   }
   std::cout << "  " << number_fixed << " of " << num_vertices(mesh) << " vertices constrained\n";
   const std::vector<Vec> input = points_of(mesh);
-  const DA::Angle_defect_statistics before = defect_statistics(mesh);
+  const PMP::Angle_defect_statistics before = defect_statistics(mesh);
 
   const PMP::Developable_approximation_result result =
     PMP::developable_approximation(mesh, parameters(50).vertex_is_constrained_map(fixed));
@@ -143,7 +143,7 @@ void constrained_vertices()
 
   // The free vertices still remove most of the noise (measured: mean |defect| / 20.7; around the
   // pinned vertices the defect cannot vanish).
-  const DA::Angle_defect_statistics after = defect_statistics(mesh);
+  const PMP::Angle_defect_statistics after = defect_statistics(mesh);
   std::cout << "  |angle defect| before: " << before << "\n  |angle defect| after:  " << after << "\n";
   DA_CHECK_GE(before.mean / after.mean, 3.);
 }

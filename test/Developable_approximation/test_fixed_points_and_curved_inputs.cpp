@@ -73,24 +73,18 @@ void curved(const std::string& name, const Soup& soup, const Radius& radius, dou
 {
   section(name);
   Mesh mesh = to_surface_mesh<K::Point_3>(soup);
-  const DA::Angle_defect_statistics before = defect_statistics(mesh);
+  const PMP::Angle_defect_statistics before = defect_statistics(mesh);
   const PMP::Developable_approximation_result result = PMP::developable_approximation(mesh, full_flow());
   DA_CHECK_MSG(bool(result), describe(result));
-  const DA::Angle_defect_statistics after = defect_statistics(mesh);
+  const PMP::Angle_defect_statistics after = defect_statistics(mesh);
   std::cout << "  |angle defect| before: " << before << "\n  |angle defect| after:  " << after << "\n";
   DA_CHECK_GE(before.median / after.median, min_median_ratio);
 
   // Most vertices become (nearly) flat: the fraction of vertices whose |defect| is below a tenth
   // of the input's median.
-  auto flat_fraction = [&before](const std::vector<double>& defects) {
-    std::size_t flat = 0;
-    for(double d : defects)
-      if(std::abs(d) < 0.1 * before.median)
-        ++flat;
-    return double(flat) / double(defects.size());
-  };
-  const double flat_before = flat_fraction(DA::interior_angle_defects(to_surface_mesh<K::Point_3>(soup)));
-  const double flat_after = flat_fraction(DA::interior_angle_defects(mesh));
+  const auto flat = CGAL::parameters::angle_defect_threshold(0.1 * before.median);
+  const double flat_before = PMP::angle_defect_statistics(to_surface_mesh<K::Point_3>(soup), flat).developable_fraction;
+  const double flat_after = PMP::angle_defect_statistics(mesh, flat).developable_fraction;
   std::cout << "  fraction of vertices with |defect| < median_before / 10: " << flat_before << " -> "
             << flat_after << "\n";
   DA_CHECK_GE(flat_after, min_flat_fraction);

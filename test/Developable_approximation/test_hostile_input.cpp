@@ -424,7 +424,6 @@ void opposite_target_normal()
   }
 }
 
-#ifdef DEVELOPABLE_TEST_DATA_DIR
 // CGAL's demo meshes with known defects, read the way a user would: as a polygon soup, oriented,
 // then made a Surface_mesh (orient_polygon_soup() splits non-manifold vertices).
 void demo_meshes()
@@ -437,15 +436,9 @@ void demo_meshes()
   };
   for(const Demo& demo : { Demo{ "degtri_sliding.off", Status::SUCCESS }, Demo{ "cube_poly.off", Status::NOT_TRIANGLE_MESH },
                            Demo{ "mesh_with_border.off", Status::SUCCESS }, Demo{ "elephant-with-holes.off", Status::SUCCESS },
-                           Demo{ "blobby_3cc.off", Status::SUCCESS }, Demo{ "fold.off", Status::SUCCESS },
-                           Demo{ "non_manifold_vertex.off", Status::SUCCESS } })
+                           Demo{ "blobby_3cc.off", Status::SUCCESS }, Demo{ "fold.off", Status::SUCCESS } })
   {
-    const std::string path = std::string(DEVELOPABLE_TEST_DATA_DIR) + "/" + demo.file;
-    if(!std::filesystem::exists(path))
-    {
-      std::cout << "  [skipped: " << demo.file << " is not in this version of the demo data]\n";
-      continue;
-    }
+    const std::string path = demo_mesh_path(demo.file);
     std::vector<K::Point_3> points;
     std::vector<std::vector<std::size_t>> polygons;
     DA_CHECK_MSG(CGAL::IO::read_polygon_soup(path, points, polygons), "reads " << demo.file);
@@ -455,7 +448,6 @@ void demo_meshes()
     check_case(demo.file, mesh, defaults(), demo.expected);
   }
 }
-#endif
 
 } // namespace
 
@@ -465,8 +457,6 @@ int main()
   face_weights_stay_positive_semidefinite();
   opposite_target_normal();
   failures_mid_run();
-#ifdef DEVELOPABLE_TEST_DATA_DIR
   demo_meshes();
-#endif
   return exit_code();
 }

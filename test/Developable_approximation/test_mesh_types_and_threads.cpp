@@ -188,15 +188,10 @@ int main()
                                   to_surface_mesh<K::Point_3>(add_noise(make_blob(3, 0.3), 0.01)), 30);
   polyhedron_matches_surface_mesh("noisy cone (open), 1200 vertices, 30 iterations",
                                   to_surface_mesh<K::Point_3>(add_noise(make_cone(Cone(), 48, 24), 0.015)), 30);
-#ifdef DEVELOPABLE_TEST_DATA_DIR
-  const std::string elephant = std::string(DEVELOPABLE_TEST_DATA_DIR) + "/elephant.off";
   Mesh mesh;
-  if(std::ifstream(elephant).good() && CGAL::IO::read_polygon_mesh(elephant, mesh))
-    polyhedron_matches_surface_mesh("CGAL's elephant.off (" + std::to_string(num_vertices(mesh)) +
-                                      " vertices), 20 iterations", mesh, 20);
-  else
-    std::cout << "[skipped: " << elephant << " not found (CGAL demo data, Debian package libcgal-demo)]\n";
-#endif
+  DA_CHECK(CGAL::IO::read_polygon_mesh(demo_mesh_path("elephant.off"), mesh));
+  polyhedron_matches_surface_mesh("CGAL's elephant.off (" + std::to_string(num_vertices(mesh)) +
+                                    " vertices), 20 iterations", mesh, 20);
   polyhedron_with_constraints();
   simple_cartesian_matches_epick();
   thread_independence();

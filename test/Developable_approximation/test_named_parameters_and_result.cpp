@@ -3,8 +3,10 @@
 //   any start (a package parameter, a CGAL parameter, developable_approximation_parameters()),
 //   and every value takes effect;
 // - CGAL's vertex_point_map, geom_traits and sparse_linear_solver parameters are honoured;
-// - the result reports the iterations done, the convergence, and the last displacement in the
-//   normalised frame (the mesh scaled to a unit-diameter bounding sphere).
+// - the result reports the iterations done, the convergence, the final cone angle, the last
+//   displacement in the normalised frame (the mesh scaled to a unit-diameter bounding sphere) and
+//   the normalisation, which gives that displacement in the mesh's units;
+// - a stateful visitor passed with std::ref is the one called.
 
 #include "developable_test_meshes.h"
 
@@ -13,6 +15,7 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <functional>
 #include <type_traits>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -62,7 +65,6 @@ void compile_time()
   static_assert(is_package_pack<decltype(from_empty)>, "developable_approximation_parameters() starts a package chain");
   auto via_pmp = CGAL::Polygon_mesh_processing::parameters::initial_cone_angle(30).cone_angle_decay(0.9);
   static_assert(is_package_pack<decltype(via_pmp)>, "the PMP alias of CGAL::parameters has them too");
-  DA_CHECK(true); // reaching here means the chains above compiled
 }
 
 void chains_take_effect()
@@ -249,6 +251,19 @@ void result_fields()
   const double measured = max_distance(points_of(nine), points_of(ten)) * 0.5 / radius;
   DA_CHECK_MSG(std::abs(measured - r10.max_displacement) <= 1e-6 * r10.max_displacement,
                "displacement of the 10th iteration: reported " << r10.max_displacement << ", measured " << measured);
+  // The normalisation, so that the displacement can be read in the mesh's units.
+  const Vec reported_center{ r10.normalization_center[0], r10.normalization_center[1], r10.normalization_center[2] };
+  DA_CHECK_MSG((reported_center - center).norm() <= 1e-12 * center.norm() &&
+                 std::abs(r10.normalization_scale - 0.5 / radius) <= 1e-12 * r10.normalization_scale,
+               "centre " << reported_center.transpose() << " (expected " << center.transpose() << "), scale "
+                         << r10.normalization_scale << " (expected " << 0.5 / radius << ")");
+  const double measured_in_mesh_units = max_distance(points_of(nine), points_of(ten));
+  DA_CHECK_MSG(std::abs(r10.max_displacement_in_mesh_units() - measured_in_mesh_units) <= 1e-6 * measured_in_mesh_units,
+               "displacement in the mesh's units: reported " << r10.max_displacement_in_mesh_units() << ", measured "
+                                                             << measured_in_mesh_units);
+  // 25 * 0.95^9: the cone angle of the 10th iteration.
+  DA_CHECK_MSG(std::abs(r10.final_cone_angle - 25 * std::pow(0.95, 9)) < 1e-12,
+               "final cone angle " << r10.final_cone_angle);
 
   // A threshold above that displacement stops the run there.
   Mesh stops = input;
@@ -264,10 +279,40 @@ void result_fields()
                describe(r) << ", first iteration below the threshold: " << first_below + 1);
 }
 
+// A visitor with state, passed with std::ref: the caller's object sees every iteration (passed by
+// value, a copy would).
+struct Counting_visitor
+{
+  std::size_t calls = 0;
+  double last_cone_angle = 0;
+  bool operator()(const Iteration& it)
+  {
+    ++calls;
+    last_cone_angle = it.cone_angle;
+    return true;
+  }
+};
+
+void stateful_visitor()
+{
+  section("a stateful visitor passed with std::ref");
+  Mesh mesh = noisy_cylinder();
+  Counting_visitor counter;
+  const PMP::Developable_approximation_result r = PMP::developable_approximation(
+    mesh, CGAL::parameters::convergence_threshold(0).number_of_iterations(6).visitor(std::ref(counter)));
+  DA_CHECK_MSG(r && counter.calls == 6 && counter.last_cone_angle == r.final_cone_angle,
+               describe(r) << "; the visitor counted " << counter.calls << " calls, last cone angle "
+                           << counter.last_cone_angle << ", result " << r.final_cone_angle);
+  Counting_visitor copied;
+  PMP::developable_approximation(mesh, CGAL::parameters::number_of_iterations(2).visitor(copied));
+  std::cout << "  passed by value, the caller's visitor counted " << copied.calls << " calls (a copy was called)\n";
+}
+
 } // namespace
 
 int main()
 {
+  stateful_visitor();
   compile_time();
   chains_take_effect();
   cgal_parameters();

@@ -61,10 +61,10 @@ void noisy_cylinder()
 {
   section("noisy cylinder: 48 x 24 grid, radius 1, height 2, noise +-0.015 along the normals");
   Mesh mesh = to_surface_mesh<K::Point_3>(add_noise(make_cylinder(48, 24), noise));
-  const DA::Angle_defect_statistics before = defect_statistics(mesh);
+  const PMP::Angle_defect_statistics before = defect_statistics(mesh);
   const PMP::Developable_approximation_result result = run(mesh, noisy_parameters());
   DA_CHECK_EQ(result.number_of_iterations, std::size_t(100));
-  const DA::Angle_defect_statistics after = defect_statistics(mesh);
+  const PMP::Angle_defect_statistics after = defect_statistics(mesh);
   std::cout << "  |angle defect| before: " << before << "\n  |angle defect| after:  " << after << "\n";
 
   // Measured: mean 0.0356 -> 1.06e-4 (x337), median 0.0290 -> 7.7e-5 (x374), max 0.226 -> 6.8e-4.
@@ -98,10 +98,10 @@ void noisy_cone()
   section("noisy truncated cone: 48 x 24 grid, radius 1 -> 0.3, apex (0, 0, 2), noise +-0.015");
   const Cone cone; // rho = 1 - z / 2, z in [0, 1.4]
   Mesh mesh = to_surface_mesh<K::Point_3>(add_noise(make_cone(cone, 48, 24), noise));
-  const DA::Angle_defect_statistics before = defect_statistics(mesh);
+  const PMP::Angle_defect_statistics before = defect_statistics(mesh);
   const Generator_fit fit_before = fit_generator(points_of(mesh));
   run(mesh, noisy_parameters());
-  const DA::Angle_defect_statistics after = defect_statistics(mesh);
+  const PMP::Angle_defect_statistics after = defect_statistics(mesh);
   std::cout << "  |angle defect| before: " << before << "\n  |angle defect| after:  " << after << "\n";
 
   // Measured: mean 0.0594 -> 2.4e-4 (x243), median 0.0443 -> 1.8e-4 (x250), max 0.54 -> 0.003.

@@ -7,11 +7,12 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_H
 #define CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_H
 
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/developability_flow.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/input_checks.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/named_parameters.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/user_coordinates.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -31,17 +32,11 @@ namespace Polygon_mesh_processing {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 namespace Developable_approximation {
+
 struct Continue_always
 {
   bool operator()(const Developable_approximation_iteration&) const { return true; }
 };
-} // namespace Developable_approximation
-} // namespace internal
-/// \endcond
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-namespace Developable_approximation {
 
 // The whole run with `settings` given explicitly (the named parameters give the rest), so that
 // the benchmark can measure the choices of `Settings` that are not named parameters.
@@ -56,13 +51,10 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
 #endif
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  namespace impl = internal::Developable_approximation;
 
-  typedef boost::graph_traits<TriangleMesh> Graph_traits;
-  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
   typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::type Vertex_point_map;
-  typedef typename boost::property_traits<Vertex_point_map>::value_type Point;
   typedef typename CGAL::internal_np::Lookup_named_param_def<
     CGAL::internal_np::vertex_is_constrained_t, NamedParameters,
     Static_boolean_property_map<vertex_descriptor, false> >::type Vertex_is_constrained_map;
@@ -70,82 +62,35 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
     Eigen::SimplicialLDLT<typename CGAL::Eigen_sparse_matrix<double>::EigenType> > Default_solver;
   typedef typename GetSolver<NamedParameters, Default_solver>::type Sparse_solver;
   typedef typename CGAL::internal_np::Lookup_named_param_def<
-    CGAL::internal_np::visitor_t, NamedParameters, impl::Continue_always>::type Visitor;
+    CGAL::internal_np::visitor_t, NamedParameters, Continue_always>::type Visitor;
 
   const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
   const Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                                 get_property_map(CGAL::vertex_point, tmesh));
   const Vertex_is_constrained_map is_constrained =
     choose_parameter<Vertex_is_constrained_map>(get_parameter(np, CGAL::internal_np::vertex_is_constrained));
-  Visitor visitor = choose_parameter<Visitor>(get_parameter(np, CGAL::internal_np::visitor));
 
   Developable_approximation_result result;
-  const std::string invalid = settings.first_invalid_value();
-  if(!invalid.empty())
-  {
-    result.status = Developable_approximation_status::INVALID_PARAMETER;
-    result.message = invalid;
-    return result;
-  }
-  if(!impl::check_input_mesh(tmesh, vpm, gt, result))
+  if(!check_settings(settings, result) || !check_input_mesh(tmesh, vpm, gt, result))
     return result;
 
   // Dense indices in the order of vertices(tmesh) and faces(tmesh): they serve any mesh type,
   // and are gone (with the temporary properties) when the function returns.
   auto vertex_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
   auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), tmesh);
-  const impl::Indexed_mesh mesh =
-    impl::make_indexed_mesh(tmesh, vpm, is_constrained, vertex_index, face_index, gt);
-  if(settings.position_weight == 0 && !impl::every_component_has_a_constrained_vertex(mesh))
-  {
-    result.status = Developable_approximation_status::INVALID_PARAMETER;
-    result.message = "named parameter position_weight = 0 requires a constrained vertex in every "
-                     "connected component of the mesh (otherwise the system is singular)";
+  const Indexed_mesh mesh = make_indexed_mesh(tmesh, vpm, is_constrained, vertex_index, face_index, gt);
+  report_normalization(mesh.normalization, result);
+  Settings resolved;
+  if(!resolve_settings(settings, mesh, resolved, result))
     return result;
-  }
-
-  impl::Settings resolved = settings;
-  if(settings.relative_radius_given)
-  {
-    resolved.neighborhood_radius = settings.neighborhood_radius_in_edge_lengths * impl::mean_edge_length(mesh);
-    if(!(resolved.neighborhood_radius > 0) || !std::isfinite(resolved.neighborhood_radius))
-    {
-      result.status = Developable_approximation_status::INVALID_PARAMETER;
-      result.message = "named parameter neighborhood_radius_in_edge_lengths gives no positive radius on this mesh";
-      return result;
-    }
-  }
 
   const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
-  impl::Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, resolved, solver);
-  if(!flow.set_up(result))
-    return result;
-  flow.run(visitor, result);
-  if(!result)
-    return result;
-
-  // Back to the user's frame, checked before anything is written.
-  const std::vector<Eigen::Vector3d>& moved = flow.points();
-  std::vector<Eigen::Vector3d> user_points(moved.size());
-  for(std::size_t i = 0; i < moved.size(); ++i)
-  {
-    user_points[i] = mesh.normalization.to_user(moved[i]);
-    if(!user_points[i].allFinite())
-    {
-      result = Developable_approximation_result();
-      result.status = Developable_approximation_status::SOLVE_FAILED;
-      result.message = "the result overflows the range of double in the mesh's coordinates";
-      return result;
-    }
-  }
-  // A vertex that did not move (constrained, or no iteration done) keeps its exact point rather
-  // than the round trip through the normalised frame.
-  for(vertex_descriptor v : vertices(tmesh))
-  {
-    const std::size_t i = get(vertex_index, v);
-    if(moved[i] != mesh.points[i])
-      put(vpm, v, Point(user_points[i].x(), user_points[i].y(), user_points[i].z()));
-  }
+  Visitor visitor = choose_parameter<Visitor>(get_parameter(np, CGAL::internal_np::visitor));
+  Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, resolved, solver);
+  if(flow.set_up(result))
+    flow.run(visitor, result);
+  if(result)
+    write_points_back(flow.points(), mesh, tmesh, vpm, vertex_index, result);
   return result;
 }
 

@@ -9,7 +9,7 @@
 #define DEVELOPABLE_TEST_MESHES_H
 
 #include <CGAL/Polygon_mesh_processing/developable_approximation.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/angle_defects.h>
+#include <CGAL/Polygon_mesh_processing/angle_defects.h>
 
 #include <CGAL/Surface_mesh.h>
 
@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <random>
@@ -361,16 +362,25 @@ inline double max_distance(const std::vector<Vec>& a, const std::vector<Vec>& b)
 }
 
 template <typename Mesh>
-DA::Angle_defect_statistics defect_statistics(const Mesh& m)
+PMP::Angle_defect_statistics defect_statistics(const Mesh& m)
 {
-  return DA::Angle_defect_statistics::of(DA::interior_angle_defects(m));
+  return PMP::angle_defect_statistics(m);
 }
 
 // A shorthand for the reports.
-inline std::ostream& operator<<(std::ostream& out, const DA::Angle_defect_statistics& s)
+inline std::ostream& operator<<(std::ostream& out, const PMP::Angle_defect_statistics& s)
 {
   return out << "mean " << s.mean << " median " << s.median << " p90 " << s.percentile_90
-             << " max " << s.max << " (" << s.count << " vertices)";
+             << " max " << s.max << " (" << s.number_of_interior_vertices << " vertices)";
+}
+
+// The path of one of CGAL's demo meshes (Debian package libcgal-demo, unpacked by the build and
+// found through CGAL::data_file_path()). A missing file fails the test: the set-up installs them.
+inline std::string demo_mesh_path(const std::string& name)
+{
+  const std::string path = CGAL::data_file_path("meshes/" + name);
+  DA_CHECK_MSG(std::ifstream(path).good(), "CGAL's demo mesh " << path << " exists (set CGAL_DATA_DIR to CGAL's data folder)");
+  return path;
 }
 
 inline std::string describe(const PMP::Developable_approximation_result& r)

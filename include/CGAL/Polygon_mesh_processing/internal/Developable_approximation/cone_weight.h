@@ -4,8 +4,10 @@
 // The weight of eq. 2, w(d) = exp(-(acos(d) / (omega sigma))^2) for the cosine d = n_f . n_g of a
 // face of the neighbourhood, evaluated by a polynomial in d instead of acos and exp.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_CONE_WEIGHT_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_CONE_WEIGHT_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_CONE_WEIGHT_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_CONE_WEIGHT_H
+
+#include <CGAL/number_type_config.h>
 
 #include <algorithm>
 #include <array>
@@ -34,7 +36,7 @@ public:
   Cone_weight(double cone_angle, double falloff)
     : m_inverse_scale(1. / (cone_angle * falloff))
   {
-    const double low = std::cos((std::min)(cone_angle, 3.14159265358979323846));
+    const double low = std::cos((std::min)(cone_angle, CGAL_PI));
     m_center = 0.5 * (1. + low);
     m_inverse_half_width = low < 1. ? 2. / (1. - low) : 0.;
     if(!(m_inverse_half_width > 0) || !std::isfinite(m_inverse_half_width))
@@ -122,15 +124,14 @@ private:
   bool interpolate(int degree, double low)
   {
     const int n = degree + 1;
-    const double pi = 3.14159265358979323846;
     std::array<double, max_degree + 1> values{}, chebyshev{};
     for(int j = 0; j < n; ++j)
-      values[j] = exact(m_center + std::cos(pi * (j + 0.5) / n) / m_inverse_half_width);
+      values[j] = exact(m_center + std::cos(CGAL_PI * (j + 0.5) / n) / m_inverse_half_width);
     for(int k = 0; k < n; ++k)
     {
       double sum = 0;
       for(int j = 0; j < n; ++j)
-        sum += values[j] * std::cos(pi * k * (j + 0.5) / n);
+        sum += values[j] * std::cos(CGAL_PI * k * (j + 0.5) / n);
       chebyshev[k] = (k == 0 ? 1. : 2.) * sum / n;
     }
     // T_k as monomials, by T_{k+1} = 2t T_k - T_{k-1}.
@@ -177,4 +178,4 @@ private:
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_CONE_WEIGHT_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_CONE_WEIGHT_H

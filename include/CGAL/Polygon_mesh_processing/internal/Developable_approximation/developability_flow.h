@@ -5,15 +5,17 @@
 // per iteration thin the Gauss image (local step) and stitch the rotated triangles (global step),
 // with the cone angle of eq. 3, until the iteration count or the convergence test stops it.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_DEVELOPABILITY_FLOW_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_DEVELOPABILITY_FLOW_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_DEVELOPABILITY_FLOW_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_DEVELOPABILITY_FLOW_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/gauss_image_thinning.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/poisson_stitching.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/result.h>
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
+
+#include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
 
@@ -66,6 +68,7 @@ public:
       }
       result.number_of_iterations = report.iteration;
       result.max_displacement = report.max_displacement;
+      result.final_cone_angle = report.cone_angle;
       if(m_settings.convergence_threshold > 0 && report.max_displacement < m_settings.convergence_threshold)
         result.converged = true;
       if(!visitor(static_cast<const Developable_approximation_iteration&>(report)))
@@ -103,7 +106,7 @@ private:
     const Clock::time_point end = Clock::now();
 
     report.iteration = k + 1;
-    report.cone_angle = omega * (180. / 3.14159265358979323846);
+    report.cone_angle = omega * (180. / CGAL_PI);
     report.max_displacement = max_displacement;
     report.mean_neighborhood_size = double(total_size) / double(m_mesh.faces.size());
     report.neighborhood_seconds = std::chrono::duration<double>(collected - start).count();
@@ -136,4 +139,4 @@ private:
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_DEVELOPABILITY_FLOW_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_DEVELOPABILITY_FLOW_H

@@ -4,8 +4,8 @@
 // Per-face normals, barycentres and areas of an iterate: what both the local step (the search
 // and the fit) and the global step (the rotations) read.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
@@ -64,4 +64,4 @@ struct Face_geometry
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H

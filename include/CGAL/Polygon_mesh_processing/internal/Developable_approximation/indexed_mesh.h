@@ -6,8 +6,8 @@
 // the face adjacency of the neighbourhood search. It is built once through BGL, so the hot loops
 // neither call property maps nor allocate.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INDEXED_MESH_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INDEXED_MESH_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_INDEXED_MESH_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_INDEXED_MESH_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
 
@@ -160,64 +160,62 @@ inline std::vector<Index> renumber_vertices(Indexed_mesh& m)
   return new_index;
 }
 
-// Builds the indexed copy. `vertex_index` and `face_index` are writable maps: `face_index`
-// receives the positions in `faces(tmesh)`, and `vertex_index` the internal index of each vertex
-// (`points[get(vertex_index, v)]` is v's point). All orders derive from the order of
-// `vertices(tmesh)` and `faces(tmesh)` and the geometry only, so that two meshes built the same
-// way (a Surface_mesh and a Polyhedron_3 read from one file) get the same indices.
-// Preconditions (checked by the caller): a valid, non-empty triangle mesh with finite coordinates
-// (isolated vertices allowed).
-template <typename TriangleMesh, typename VertexPointMap, typename VertexIsConstrainedMap,
-          typename VertexIndexMap, typename FaceIndexMap, typename GeomTraits>
-Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
-                               const VertexPointMap& vpm,
-                               const VertexIsConstrainedMap& is_constrained,
-                               VertexIndexMap& vertex_index,
-                               FaceIndexMap& face_index,
-                               const GeomTraits& gt)
-{
-  typedef boost::graph_traits<TriangleMesh> GT;
-  typedef typename GT::vertex_descriptor vertex_descriptor;
-  typedef typename GT::halfedge_descriptor halfedge_descriptor;
-  typedef typename GT::face_descriptor face_descriptor;
+// The steps of make_indexed_mesh(), in order.
 
-  Indexed_mesh m;
+// The points and constrained flags, in the order of vertices(tmesh), which `vertex_index` records.
+template <typename TriangleMesh, typename VertexPointMap, typename VertexIsConstrainedMap,
+          typename VertexIndexMap, typename GeomTraits>
+void copy_vertices(const TriangleMesh& tmesh, const VertexPointMap& vpm,
+                   const VertexIsConstrainedMap& is_constrained, VertexIndexMap& vertex_index,
+                   const GeomTraits& gt, Indexed_mesh& m)
+{
   const auto x = gt.compute_x_3_object();
   const auto y = gt.compute_y_3_object();
   const auto z = gt.compute_z_3_object();
-
   Index i = 0;
-  for(vertex_descriptor v : vertices(tmesh))
+  for(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v : vertices(tmesh))
   {
     put(vertex_index, v, i++);
     const auto p = get(vpm, v);
     m.points.emplace_back(CGAL::to_double(x(p)), CGAL::to_double(y(p)), CGAL::to_double(z(p)));
     m.is_constrained.push_back(get(is_constrained, v) ? 1 : 0);
   }
+}
 
-  std::vector<Triangle> user_triangles;
+// The triangles in the order of faces(tmesh), which `face_index` records. Each starts at its
+// smallest vertex index (same orientation), and later every row is sorted by index: the order of
+// all sums then depends on the element order only, not on which halfedge the data structure
+// stores for a face or a vertex, so Surface_mesh and Polyhedron_3 agree bit for bit.
+template <typename TriangleMesh, typename VertexIndexMap, typename FaceIndexMap>
+std::vector<Triangle> user_triangles(const TriangleMesh& tmesh, const VertexIndexMap& vertex_index,
+                                     FaceIndexMap& face_index)
+{
+  std::vector<Triangle> triangles;
+  triangles.reserve(num_faces(tmesh));
   Index fi = 0;
-  for(face_descriptor f : faces(tmesh))
+  for(typename boost::graph_traits<TriangleMesh>::face_descriptor f : faces(tmesh))
   {
     put(face_index, f, fi++);
     Triangle t;
     int k = 0;
-    for(vertex_descriptor v : vertices_around_face(halfedge(f, tmesh), tmesh))
+    for(auto v : vertices_around_face(halfedge(f, tmesh), tmesh))
       t[k++] = static_cast<Index>(get(vertex_index, v));
-    // Start at the smallest index (same orientation), and below sort every row by index: the
-    // order of all sums then depends on the element order only, not on which halfedge the data
-    // structure stores for a face or a vertex, so Surface_mesh and Polyhedron_3 agree bit for bit.
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-    user_triangles.push_back(t);
+    triangles.push_back(t);
   }
+  return triangles;
+}
 
-  // Isolated vertices (of no face) take no part: they are held fixed, keep their exact point and
-  // sit at the origin of the normalised frame, so that a far or huge one changes nothing.
+// Moves the points into the frame of the paper: the centroid of the vertices of the faces at the
+// origin, their farthest at distance 0.5. Isolated vertices (of no face) take no part: they are
+// held fixed, keep their exact point and sit at the origin, so that a far or huge one changes
+// nothing.
+inline void normalize(const std::vector<Triangle>& triangles, Indexed_mesh& m)
+{
   std::vector<char> of_a_face(m.points.size(), 0);
-  for(const Triangle& t : user_triangles)
+  for(const Triangle& t : triangles)
     for(Index v : t)
       of_a_face[v] = 1;
-  // Normalisation: the centroid of the vertices of the faces, and their farthest distance from it.
   Normalization& n = m.normalization;
   std::size_t count = 0;
   for(std::size_t v = 0; v < m.points.size(); ++v)
@@ -240,18 +238,22 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
       m.points[v] = Eigen::Vector3d::Zero();
       m.is_constrained[v] = 1;
     }
+}
 
-  // Internal face order: CGAL's Hilbert sort of the barycentres (deterministic: the median
-  // policy depends on the input sequence only).
+// Stores the triangles in the order of CGAL's Hilbert sort of their barycentres (deterministic:
+// the median policy depends on the input sequence only). Returns the internal index of each
+// user face.
+inline std::vector<Index> order_faces_along_hilbert_curve(const std::vector<Triangle>& triangles, Indexed_mesh& m)
+{
   typedef CGAL::Simple_cartesian<double> Sort_kernel;
   std::vector<Sort_kernel::Point_3> barycenters;
-  barycenters.reserve(user_triangles.size());
-  for(const Triangle& t : user_triangles)
+  barycenters.reserve(triangles.size());
+  for(const Triangle& t : triangles)
   {
     const Eigen::Vector3d b = (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]) / 3.;
     barycenters.emplace_back(b.x(), b.y(), b.z());
   }
-  std::vector<std::size_t> order(user_triangles.size());
+  std::vector<std::size_t> order(triangles.size());
   for(std::size_t f = 0; f < order.size(); ++f)
     order[f] = f;
   typedef CGAL::Spatial_sort_traits_adapter_3<
@@ -262,33 +264,41 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
   m.user_face.resize(order.size());
   for(std::size_t f = 0; f < order.size(); ++f)
   {
-    m.faces[f] = user_triangles[order[f]];
+    m.faces[f] = triangles[order[f]];
     m.user_face[f] = static_cast<Index>(order[f]);
     internal_face[order[f]] = static_cast<Index>(f);
   }
+  return internal_face;
+}
 
-  // Adjacency, once, by BGL traversal: the face across each edge.
+// The face across each edge, by BGL traversal.
+template <typename TriangleMesh, typename VertexIndexMap, typename FaceIndexMap>
+void find_faces_across_edges(const TriangleMesh& tmesh, const VertexIndexMap& vertex_index,
+                             const FaceIndexMap& face_index, const std::vector<Index>& internal_face,
+                             Indexed_mesh& m)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
   m.across.assign(m.faces.size(), { no_face, no_face, no_face });
-  for(face_descriptor f : faces(tmesh))
+  for(typename GT::face_descriptor f : faces(tmesh))
   {
-    const Index fi_internal = internal_face[get(face_index, f)];
-    const Triangle& t = m.faces[fi_internal];
-    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tmesh), tmesh))
+    const Index fi = internal_face[get(face_index, f)];
+    const Triangle& t = m.faces[fi];
+    for(typename GT::halfedge_descriptor h : halfedges_around_face(halfedge(f, tmesh), tmesh))
     {
-      const face_descriptor g = face(opposite(h, tmesh), tmesh);
+      const typename GT::face_descriptor g = face(opposite(h, tmesh), tmesh);
       if(g == GT::null_face())
         continue;
       const Index source_index = static_cast<Index>(get(vertex_index, source(h, tmesh)));
       const int k = int(std::find(t.begin(), t.end(), source_index) - t.begin());
-      m.across[fi_internal][k] = internal_face[get(face_index, g)];
+      m.across[fi][k] = internal_face[get(face_index, g)];
     }
   }
-  group_into_patches(m, max_patch_size);
-  const std::vector<Index> new_vertex_index = renumber_vertices(m);
-  for(vertex_descriptor v : vertices(tmesh))
-    put(vertex_index, v, new_vertex_index[get(vertex_index, v)]);
-  // The faces around each vertex, from the triangles themselves (every incident face is listed,
-  // also around a non-manifold vertex).
+}
+
+// The faces around each vertex, from the triangles themselves (every incident face is listed,
+// also around a non-manifold vertex), each row in increasing order.
+inline void list_faces_around_vertices(Indexed_mesh& m)
+{
   std::vector<Index> degree(m.points.size() + 1, 0);
   for(const Triangle& t : m.faces)
     for(Index v : t)
@@ -301,6 +311,35 @@ Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
   for(std::size_t f = 0; f < m.faces.size(); ++f) // increasing f: every row comes out sorted
     for(Index v : m.faces[f])
       m.vertex_faces.entries[fill[v]++] = static_cast<Index>(f);
+}
+
+// Builds the indexed copy. `vertex_index` and `face_index` are writable maps: `face_index`
+// receives the positions in `faces(tmesh)`, and `vertex_index` the internal index of each vertex
+// (`points[get(vertex_index, v)]` is v's point). All orders derive from the order of
+// `vertices(tmesh)` and `faces(tmesh)` and the geometry only, so that two meshes built the same
+// way (a Surface_mesh and a Polyhedron_3 read from one file) get the same indices.
+// Preconditions (checked by the caller): a valid, non-empty triangle mesh with finite coordinates
+// (isolated vertices allowed).
+template <typename TriangleMesh, typename VertexPointMap, typename VertexIsConstrainedMap,
+          typename VertexIndexMap, typename FaceIndexMap, typename GeomTraits>
+Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
+                               const VertexPointMap& vpm,
+                               const VertexIsConstrainedMap& is_constrained,
+                               VertexIndexMap& vertex_index,
+                               FaceIndexMap& face_index,
+                               const GeomTraits& gt)
+{
+  Indexed_mesh m;
+  copy_vertices(tmesh, vpm, is_constrained, vertex_index, gt, m);
+  const std::vector<Triangle> triangles = user_triangles(tmesh, vertex_index, face_index);
+  normalize(triangles, m);
+  const std::vector<Index> internal_face = order_faces_along_hilbert_curve(triangles, m);
+  find_faces_across_edges(tmesh, vertex_index, face_index, internal_face, m);
+  group_into_patches(m, max_patch_size);
+  const std::vector<Index> new_vertex_index = renumber_vertices(m);
+  for(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v : vertices(tmesh))
+    put(vertex_index, v, new_vertex_index[get(vertex_index, v)]);
+  list_faces_around_vertices(m);
   return m;
 }
 
@@ -345,4 +384,4 @@ inline bool every_component_has_a_constrained_vertex(const Indexed_mesh& m)
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INDEXED_MESH_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_INDEXED_MESH_H

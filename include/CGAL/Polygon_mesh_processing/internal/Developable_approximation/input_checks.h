@@ -1,15 +1,17 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Refuses, with a status and a sentence, the meshes the method cannot process, before anything is
-// computed or written: empty, non-triangle, invalid or non-finite input. Non-manifold vertices
-// (where the halfedge structure holds them), isolated vertices and degenerate faces are processed,
-// not refused.
+// Refuses, with a status and a sentence, the parameters and meshes the method cannot process,
+// before anything is computed or written: values out of range, empty, non-triangle, invalid or
+// non-finite input. Non-manifold vertices (where the halfedge structure holds them), isolated
+// vertices and degenerate faces are processed, not refused.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/result.h>
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/without_isolated_vertices.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -26,28 +28,58 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
+inline bool refuse(Developable_approximation_result& result, Developable_approximation_status status,
+                   const std::string& message)
+{
+  result.status = status;
+  result.message = message;
+  return false;
+}
+
+// The values of the named parameters, each in its range.
+inline bool check_settings(const Settings& settings, Developable_approximation_result& result)
+{
+  const std::string invalid = settings.first_invalid_value();
+  return invalid.empty() || refuse(result, Developable_approximation_status::INVALID_PARAMETER, invalid);
+}
+
+// The settings that depend on the mesh: the radius given in edge lengths becomes a radius, and a
+// run without data term needs a fixed vertex in each component.
+inline bool resolve_settings(const Settings& settings, const Indexed_mesh& mesh, Settings& resolved,
+                             Developable_approximation_result& result)
+{
+  resolved = settings;
+  if(settings.position_weight == 0 && !every_component_has_a_constrained_vertex(mesh))
+    return refuse(result, Developable_approximation_status::INVALID_PARAMETER,
+                  "named parameter position_weight = 0 requires a constrained vertex in every "
+                  "connected component of the mesh (otherwise the system is singular)");
+  if(settings.relative_radius_given)
+  {
+    resolved.neighborhood_radius = settings.neighborhood_radius_in_edge_lengths * mean_edge_length(mesh);
+    if(!(resolved.neighborhood_radius > 0) || !std::isfinite(resolved.neighborhood_radius))
+      return refuse(result, Developable_approximation_status::INVALID_PARAMETER,
+                    "named parameter neighborhood_radius_in_edge_lengths gives no positive radius on this mesh");
+  }
+  return true;
+}
+
 template <typename TriangleMesh, typename VertexPointMap, typename GeomTraits>
 bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, const GeomTraits& gt,
                       Developable_approximation_result& result)
 {
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
-  auto refuse = [&result](Developable_approximation_status status, const std::string& message) {
-    result.status = status;
-    result.message = message;
-    return false;
-  };
 
   if(faces(tmesh).empty())
-    return refuse(Developable_approximation_status::EMPTY_MESH, "the mesh has no face");
+    return refuse(result, Developable_approximation_status::EMPTY_MESH, "the mesh has no face");
   // Eigen's sparse matrices index with int.
   if(num_vertices(tmesh) >= std::size_t((std::numeric_limits<int>::max)()) ||
      num_faces(tmesh) >= std::size_t((std::numeric_limits<int>::max)()))
-    return refuse(Developable_approximation_status::INVALID_MESH,
+    return refuse(result, Developable_approximation_status::INVALID_MESH,
                   "the mesh has 2^31 or more vertices or faces");
   // Before anything walks around faces: a broken structure can make such walks endless.
   // Isolated vertices are allowed (they are left where they are).
   if(!is_valid_polygon_mesh_but_isolated_vertices(tmesh))
-    return refuse(Developable_approximation_status::INVALID_MESH,
+    return refuse(result, Developable_approximation_status::INVALID_MESH,
                   "the halfedge structure of the mesh is not valid (CGAL::is_valid_polygon_mesh())");
   // As CGAL::is_triangle_mesh(), but saying which face (the structure is valid: walks end).
   std::size_t position = 0, non_triangles = 0, first_position = 0, first_sides = 0;
@@ -62,7 +94,7 @@ bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, cons
     ++position;
   }
   if(non_triangles > 0)
-    return refuse(Developable_approximation_status::NOT_TRIANGLE_MESH,
+    return refuse(result, Developable_approximation_status::NOT_TRIANGLE_MESH,
                   std::to_string(non_triangles) + " face" + (non_triangles > 1 ? "s are not triangles" : " is not a triangle") +
                     ", the first at position " + std::to_string(first_position) +
                     " in faces(mesh), with " + std::to_string(first_sides) +
@@ -77,7 +109,7 @@ bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, cons
     const auto p = get(vpm, v);
     if(!std::isfinite(CGAL::to_double(x(p))) || !std::isfinite(CGAL::to_double(y(p))) ||
        !std::isfinite(CGAL::to_double(z(p))))
-      return refuse(Developable_approximation_status::NON_FINITE_COORDINATES,
+      return refuse(result, Developable_approximation_status::NON_FINITE_COORDINATES,
                     "the vertex at position " + std::to_string(vertex_position) +
                       " in vertices(mesh) has a NaN or infinite coordinate");
     ++vertex_position;
@@ -91,4 +123,4 @@ bool check_input_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, cons
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_INPUT_CHECKS_H

@@ -4,8 +4,8 @@
 // Back-substitution with Eigen's SimplicialLDLT factorisation for several right-hand sides in one
 // pass over the factor: the global step solves for x, y and z with the same matrix.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_LDLT_COLUMN_SOLVE_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_LDLT_COLUMN_SOLVE_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_LDLT_COLUMN_SOLVE_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_LDLT_COLUMN_SOLVE_H
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -117,4 +117,4 @@ bool solve_columns(const Eigen::SimplicialLDLT<MatrixType, UpLo, Ordering>& ldlt
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_LDLT_COLUMN_SOLVE_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_LDLT_COLUMN_SOLVE_H

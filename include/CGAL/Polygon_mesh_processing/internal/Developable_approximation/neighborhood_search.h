@@ -5,13 +5,15 @@
 // share a vertex (or an edge) with each other, whose barycentre is within r of f's and whose
 // normal is within omega of n_f.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_NEIGHBORHOOD_SEARCH_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_NEIGHBORHOOD_SEARCH_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_NEIGHBORHOOD_SEARCH_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_NEIGHBORHOOD_SEARCH_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/patch_graph.h>
+
+#include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
 
@@ -120,7 +122,6 @@ public:
   {
     const double r = m_radius;
     const double margin = 1e-9;
-    const double pi = 3.14159265358979323846;
     m_squared_radius = r * r;
     m_cos_cone_angle = std::cos(cone_angle);
     parallel_loop<ConcurrencyTag>(m_bounds.size(), 256, [&](std::size_t begin, std::size_t end) {
@@ -168,7 +169,7 @@ public:
         b.inside_squared_distance = inside > 0 && !degenerate ? inside * inside : -1;
         b.outside_squared_distance = outside * outside;
         b.inside_cosine = beta < cone_angle && !degenerate ? std::cos(cone_angle - beta) + margin : 2;
-        b.outside_cosine = cone_angle + beta < pi ? std::cos(cone_angle + beta) - margin : -2;
+        b.outside_cosine = cone_angle + beta < CGAL_PI ? std::cos(cone_angle + beta) - margin : -2;
       }
     });
   }
@@ -392,4 +393,4 @@ private:
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_NEIGHBORHOOD_SEARCH_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_NEIGHBORHOOD_SEARCH_H

@@ -4,8 +4,8 @@
 // A loop over an index range that runs in parallel with TBB when the concurrency tag asks for it.
 // Bodies write to disjoint elements only, so the result never depends on the number of threads.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_PARALLEL_LOOP_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_PARALLEL_LOOP_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_PARALLEL_LOOP_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_PARALLEL_LOOP_H
 
 #include <CGAL/tags.h>
 
@@ -53,4 +53,4 @@ void parallel_loop(std::size_t n, std::size_t grain, const Body& body)
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_PARALLEL_LOOP_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_PARALLEL_LOOP_H

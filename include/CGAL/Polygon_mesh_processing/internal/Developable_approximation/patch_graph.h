@@ -5,8 +5,8 @@
 // mesh: the search then floods a set of faces with a few word operations per face instead of
 // following and marking one face at a time.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_PATCH_GRAPH_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_PATCH_GRAPH_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_PATCH_GRAPH_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_PATCH_GRAPH_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
@@ -145,4 +145,4 @@ struct Patch_graph
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_PATCH_GRAPH_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_PATCH_GRAPH_H

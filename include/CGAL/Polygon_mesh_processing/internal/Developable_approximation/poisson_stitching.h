@@ -7,8 +7,8 @@
 // for the free vertices, with L, M and the cotangent weights of the *initial* mesh, so that the
 // matrix is factored once and each iteration costs one right-hand side and three back-solves.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
@@ -140,101 +140,16 @@ public:
   // cannot factor it.
   bool factor()
   {
-    const std::vector<Eigen::Vector3d>& x = m_mesh.points;
-    const std::size_t nv = x.size();
-    const std::size_t nf = m_mesh.faces.size();
-
-    // Half cotangent weight of each edge of each face (w_ij of eq. 4): entry k of a face
-    // belongs to the edge opposite corner k.
-    m_half_cotangents.resize(nf);
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(12 * nf);
-    m_mass.assign(nv, 0.);
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      const Triangle& t = m_mesh.faces[f];
-      for(int k = 0; k < 3; ++k)
-      {
-        const Index a = t[k], i = t[(k + 1) % 3], j = t[(k + 2) % 3];
-        m_half_cotangents[f][k] = 0.5 * clamped_cotangent(x[i], x[a], x[j]);
-      }
-      make_positive_semidefinite(m_half_cotangents[f]);
-      for(int k = 0; k < 3; ++k)
-      {
-        const Index i = t[(k + 1) % 3], j = t[(k + 2) % 3];
-        const double w = m_half_cotangents[f][k];
-        entries.emplace_back(i, i, w);
-        entries.emplace_back(j, j, w);
-        entries.emplace_back(i, j, -w);
-        entries.emplace_back(j, i, -w);
-      }
-      // Barycentric mass matrix: a third of each incident face's area.
-      const double area = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
-      for(Index v : t)
-        m_mass[v] += area / 3.;
-    }
-    Sparse laplacian(nv, nv);
-    laplacian.setFromTriplets(entries.begin(), entries.end());
-    // Every vertex gets a mass, however small: with each face's form positive semi-definite, the
-    // system is then positive definite, also where faces of zero area leave a vertex (or a whole
-    // component) without mass. The floor, 1e-12 of the mean mass, changes no ordinary vertex.
-    // The mean is over the vertices of faces, so that isolated vertices (held fixed) change nothing.
-    double total_mass = 0;
-    std::size_t vertices_of_faces = 0;
-    for(std::size_t v = 0; v < nv; ++v)
-    {
-      total_mass += m_mass[v];
-      vertices_of_faces += m_mesh.vertex_faces.offsets[v + 1] != m_mesh.vertex_faces.offsets[v];
-    }
-    const double mass_floor = 1e-12 * (total_mass > 0 ? total_mass / double(vertices_of_faces) : 1.);
-    for(double& m : m_mass)
-      m = (std::max)(m, mass_floor);
-
+    const Sparse laplacian = cotangent_laplacian();
+    apply_mass_floor();
     Sparse system = laplacian + Sparse(m_settings.fairing_weight * (laplacian.transpose() * laplacian));
-    for(std::size_t v = 0; v < nv; ++v)
+    for(std::size_t v = 0; v < m_mass.size(); ++v)
       system.coeffRef(v, v) += m_settings.position_weight * m_mass[v];
-
-    // Unknowns: the free vertices. A constrained vertex's column moves to the right-hand side,
-    // as a constant since constrained vertices never move.
-    m_free_index.assign(nv, fixed);
-    m_free_vertices.clear();
-    for(std::size_t v = 0; v < nv; ++v)
-      if(!m_mesh.is_constrained[v])
-      {
-        m_free_index[v] = static_cast<Index>(m_free_vertices.size());
-        m_free_vertices.push_back(static_cast<Index>(v));
-      }
+    restrict_to_free_vertices(system);
     const std::size_t n = m_free_vertices.size();
-    m_constrained_terms.assign(n, Eigen::Vector3d::Zero());
     if(n == 0)
       return true;
-
-    // The square constructor of the concept: CGAL 5.5's Eigen_sparse_matrix(rows, columns)
-    // reads a member before it sets it (UndefinedBehaviorSanitizer reports it).
-    m_matrix.reset(new Solver_matrix(static_cast<int>(n)));
-    for(int col = 0; col < system.outerSize(); ++col)
-      for(Sparse::InnerIterator it(system, col); it; ++it)
-      {
-        const Index r = m_free_index[it.row()], c = m_free_index[it.col()];
-        if(r == fixed)
-          continue;
-        if(c == fixed)
-          m_constrained_terms[r] += it.value() * x[it.col()];
-        else
-          m_matrix->set_coef(r, c, it.value(), true);
-      }
-
-    // Built in place: the vector type of the concept need not be assignable (CGAL 5.5's
-    // Eigen_vector is not).
-    m_rhs.clear();
-    m_solution.clear();
-    m_rhs.reserve(3);
-    m_solution.reserve(3);
-    for(int c = 0; c < 3; ++c)
-    {
-      m_rhs.emplace_back(n);
-      m_solution.emplace_back(n);
-    }
+    allocate_right_hand_sides(n);
     return m_solver.factor(*m_matrix, m_denominator) && m_denominator != 0 &&
            std::isfinite(m_denominator);
   }
@@ -310,6 +225,112 @@ public:
   }
 
 private:
+  // The steps of factor().
+
+  // L of the input mesh from the half cotangent weight of each edge of each face (w_ij of eq. 4:
+  // entry k of a face belongs to the edge opposite corner k), and the barycentric masses.
+  Sparse cotangent_laplacian()
+  {
+    const std::vector<Eigen::Vector3d>& x = m_mesh.points;
+    const std::size_t nf = m_mesh.faces.size();
+    m_half_cotangents.resize(nf);
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(12 * nf);
+    m_mass.assign(x.size(), 0.);
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const Triangle& t = m_mesh.faces[f];
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index a = t[k], i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+        m_half_cotangents[f][k] = 0.5 * clamped_cotangent(x[i], x[a], x[j]);
+      }
+      make_positive_semidefinite(m_half_cotangents[f]);
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index i = t[(k + 1) % 3], j = t[(k + 2) % 3];
+        const double w = m_half_cotangents[f][k];
+        entries.emplace_back(i, i, w);
+        entries.emplace_back(j, j, w);
+        entries.emplace_back(i, j, -w);
+        entries.emplace_back(j, i, -w);
+      }
+      // Barycentric mass matrix: a third of each incident face's area.
+      const double area = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+      for(Index v : t)
+        m_mass[v] += area / 3.;
+    }
+    Sparse laplacian(x.size(), x.size());
+    laplacian.setFromTriplets(entries.begin(), entries.end());
+    return laplacian;
+  }
+
+  // Every vertex gets a mass, however small: with each face's form positive semi-definite, the
+  // system is then positive definite, also where faces of zero area leave a vertex (or a whole
+  // component) without mass. The floor, 1e-12 of the mean mass, changes no ordinary vertex.
+  // The mean is over the vertices of faces, so that isolated vertices (held fixed) change nothing.
+  void apply_mass_floor()
+  {
+    double total_mass = 0;
+    std::size_t vertices_of_faces = 0;
+    for(std::size_t v = 0; v < m_mass.size(); ++v)
+    {
+      total_mass += m_mass[v];
+      vertices_of_faces += m_mesh.vertex_faces.offsets[v + 1] != m_mesh.vertex_faces.offsets[v];
+    }
+    const double mass_floor = 1e-12 * (total_mass > 0 ? total_mass / double(vertices_of_faces) : 1.);
+    for(double& m : m_mass)
+      m = (std::max)(m, mass_floor);
+  }
+
+  // The unknowns are the free vertices. A constrained vertex's column moves to the right-hand
+  // side, as a constant since constrained vertices never move.
+  void restrict_to_free_vertices(const Sparse& system)
+  {
+    const std::vector<Eigen::Vector3d>& x = m_mesh.points;
+    m_free_index.assign(x.size(), fixed);
+    m_free_vertices.clear();
+    for(std::size_t v = 0; v < x.size(); ++v)
+      if(!m_mesh.is_constrained[v])
+      {
+        m_free_index[v] = static_cast<Index>(m_free_vertices.size());
+        m_free_vertices.push_back(static_cast<Index>(v));
+      }
+    const std::size_t n = m_free_vertices.size();
+    m_constrained_terms.assign(n, Eigen::Vector3d::Zero());
+    if(n == 0)
+      return;
+    // The square constructor of the concept: CGAL 5.5's Eigen_sparse_matrix(rows, columns)
+    // reads a member before it sets it (UndefinedBehaviorSanitizer reports it).
+    m_matrix.reset(new Solver_matrix(static_cast<int>(n)));
+    for(int col = 0; col < system.outerSize(); ++col)
+      for(Sparse::InnerIterator it(system, col); it; ++it)
+      {
+        const Index r = m_free_index[it.row()], c = m_free_index[it.col()];
+        if(r == fixed)
+          continue;
+        if(c == fixed)
+          m_constrained_terms[r] += it.value() * x[it.col()];
+        else
+          m_matrix->set_coef(r, c, it.value(), true);
+      }
+  }
+
+  // Built in place: the vector type of the concept need not be assignable (CGAL 5.5's
+  // Eigen_vector is not).
+  void allocate_right_hand_sides(std::size_t n)
+  {
+    m_rhs.clear();
+    m_solution.clear();
+    m_rhs.reserve(3);
+    m_solution.reserve(3);
+    for(int c = 0; c < 3; ++c)
+    {
+      m_rhs.emplace_back(n);
+      m_solution.emplace_back(n);
+    }
+  }
+
   template <typename ConcurrencyTag>
   bool solve_three()
   {
@@ -384,4 +405,4 @@ private:
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_POISSON_STITCHING_H

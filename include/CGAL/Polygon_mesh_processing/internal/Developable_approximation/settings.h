@@ -4,10 +4,12 @@
 // The numeric parameters of the method, their defaults (the paper's, section 4), their valid
 // ranges, and the cone-angle schedule of eq. 3.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
+
+#include <CGAL/number_type_config.h>
 
 #include <algorithm>
 #include <cmath>
@@ -63,7 +65,7 @@ struct Settings
   {
     const double degrees = (std::max)(initial_cone_angle * std::pow(cone_angle_decay, double(k)),
                                       minimum_cone_angle);
-    return degrees * (3.14159265358979323846 / 180.);
+    return degrees * (CGAL_PI / 180.);
   }
 
   // Returns an empty string if every value is in its range, else a sentence naming the first
@@ -134,4 +136,4 @@ Settings settings_from_named_parameters(const NamedParameters& np)
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H

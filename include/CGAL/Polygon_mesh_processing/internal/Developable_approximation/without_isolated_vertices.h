@@ -8,8 +8,8 @@
 // the graph's own: the view changes what vertices() lists and nothing else. A halfedge that still
 // points to a hidden vertex is caught by CGAL's count of the halfedges around the listed vertices.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_WITHOUT_ISOLATED_VERTICES_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_WITHOUT_ISOLATED_VERTICES_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_WITHOUT_ISOLATED_VERTICES_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_WITHOUT_ISOLATED_VERTICES_H
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Iterator_range.h>
@@ -27,7 +27,7 @@ namespace Developable_approximation {
 template <typename Graph>
 struct Without_isolated_vertices
 {
-  explicit Without_isolated_vertices(const Graph& graph) : graph(graph) {}
+  explicit Without_isolated_vertices(const Graph& viewed) : graph(viewed) {}
   const Graph& graph;
 };
 
@@ -113,4 +113,4 @@ bool is_valid_polygon_mesh_but_isolated_vertices(const PolygonMesh& pmesh)
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_WITHOUT_ISOLATED_VERTICES_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_WITHOUT_ISOLATED_VERTICES_H

@@ -1,7 +1,8 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Named parameters of `developable_approximation()`.
+// The named parameters of `developable_approximation()` and of the developability measures: the
+// pack type that carries them through chains mixed with CGAL's own parameters.
 //
 // CGAL 5.5 and 6.0 have no public hook for a third-party package to add named parameters. This
 // header adds them the way CGAL itself builds its list: a class template that derives from
@@ -10,8 +11,8 @@
 // a chain started with one of this package's parameters keeps the derived type, and so keeps this
 // package's members, whatever CGAL parameters come next.
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H
+#define CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -24,7 +25,8 @@ namespace Developable_approximation {
 namespace internal_np {
 
 // The tags of this package, in its own namespace so that they cannot clash with CGAL's (nor
-// hide `CGAL::internal_np` from the code of CGAL's Polygon_mesh_processing).
+// hide `CGAL::internal_np` from the code of CGAL's Polygon_mesh_processing). The list is
+// #undef'd at the end of this header.
 #define CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(X)                 \
   X(minimum_cone_angle_t, minimum_cone_angle, minimum_cone_angle)     \
   X(initial_cone_angle_t, initial_cone_angle, initial_cone_angle)     \
@@ -34,7 +36,8 @@ namespace internal_np {
   X(weight_falloff_t, weight_falloff, weight_falloff)                 \
   X(position_weight_t, position_weight, position_weight)              \
   X(fairing_weight_t, fairing_weight, fairing_weight)                 \
-  X(convergence_threshold_t, convergence_threshold, convergence_threshold)
+  X(convergence_threshold_t, convergence_threshold, convergence_threshold)  \
+  X(angle_defect_threshold_t, angle_defect_threshold, angle_defect_threshold)
 
 #define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG)
@@ -53,9 +56,16 @@ CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE
  * CGAL::parameters::minimum_cone_angle(5).neighborhood_radius(0.05)
  *                  .number_of_iterations(200).vertex_is_constrained_map(is_fixed)
  * \endcode
- * A chain that starts with a CGAL parameter (e.g. `CGAL::parameters::number_of_iterations()`) is a
- * plain CGAL pack: it is accepted by `developable_approximation()` too, but cannot be continued
- * with this package's parameters.
+ *
+ * <b>A chain that starts with a \cgal parameter cannot go on with this package's.</b>
+ * `CGAL::parameters::number_of_iterations(50)` is a plain \cgal pack, and \cgal (5.5 and 6.0)
+ * gives a package outside \cgal no way to add members to it: such a chain is accepted by
+ * `developable_approximation()`, but `.minimum_cone_angle(5)` after it does not compile. Start
+ * the chain with `CGAL::parameters::developable_approximation_parameters()` instead, an empty pack
+ * of this type:
+ * \code
+ * CGAL::parameters::developable_approximation_parameters().number_of_iterations(50).minimum_cone_angle(5)
+ * \endcode
  */
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Developable_approximation_named_parameters
@@ -65,8 +75,8 @@ struct Developable_approximation_named_parameters
   typedef Developable_approximation_named_parameters<T, Tag, Base> self;
 
   Developable_approximation_named_parameters() : CGAL_parameters() {}
-  Developable_approximation_named_parameters(const T& v) : CGAL_parameters(v) {}
-  Developable_approximation_named_parameters(const T& v, const Base& b) : CGAL_parameters(v, b) {}
+  Developable_approximation_named_parameters(const T& value) : CGAL_parameters(value) {}
+  Developable_approximation_named_parameters(const T& value, const Base& rest) : CGAL_parameters(value, rest) {}
 
   /// \cond SKIP_IN_MANUAL
   // CGAL's members, re-declared to return this class. CGAL 6 lists its parameters with five
@@ -105,8 +115,8 @@ struct Developable_approximation_named_parameters
 #undef CGAL_add_named_parameter_with_compatibility_cref_only
 #undef CGAL_add_named_parameter_with_compatibility_ref_only
 
-  // This package's members. The values are stored as given; they are validated by
-  // `developable_approximation()`, which refuses out-of-range values with a status.
+  // This package's members. The values are stored as given; they are validated by the functions
+  // that read them, which refuse out-of-range values with a status.
 #define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER(X, Y, Z)                             \
   Developable_approximation_named_parameters<double, internal::Developable_approximation::internal_np::X, self>                 \
   Z(double value) const                                                                    \
@@ -139,8 +149,11 @@ CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE
 
 /*!
  * \ingroup PkgDevelopableApproximationRef
- * An empty pack of this package's type, to start a chain with a CGAL parameter:
- * `CGAL::parameters::developable_approximation_parameters().number_of_iterations(50).minimum_cone_angle(5)`.
+ * An empty pack of this package's type: the way to start a chain with a \cgal parameter and go on
+ * with this package's, e.g.
+ * `CGAL::parameters::developable_approximation_parameters().number_of_iterations(50).minimum_cone_angle(5)`
+ * (`CGAL::parameters::number_of_iterations(50).minimum_cone_angle(5)` does not compile; see
+ * `CGAL::Polygon_mesh_processing::Developable_approximation_named_parameters`).
  */
 inline Polygon_mesh_processing::Developable_approximation_named_parameters<
   bool, CGAL::internal_np::all_default_t>
@@ -153,4 +166,6 @@ developable_approximation_parameters()
 } // namespace parameters
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H
+#undef CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H

@@ -1,12 +1,13 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// What `developable_approximation()` reports: the outcome of a run and the progress of each
-// iteration (seen by the visitor).
+// The types `developable_approximation()` reports with: the status and result of a run, and the
+// progress of each iteration (seen by the visitor).
 
-#ifndef CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_RESULT_H
-#define CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_RESULT_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_RESULT_H
+#define CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_RESULT_H
 
+#include <array>
 #include <cstddef>
 #include <string>
 
@@ -69,9 +70,21 @@ struct Developable_approximation_result
   bool converged = false;
   /// `true` if the visitor asked to stop
   bool stopped_by_visitor = false;
-  /// the largest vertex displacement of the last iteration, in units of the mesh scaled to a
-  /// unit-diameter bounding sphere (the unit of `convergence_threshold`)
+  /// the largest vertex displacement of the last iteration, in the normalised frame (the unit of
+  /// `convergence_threshold`); `max_displacement_in_mesh_units()` gives it in the mesh's units
   double max_displacement = 0;
+  /// the cone angle \f$ \omega \f$ of the last iteration done, in degrees (0 if none was done)
+  double final_cone_angle = 0;
+  /// the centre of the normalisation, in the mesh's coordinates: the centroid of the vertices of
+  /// the faces (set once the input has passed its checks)
+  std::array<double, 3> normalization_center = { { 0., 0., 0. } };
+  /// the scale of the normalisation: a point \f$ p \f$ of the mesh is at
+  /// \f$ (p - c) \cdot s \f$ in the normalised frame, with \f$ c \f$ = `normalization_center` and
+  /// \f$ s \f$ = `normalization_scale`, which puts the farthest vertex at distance 0.5
+  double normalization_scale = 1;
+
+  /// `max_displacement` in the units of the mesh's coordinates
+  double max_displacement_in_mesh_units() const { return max_displacement / normalization_scale; }
 
   /// `true` if `status` is `SUCCESS`
   explicit operator bool() const { return status == Developable_approximation_status::SUCCESS; }
@@ -82,6 +95,10 @@ struct Developable_approximation_result
  * What the visitor of `developable_approximation()` sees after each iteration. The visitor is a
  * callable `bool(const Developable_approximation_iteration&)`; returning `false` stops the run,
  * which then ends successfully with the mesh of that iteration.
+ *
+ * Named parameters are stored by value, so the function calls a copy of the visitor given to
+ * `visitor()`. A visitor that keeps state the caller reads afterwards (a counter, a log) is passed
+ * by reference with `std::ref`: `CGAL::parameters::minimum_cone_angle(5).visitor(std::ref(my_visitor))`.
  */
 struct Developable_approximation_iteration
 {
@@ -107,4 +124,4 @@ struct Developable_approximation_iteration
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_PMP_INTERNAL_DEVELOPABLE_APPROXIMATION_RESULT_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_RESULT_H
