@@ -23,8 +23,9 @@ namespace Developable_approximation {
 // smooth: acos(d)^2 is analytic at d = 1 (it is 2(1-d) + (1-d)^2/3 + ...), and exp of it too.
 // The constructor interpolates w at Chebyshev points of that interval and keeps the interpolant
 // only if it matches the exact formula to `tolerance` at many points of the interval; otherwise
-// (cones of nearly 180 degrees, tiny sigma) it evaluates the formula itself. acos and exp took about
-// a third of the local step; the polynomial costs a few multiply-adds (4x faster here). The
+// (cones of nearly 180 degrees, tiny sigma) it evaluates the formula itself. acos and exp took
+// 50-60 % of the neighbourhood collection; with the polynomial (a few multiply-adds) a whole run
+// is 1.75x (bunny_small) to 2.3x (bunny) faster (sequential, 2026-12-16). The
 // tolerance is about what the formula itself carries on narrow cones, where w changes by ~1e-13
 // when d changes by one rounding unit, and far below what moves a fitted normal.
 class Cone_weight

@@ -17,22 +17,26 @@
 
 #include <Eigen/Core>
 
-#if defined(__SSE2__) || defined(_M_X64)
+#include <CGAL/FPU.h> // CGAL_HAS_SSE2
+
+// The face tests of the search, two faces per SSE2 instruction where CGAL finds SSE2, four per
+// AVX instruction where the processor has it: always when the build enables AVX, else chosen at
+// run time where the compiler can build one function for AVX (GCC and Clang on x86). Measured
+// against each other (bunny_small and bunny, sequential CPU time, 2026-12-16): SSE2 makes the
+// whole run 1.06-1.24x faster than the plain C++ loop (test_remaining_faces() for every face),
+// which GCC 12 does not vectorise, even rewritten as a loop of flags and a loop of bits; AVX
+// makes it 1.10-1.13x faster than SSE2. Defining CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX keeps
+// SSE2 (the tests build both).
+#ifdef CGAL_HAS_SSE2
 #include <emmintrin.h>
-#define CGAL_DEVELOPABLE_APPROXIMATION_USE_SSE2
-#endif
-// Four faces per instruction with AVX (6-7 % less time in all on bunny_small and bunny): always
-// when the build enables it, else chosen at run time where the compiler can build one function
-// for AVX (GCC and Clang on x86). Defining CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX keeps SSE2
-// (the tests build both).
-#if defined(CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX)
-#elif defined(__AVX__)
+#if !defined(CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX) && defined(__AVX__)
 #include <immintrin.h>
-#define CGAL_DEVELOPABLE_APPROXIMATION_AVX
-#elif defined(CGAL_DEVELOPABLE_APPROXIMATION_USE_SSE2) && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
+#elif !defined(CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX) && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #include <immintrin.h>
-#define CGAL_DEVELOPABLE_APPROXIMATION_AVX __attribute__((target("avx")))
+#define CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET __attribute__((target("avx")))
 #define CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME
+#endif
 #endif
 
 #include <algorithm>
@@ -295,7 +299,7 @@ private:
 #if defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME)
     static const bool has_avx = __builtin_cpu_supports("avx");
     in = has_avx ? test_faces_avx(bx, size, n_f, b_f) : test_faces_sse2(bx, size, n_f, b_f);
-#elif defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX)
+#elif defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET)
     in = test_faces_avx(bx, size, n_f, b_f);
 #else
     in = test_faces_sse2(bx, size, n_f, b_f);
@@ -329,7 +333,7 @@ private:
   {
     Face_mask in = 0;
     Index i = 0;
-#ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_SSE2
+#ifdef CGAL_HAS_SSE2
     const double *by = bx + size, *bz = by + size, *nx = bz + size, *ny = nx + size, *nz = ny + size;
     const __m128d fx = _mm_set1_pd(b_f.x()), fy = _mm_set1_pd(b_f.y()), fz = _mm_set1_pd(b_f.z());
     const __m128d gx = _mm_set1_pd(n_f.x()), gy = _mm_set1_pd(n_f.y()), gz = _mm_set1_pd(n_f.z());
@@ -349,9 +353,9 @@ private:
     return test_remaining_faces(bx, i, size, n_f, b_f, in);
   }
 
-#ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
   // Without FMA (which would round differently from the other paths): AVX only.
-  CGAL_DEVELOPABLE_APPROXIMATION_AVX
+  CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
   Face_mask test_faces_avx(const double* bx, Index size, const Eigen::Vector3d& n_f, const Eigen::Vector3d& b_f) const
   {
     const double *by = bx + size, *bz = by + size, *nx = bz + size, *ny = nx + size, *nz = ny + size;
@@ -392,5 +396,8 @@ private:
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
+
+#undef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
+#undef CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME
 
 #endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_NEIGHBORHOOD_SEARCH_H

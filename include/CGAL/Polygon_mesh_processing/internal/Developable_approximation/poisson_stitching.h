@@ -80,26 +80,14 @@ inline void make_positive_semidefinite(std::array<double, 3>& w)
     x = (std::max)(x, 0.);
 }
 
-// The shortest rotation taking the unit normal n onto the unit target t, by Rodrigues' formula
-// R = c I + [k]x + k k^T / (1 + c) with c = n . t and k = n x t: no square root, where Eigen's
-// Quaternion::FromTwoVectors takes three (it normalises its arguments, which are unit here);
-// 3 % less CPU time over a whole run on bunny_small. When t is (nearly) -n the axis is
-// ill-defined and Eigen's choice of a perpendicular axis is kept. A degenerate face (zero
-// normal) is not rotated.
+// The shortest rotation taking the unit normal n onto the unit target t. A degenerate face (zero
+// normal) is not rotated. (Rodrigues' formula without square roots was 1 % faster over a whole
+// run on bunny_small and made no difference on bunny: not worth its upkeep.)
 inline Eigen::Matrix3d shortest_rotation(const Eigen::Vector3d& n, const Eigen::Vector3d& t)
 {
   if(!(n.squaredNorm() > 0 && t.squaredNorm() > 0))
     return Eigen::Matrix3d::Identity();
-  const double c = n.dot(t);
-  if(c < -1 + 1e-6)
-    return Eigen::Quaterniond::FromTwoVectors(n, t).toRotationMatrix();
-  const Eigen::Vector3d k = n.cross(t);
-  const double h = 1 / (1 + c);
-  Eigen::Matrix3d r;
-  r << c + h * k.x() * k.x(), h * k.x() * k.y() - k.z(), h * k.x() * k.z() + k.y(),
-       h * k.y() * k.x() + k.z(), c + h * k.y() * k.y(), h * k.y() * k.z() - k.x(),
-       h * k.z() * k.x() - k.y(), h * k.z() * k.y() + k.x(), c + h * k.z() * k.z();
-  return r;
+  return Eigen::Quaterniond::FromTwoVectors(n, t).toRotationMatrix();
 }
 
 // Whether concurrent linear_solver() calls on one factorisation are safe.
@@ -339,8 +327,9 @@ private:
 
   // Eigen's SimplicialLDLT (the default): the columns in one pass over the factor, which costs
   // about what one column alone does (the loads of L are the cost). With threads, x and y in one
-  // pass and z in another, concurrently: the global step on bunny_small went from 0.82 to 0.62 ms
-  // per iteration (two threads). The figures are Eigen's own either way (tested).
+  // pass and z in another, concurrently. Measured against three calls of Eigen's solve()
+  // (2026-12-16): the global step 1.4x (bunny_small) to 1.7x (bunny) faster sequentially, 5-8 %
+  // of a whole run; 1.12-1.18x with two threads. The figures are Eigen's own either way (tested).
   template <typename ConcurrencyTag>
   bool solve_three(std::true_type)
   {

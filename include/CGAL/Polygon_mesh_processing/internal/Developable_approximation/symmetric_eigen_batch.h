@@ -7,11 +7,12 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_SYMMETRIC_EIGEN_BATCH_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_SYMMETRIC_EIGEN_BATCH_H
 
+#include <CGAL/FPU.h> // CGAL_HAS_SSE2
+
 #include <Eigen/Core>
 
-#if defined(__SSE2__) || defined(_M_X64)
+#ifdef CGAL_HAS_SSE2
 #include <emmintrin.h>
-#define CGAL_DEVELOPABLE_APPROXIMATION_SSE2_EIGEN 1
 #endif
 
 #include <array>
@@ -23,12 +24,14 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
-// Why Jacobi: Eigen's SelfAdjointEigenSolver (tridiagonalisation, then implicit QR steps) cost
-// about 370 ns per matrix and was the whole normal fit; its closed form (computeDirect) put
-// target normals up to 1e-3 rad off on nearly planar neighbourhoods. Jacobi rotations are
-// backward stable like QR, and each rotation is the same few operations for every matrix, so
-// `width` matrices go through them side by side, two per SSE2 instruction. The fit went from
-// 0.99 to 0.23 ms per iteration on bunny_small and from 4.8 to 1.1 ms on bunny (two threads).
+// Why Jacobi: Eigen's SelfAdjointEigenSolver (tridiagonalisation, then implicit QR steps) is
+// the whole normal fit; its closed form (computeDirect) put target normals up to 1e-3 rad off on
+// nearly planar neighbourhoods. Jacobi rotations are backward stable like QR, and each rotation
+// is the same few operations for every matrix, so `width` matrices go through them side by side,
+// two per SSE2 instruction. Measured (bunny_small and bunny, sequential CPU time, 2026-12-16):
+// about 250 ns per matrix, against 415 ns with the scalar lanes below (which GCC does not
+// vectorise under CGAL's -frounding-math) and 615 ns with Eigen's solver; the fit is 2.5x
+// faster than with Eigen's, which is 3 % (bunny) to 10 % (bunny_small) of a whole run.
 //
 // Every matrix gets the same fixed number of sweeps (three rotations each); one that has not then
 // converged continues alone. So a matrix's result depends on the matrix only, never on which
@@ -78,7 +81,7 @@ public:
   }
 
 private:
-#ifdef CGAL_DEVELOPABLE_APPROXIMATION_SSE2_EIGEN
+#ifdef CGAL_HAS_SSE2
   // Two doubles, with the operations a rotation needs; each is IEEE-exact per lane, as in
   // scalar code.
   struct Pack
