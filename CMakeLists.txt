@@ -5,7 +5,7 @@
 # library target CGAL::Developable_approximation (the options below are then off by default).
 # `cmake --install` installs the headers and a package configuration, so that another project
 # finds it with find_package(Developable_approximation) and links CGAL::Developable_approximation.
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.16...3.29)
 project(Developable_approximation VERSION 1.0.0 LANGUAGES CXX)
 
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)

@@ -4,7 +4,7 @@
 # against an installed package (find_package(Developable_approximation)), else against the
 # package of this source tree. The programs take their input as an argument, or else read CGAL's
 # demo data through CGAL::data_file_path() (set CGAL_DATA_DIR to CGAL's data folder).
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.16...3.29)
 project(Developable_approximation_Examples CXX)
 
 find_package(CGAL REQUIRED)
@@ -79,7 +79,7 @@ set(cli_failures
   "directory|1|${CMAKE_CURRENT_BINARY_DIR},${cli_output}"
   "unknown_input_format|1|${CMAKE_CURRENT_BINARY_DIR}/mesh.unknown,${cli_output}"
   "wrong_format|1|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off,${cli_output}"
-  "message_of_cgal_on_the_same_line|1|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.obj,${cli_output}|\\(error: unrecognized line: this\\)$"
+  "message_of_cgal_on_the_same_line|1|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.obj,${cli_output}|\\([Ee]rror: unrecognized line: this\\)$"
   "no_face|1|${CMAKE_CURRENT_BINARY_DIR}/no_face.off,${cli_output}|empty mesh"
   "polygons|1|${meshes}/cube_poly.off,${cli_output}|not a triangle mesh"
   "output_is_a_directory|1|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}"

@@ -2,7 +2,7 @@
 # find_package() of an installed package, or through add_subdirectory() of its source tree
 # (-DDEVELOPABLE_APPROXIMATION_SOURCE_DIR=...). The package's test suite builds and runs it
 # both ways (build_and_run_consumer.cmake).
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.16...3.29)
 project(Developable_approximation_consumer CXX)
 
 if(DEVELOPABLE_APPROXIMATION_SOURCE_DIR)
