@@ -20,6 +20,8 @@
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -411,16 +413,26 @@ void face_weights_stay_positive_semidefinite()
   DA_CHECK(undefined[0] == 0 && undefined[1] == 1 && undefined[2] == 1);
 }
 
-// The shortest rotation onto the opposite normal is still a rotation that maps n to -n.
+// The shortest rotation maps n onto t, also when t is (nearly) -n, where Rodrigues' formula
+// divides by almost 0 and the half turn takes over.
 void opposite_target_normal()
 {
-  section("target normal opposite to the face normal");
+  section("target normal opposite, or nearly, to the face normal");
+  std::vector<std::pair<Vec, Vec> > pairs;
   for(const Vec& n : { Vec(0, 0, 1), Vec(1, 2, 3).normalized(), Vec(-1, 1e-9, 0).normalized() })
+    for(double tilt : { 0., 1e-9, 1e-4, 1.4e-3, 1e-2, 1. })
+      pairs.emplace_back(n, (-n + tilt * n.unitOrthogonal()).normalized());
+  pairs.emplace_back(Vec(0, 0, 1), Vec(1, 0, 0));
+  pairs.emplace_back(Vec(0, 0, 1), Vec(0, 0, 1));
+  for(const auto& pair : pairs)
   {
-    const Eigen::Matrix3d r = DA::shortest_rotation(n, -n);
-    DA_CHECK_MSG(r.allFinite() && (r * n + n).norm() < 1e-12 && std::abs(r.determinant() - 1) < 1e-12 &&
+    const Vec& n = pair.first;
+    const Vec& t = pair.second;
+    const Eigen::Matrix3d r = DA::shortest_rotation(n, t);
+    DA_CHECK_MSG(r.allFinite() && (r * n - t).norm() < 1e-12 && std::abs(r.determinant() - 1) < 1e-12 &&
                    (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() < 1e-12,
-                 "n = " << n.transpose() << ", R n = " << (r * n).transpose() << ", det " << r.determinant());
+                 "n = " << n.transpose() << ", t = " << t.transpose() << ", R n = " << (r * n).transpose()
+                        << ", det " << r.determinant());
   }
 }
 

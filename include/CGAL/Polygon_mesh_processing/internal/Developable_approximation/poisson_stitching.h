@@ -80,14 +80,33 @@ inline void make_positive_semidefinite(std::array<double, 3>& w)
     x = (std::max)(x, 0.);
 }
 
-// The shortest rotation taking the unit normal n onto the unit target t. A degenerate face (zero
-// normal) is not rotated. (Rodrigues' formula without square roots was 1 % faster over a whole
-// run on bunny_small and made no difference on bunny: not worth its upkeep.)
+// The shortest rotation taking the unit normal n onto the unit target t, by Rodrigues' formula
+// R = c I + [k]x + k k^T / (1 + c), with c = n . t and k = n x t, and 1 + c = |n + t|^2 / 2, which
+// does not cancel when t nears -n. Not Eigen's Quaternion::FromTwoVectors: for opposite vectors
+// it finds an axis with a JacobiSVD, whose instantiation made a user's translation unit take 6 %
+// longer to compile and 29 % more memory (53.0 s and 1.63 GB against 50.0 s and 1.27 GB, GCC 12,
+// -O3); a whole run's CPU time is the same within 1 %. When t is within 1e-3 rad of -n the axis
+// is ill-defined, and R is a half turn about an axis a perpendicular to n (2 a a^T - I, which
+// takes n to -n) followed by the shortest rotation from -n to t. The local step never asks for
+// that (a target is n projected onto a plane, so n . t >= 0). A degenerate face (zero normal) is
+// not rotated.
 inline Eigen::Matrix3d shortest_rotation(const Eigen::Vector3d& n, const Eigen::Vector3d& t)
 {
   if(!(n.squaredNorm() > 0 && t.squaredNorm() > 0))
     return Eigen::Matrix3d::Identity();
-  return Eigen::Quaterniond::FromTwoVectors(n, t).toRotationMatrix();
+  const double one_plus_c = 0.5 * (n + t).squaredNorm();
+  if(one_plus_c < 5e-7)
+  {
+    const Eigen::Vector3d a = n.unitOrthogonal();
+    const Eigen::Matrix3d half_turn = 2 * a * a.transpose() - Eigen::Matrix3d::Identity();
+    return shortest_rotation(-n, t) * half_turn;
+  }
+  const Eigen::Vector3d k = n.cross(t);
+  Eigen::Matrix3d cross_matrix;
+  cross_matrix << 0, -k.z(), k.y(),
+                  k.z(), 0, -k.x(),
+                  -k.y(), k.x(), 0;
+  return n.dot(t) * Eigen::Matrix3d::Identity() + cross_matrix + (k * k.transpose()) / one_plus_c;
 }
 
 // Whether concurrent linear_solver() calls on one factorisation are safe.
