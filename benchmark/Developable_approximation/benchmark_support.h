@@ -8,7 +8,7 @@
 #include <CGAL/Polygon_mesh_processing/developable_approximation.h>
 #include <CGAL/Polygon_mesh_processing/angle_defects.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
-#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/surface_deviation.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <sys/resource.h>
@@ -154,13 +154,11 @@ inline double bbox_diagonal(const Mesh& mesh)
 }
 
 // Symmetric Hausdorff distance between input and output, in percent of the input's bounding box
-// diagonal, to within 0.01 % of it.
+// diagonal, to within 0.01 % of it (surface_deviation()'s default bound); NaN if not measurable.
 inline double hausdorff_percent(const Mesh& input, const Mesh& output)
 {
-  const double diagonal = bbox_diagonal(input);
-  const double d = PMP::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(
-    input, output, 1e-4 * diagonal);
-  return 100. * d / diagonal;
+  const PMP::Surface_deviation d = PMP::surface_deviation(input, output);
+  return d.valid ? d.hausdorff_percent() : std::nan("");
 }
 
 inline bool same_points(const Mesh& a, const Mesh& b)

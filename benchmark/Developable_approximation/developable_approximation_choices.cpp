@@ -7,6 +7,8 @@
 // Usage: developable_approximation_choices [MESH ...]
 #include "benchmark_support.h"
 
+#include <utility>
+
 using namespace benchmark_support;
 
 int main(int argc, char* argv[])
@@ -20,7 +22,7 @@ int main(int argc, char* argv[])
     { "defaults (shared vertex, eq. 2, previous)", [](impl::Settings&) {} },
     { "search across shared edges", [](impl::Settings& s) { s.adjacency = impl::Face_adjacency::SHARED_EDGE; } },
     { "area-weighted fit", [](impl::Settings& s) { s.area_weighted_fit = true; } },
-    { "data term toward the input", [](impl::Settings& s) { s.position_anchor = impl::Position_anchor::INPUT; } },
+    { "data term toward the input", [](impl::Settings& s) { std::swap(s.position_weight, s.input_position_weight); } },
   };
   const std::vector<std::string> files =
     input_meshes(argc, argv, { "bunny_small.off", "fandisk.off", "cylinder.off", "cone.off", "coffee.off" });

@@ -52,6 +52,11 @@ add_test(NAME example_developable_approximation_constrained_polyhedron
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME cli_runs_on_default_mesh COMMAND ${cli} --quiet --iterations 5
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+# The quality preset keeps every vertex within 1.2 % of the diagonal; the summary says so.
+add_test(NAME cli_quality_preset COMMAND ${cli} --quality --iterations 10 "${meshes}/elephant.off"
+                                         "${CMAKE_CURRENT_BINARY_DIR}/cli_quality.off"
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_quality_preset PROPERTIES PASS_REGULAR_EXPRESSION "largest deviation from the input")
 # The defaults of --help are the library's, and the default output is <input stem>_developable.off.
 add_test(NAME cli_help_defaults_are_the_library_defaults
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DMESH=${meshes}/helmet.off
@@ -75,6 +80,8 @@ set(cli_failures
   "invalid_parameter|2|--min-angle,-1,${meshes}/fandisk.off,${cli_output}|minimum_cone_angle"
   "invalid_parameters_together|2|--start-angle,1,${meshes}/fandisk.off,${cli_output}|initial_cone_angle"
   "negative_iterations|2|--iterations,-1,${meshes}/fandisk.off,${cli_output}|number_of_iterations"
+  "zero_deviation|2|--max-deviation,0,${meshes}/fandisk.off,${cli_output}|maximum_deviation"
+  "negative_input_weight|2|--lambda-input,-1,${meshes}/fandisk.off,${cli_output}|input_position_weight"
   "missing_file|1|/nonexistent/mesh.off,${cli_output}"
   "directory|1|${CMAKE_CURRENT_BINARY_DIR},${cli_output}"
   "unknown_input_format|1|${CMAKE_CURRENT_BINARY_DIR}/mesh.unknown,${cli_output}"

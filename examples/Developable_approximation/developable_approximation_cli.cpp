@@ -11,6 +11,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/developable_approximation.h>
 #include <CGAL/Polygon_mesh_processing/angle_defects.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/surface_deviation.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <boost/lexical_cast.hpp>
@@ -23,16 +25,19 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <utility>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -191,11 +196,14 @@ struct Options
 {
   long long iterations = 0;
   double min_angle = 0, start_angle = 0, decay = 0, radius = 0, radius_in_edges = 0, sigma = 0,
-         lambda_pos = 0, lambda_fair = 0, threshold = 0;
+         lambda_pos = 0, lambda_fair = 0, threshold = 0, lambda_input = 0,
+         max_deviation = std::numeric_limits<double>::infinity();
+  bool quality = false;
   int threads = 0;
   bool quiet = false;
   bool method_given = false; // a parameter of the method, which all then get passed: see approximate()
   bool radius_in_edges_given = false;
+  bool max_deviation_is_relative = false; // --quality without --max-deviation: 1.2 % of the diagonal
   std::string input, output;
 };
 
@@ -215,7 +223,10 @@ po::options_description visible_options(Options& o)
     ("sigma", documented_default(&o.sigma, "2"), "weight falloff sigma [weight_falloff]")
     ("lambda-pos", documented_default(&o.lambda_pos, "0.001"), "position weight lambda_pos [position_weight]")
     ("lambda-fair", documented_default(&o.lambda_fair, "1e-5"), "fairing weight lambda_fair [fairing_weight]")
-    ("threshold", documented_default(&o.threshold, "0.001"), "stop when the max vertex displacement (normalised) is below this; 0: never [convergence_threshold]")
+    ("threshold", documented_default(&o.threshold, "0.001"), "once the cone angle is at its minimum, stop when the max vertex displacement (normalised) is below this; 0: never [convergence_threshold]")
+    ("lambda-input", documented_default(&o.lambda_input, "0"), "weight of a data term toward the input [input_position_weight]")
+    ("max-deviation", po::value(&o.max_deviation), "no vertex farther than this from its input position, in the mesh's units; bounds the Hausdorff distance [maximum_deviation]")
+    ("quality", po::bool_switch(&o.quality), "the quality preset: --min-angle 5 --lambda-pos 0 --lambda-input 10 --threshold 1e-4, and --max-deviation 1.2 % of the bounding-box diagonal unless given [developable_approximation_quality_parameters()]")
     ("threads", documented_default(&o.threads, "0"), "number of threads; 0: all")
     ("quiet,q", po::bool_switch(&o.quiet), "no progress line per iteration");
   return options;
@@ -233,10 +244,22 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
   if(o.threads < 0)
     throw std::invalid_argument("--threads must be >= 0");
   const char* const method_options[] = { "min-angle", "start-angle", "decay", "radius", "radius-edges",
-                                         "sigma", "lambda-pos", "lambda-fair", "threshold" };
+                                         "sigma", "lambda-pos", "lambda-fair", "threshold", "lambda-input",
+                                         "max-deviation", "quality" };
   o.method_given = std::any_of(std::begin(method_options), std::end(method_options),
                                [&vm](const char* option) { return given(vm, option); });
   o.radius_in_edges_given = given(vm, "radius-edges");
+  if(o.quality)
+  {
+    // The preset's values, unless given (as developable_approximation_quality_parameters()).
+    const std::pair<const char*, double*> preset[] = { { "min-angle", &o.min_angle }, { "lambda-pos", &o.lambda_pos },
+                                                        { "lambda-input", &o.lambda_input }, { "threshold", &o.threshold } };
+    const double values[] = { 5, 0, 10, 1e-4 };
+    for(std::size_t i = 0; i < 4; ++i)
+      if(!given(vm, preset[i].first))
+        *preset[i].second = values[i];
+    o.max_deviation_is_relative = !given(vm, "max-deviation");
+  }
 }
 
 void print_help(const po::options_description& visible)
@@ -249,6 +272,13 @@ void print_help(const po::options_description& visible)
             << visible << "\n"
                "Exit status: 0 success; 1 the input cannot be read or is refused, or the output\n"
                "cannot be written; 2 a bad command line (unknown option, or a value out of range).\n";
+}
+
+double bounding_box_diagonal(const Mesh& mesh)
+{
+  const CGAL::Bbox_3 box = PMP::bbox(mesh);
+  return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                   CGAL::square(box.zmax() - box.zmin()));
 }
 
 // Runs the method on `mesh` as `o` says. Without a parameter of the method on the command line,
@@ -277,7 +307,9 @@ PMP::Developable_approximation_result approximate(Mesh& mesh, const Options& o)
                         .weight_falloff(o.sigma)
                         .position_weight(o.lambda_pos)
                         .fairing_weight(o.lambda_fair)
-                        .convergence_threshold(o.threshold);
+                        .convergence_threshold(o.threshold)
+                        .input_position_weight(o.lambda_input)
+                        .maximum_deviation(o.max_deviation_is_relative ? 0.012 * bounding_box_diagonal(mesh) : o.max_deviation);
   return o.radius_in_edges_given
            ? PMP::developable_approximation(mesh, method.neighborhood_radius_in_edge_lengths(o.radius_in_edges))
            : PMP::developable_approximation(mesh, method.neighborhood_radius(o.radius));
@@ -296,13 +328,17 @@ void print_summary(const PMP::Developable_approximation_result& result, double s
                    const Mesh& input, const Mesh& output)
 {
   std::fprintf(stderr, "Done: %zu iterations in %.2f s (%.4f s per iteration), %s, final cone angle %.2f deg, "
-               "largest displacement of the last iteration %.3e (mesh units)\n",
+               "largest displacement of the last iteration %.3e, largest deviation from the input %.3e (mesh units)\n",
                result.number_of_iterations, seconds,
                result.number_of_iterations ? seconds / double(result.number_of_iterations) : 0.,
                result.converged ? "converged" : "not converged (iteration limit)", result.final_cone_angle,
-               result.max_displacement_in_mesh_units());
+               result.max_displacement_in_mesh_units(), result.max_deviation_in_mesh_units());
   print_defects("input ", input);
   print_defects("output", output);
+  const PMP::Surface_deviation deviation = PMP::surface_deviation(input, output);
+  if(deviation.valid)
+    std::fprintf(stderr, "  Hausdorff distance to the input %.4g (%.3f%% of the bounding-box diagonal)\n",
+                 deviation.hausdorff_distance, deviation.hausdorff_percent());
 }
 
 // Writes `mesh` to `temporary`, then renames it to `output` (see temporary_beside()). Returns why

@@ -13,7 +13,9 @@ set(DEVELOPABLE_TESTS
   test_named_parameters_and_result
   test_hostile_input
   test_fuzz_hostile_input
-  test_against_reference_implementation)
+  test_against_reference_implementation
+  test_developability_measures
+  test_fidelity_controls)
 
 foreach(name ${DEVELOPABLE_TESTS})
   add_executable(${name} ${name}.cpp)

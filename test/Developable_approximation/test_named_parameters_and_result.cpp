@@ -3,6 +3,8 @@
 //   any start (a package parameter, a CGAL parameter, developable_approximation_parameters()),
 //   and every value takes effect;
 // - CGAL's vertex_point_map, geom_traits and sparse_linear_solver parameters are honoured;
+// - the convergence test waits for the minimum cone angle, then stops at the first iteration
+//   below the threshold;
 // - the result reports the iterations done, the convergence, the final cone angle, the last
 //   displacement in the normalised frame (the mesh scaled to a unit-diameter bounding sphere) and
 //   the normalisation, which gives that displacement in the mesh's units;
@@ -265,18 +267,22 @@ void result_fields()
   DA_CHECK_MSG(std::abs(r10.final_cone_angle - 25 * std::pow(0.95, 9)) < 1e-12,
                "final cone angle " << r10.final_cone_angle);
 
-  // A threshold above that displacement stops the run there.
+  // A threshold above that displacement would stop the paper's test at iteration 10 or before;
+  // the test waits for the minimum cone angle (2.5 degrees from iteration 46 on), then stops at
+  // the first iteration below the threshold.
   Mesh stops = input;
   const double threshold = 1.0001 * r10.max_displacement;
   std::vector<Iteration> seen;
   const PMP::Developable_approximation_result r = PMP::developable_approximation(
     stops, CGAL::parameters::convergence_threshold(threshold).number_of_iterations(100).visitor(Recorder{ &seen }));
   std::size_t first_below = 0;
-  while(first_below < seen.size() && !(seen[first_below].max_displacement < threshold))
+  while(first_below < seen.size() &&
+        !(seen[first_below].cone_angle <= 2.5 + 1e-12 && seen[first_below].max_displacement < threshold))
     ++first_below;
-  DA_CHECK_MSG(r && r.converged && r.number_of_iterations == first_below + 1 && r.number_of_iterations <= 10 &&
-                 r.max_displacement < threshold && seen.size() == r.number_of_iterations,
-               describe(r) << ", first iteration below the threshold: " << first_below + 1);
+  DA_CHECK_MSG(r && r.converged && r.number_of_iterations == first_below + 1 && r.number_of_iterations >= 46 &&
+                 r.max_displacement < threshold && seen.size() == r.number_of_iterations &&
+                 seen.size() >= 10 && seen[9].max_displacement < threshold,
+               describe(r) << ", first iteration below the threshold at the minimum cone angle: " << first_below + 1);
 }
 
 // A visitor with state, passed with std::ref: the caller's object sees every iteration (passed by

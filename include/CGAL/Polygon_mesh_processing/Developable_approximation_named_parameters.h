@@ -37,7 +37,10 @@ namespace internal_np {
   X(position_weight_t, position_weight, position_weight)              \
   X(fairing_weight_t, fairing_weight, fairing_weight)                 \
   X(convergence_threshold_t, convergence_threshold, convergence_threshold)  \
-  X(angle_defect_threshold_t, angle_defect_threshold, angle_defect_threshold)
+  X(input_position_weight_t, input_position_weight, input_position_weight)  \
+  X(maximum_deviation_t, maximum_deviation, maximum_deviation)        \
+  X(angle_defect_threshold_t, angle_defect_threshold, angle_defect_threshold)  \
+  X(relative_hausdorff_error_bound_t, relative_hausdorff_error_bound, relative_hausdorff_error_bound)
 
 #define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG)
@@ -161,6 +164,33 @@ developable_approximation_parameters()
 {
   return Polygon_mesh_processing::Developable_approximation_named_parameters<
     bool, CGAL::internal_np::all_default_t>();
+}
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * The <em>quality preset</em>: a result closer to the input than the paper's at the same or a
+ * higher developable fraction. Compared with the defaults (the paper's parameters), the cone
+ * angle stops at `minimum_cone_angle(5)`, the data term pulls toward the input
+ * (`position_weight(0).input_position_weight(10)`), the convergence test is finer
+ * (`convergence_threshold(1e-4)`), and no vertex moves farther than `maximum_deviation` from its
+ * input position, in the mesh's units. With `maximum_deviation` 1.2 % of the bounding-box
+ * diagonal, the benchmark `developable_approximation_quality` measured, on seven meshes, at least
+ * the developable fraction of the authors' program at no more than half its Hausdorff distance
+ * (see the user manual). Further parameters chain on, and override the preset's:
+ * \code
+ * CGAL::parameters::developable_approximation_quality_parameters(0.5).number_of_iterations(200)
+ * \endcode
+ * A `maximum_deviation` that is not \f$ > 0 \f$ makes the function refuse the run with
+ * `INVALID_PARAMETER`, as for any invalid parameter.
+ */
+inline auto developable_approximation_quality_parameters(double maximum_deviation)
+{
+  return developable_approximation_parameters()
+    .minimum_cone_angle(5)
+    .position_weight(0)
+    .input_position_weight(10)
+    .convergence_threshold(1e-4)
+    .maximum_deviation(maximum_deviation);
 }
 
 } // namespace parameters

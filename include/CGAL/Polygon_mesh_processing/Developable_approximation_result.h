@@ -66,7 +66,7 @@ struct Developable_approximation_result
   /// one, none of which is applied to the mesh)
   std::size_t number_of_iterations = 0;
   /// `true` if the run stopped because the largest vertex displacement of an iteration fell
-  /// below the convergence threshold
+  /// below the convergence threshold (a test made once the cone angle has reached its minimum)
   bool converged = false;
   /// `true` if the visitor asked to stop
   bool stopped_by_visitor = false;
@@ -83,8 +83,16 @@ struct Developable_approximation_result
   /// \f$ s \f$ = `normalization_scale`, which puts the farthest vertex at distance 0.5
   double normalization_scale = 1;
 
+  /// the largest distance of a vertex of the result from its input position, in the normalised
+  /// frame; `max_deviation_in_mesh_units()` gives it in the mesh's units. It bounds the Hausdorff
+  /// distance between input and result (each point of a face lies this close, at most, to the
+  /// same point of the input face), and is at most the named parameter `maximum_deviation`.
+  double max_deviation = 0;
+
   /// `max_displacement` in the units of the mesh's coordinates
   double max_displacement_in_mesh_units() const { return max_displacement / normalization_scale; }
+  /// `max_deviation` in the units of the mesh's coordinates
+  double max_deviation_in_mesh_units() const { return max_deviation / normalization_scale; }
 
   /// `true` if `status` is `SUCCESS`
   explicit operator bool() const { return status == Developable_approximation_status::SUCCESS; }
@@ -108,6 +116,9 @@ struct Developable_approximation_iteration
   double cone_angle = 0;
   /// the largest vertex displacement of this iteration, in normalised units
   double max_displacement = 0;
+  /// the number of vertices that the named parameter `maximum_deviation` held back in this
+  /// iteration (0 without the bound)
+  std::size_t vertices_at_deviation_bound = 0;
   /// the mean number of faces in a neighbourhood \f$ \mathcal{N}_f \f$ (the face itself included)
   double mean_neighborhood_size = 0;
   /// wall-clock seconds of the neighbourhood collection of this iteration (the searches, with the

@@ -117,8 +117,11 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
  *   is factored once.
  *
  * The cone angle of iteration \f$ k \f$ is \f$ \max(\omega_{start} \cdot decay^k, \omega_{min}) \f$. The
- * run stops after `number_of_iterations` iterations, or earlier when the largest vertex
- * displacement of an iteration falls below `convergence_threshold`, or when the visitor asks.
+ * run stops after `number_of_iterations` iterations, or earlier when, the cone angle having reached
+ * \f$ \omega_{min} \f$, the largest vertex displacement of an iteration falls below
+ * `convergence_threshold`, or when the visitor asks. Beyond the paper, `input_position_weight`
+ * adds a data term toward the input and `maximum_deviation` bounds how far a vertex may move
+ * (`developable_approximation_quality_parameters()` combines them).
  *
  * Radii, displacements and thresholds are measured in the frame of the paper: the mesh translated
  * so that the centroid of its vertices is at the origin and scaled so that its farthest vertex lies
@@ -241,10 +244,27 @@ developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& set
  *     \cgalParamDefault{`1e-5`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{convergence_threshold}
- *     \cgalParamDescription{the run stops when the largest vertex displacement of an iteration,
- *       in normalised units, is below this value; `0` disables the test}
+ *     \cgalParamDescription{once the cone angle has reached `minimum_cone_angle`, the run stops
+ *       when the largest vertex displacement of an iteration, in normalised units, is below this
+ *       value; `0` disables the test}
  *     \cgalParamType{`double`, >= 0}
  *     \cgalParamDefault{`1e-3`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{input_position_weight}
+ *     \cgalParamDescription{the weight of a data term toward the input positions (with the same
+ *       mass matrix as `position_weight`, whose term pulls toward the previous iterate): the
+ *       larger, the closer the result stays to the input; `0` leaves the term out, as the paper}
+ *     \cgalParamType{`double`, >= 0}
+ *     \cgalParamDefault{`0`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{maximum_deviation}
+ *     \cgalParamDescription{the largest distance, in the units of the mesh's coordinates, that a
+ *       vertex may move from its input position: after each global step a vertex farther away is
+ *       brought back onto the sphere of that radius about its input position. Each point of a face
+ *       then stays within it of the same point of the input face, so it also bounds the symmetric
+ *       Hausdorff distance between input and result}
+ *     \cgalParamType{`double`, > 0}
+ *     \cgalParamDefault{no bound}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}

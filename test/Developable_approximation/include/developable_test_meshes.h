@@ -311,6 +311,60 @@ CGAL::Surface_mesh<Point> make_quad_mesh()
   return quads;
 }
 
+// A closed cone (pyramid) over a regular n-gon: the apex (0, 0, height) is vertex 0, then `rings`
+// rings of `around` vertices, ring k (1 <= k <= rings) of radius radius * k / rings at height
+// height * (1 - k / rings); the last ring is the open border. Every face lies in one of the n
+// planar sectors of the pyramid, so every ring vertex is on a straight edge between two planes.
+inline Soup make_cone_with_apex(std::size_t around = 32, std::size_t rings = 6, double radius = 1,
+                                double height = 2)
+{
+  Soup s;
+  s.points.push_back(Vec{ 0, 0, height });
+  for(std::size_t k = 1; k <= rings; ++k)
+    for(std::size_t i = 0; i < around; ++i)
+    {
+      const double t = 2 * pi * double(i) / double(around);
+      const double r = radius * double(k) / double(rings);
+      s.points.push_back(Vec{ r * std::cos(t), r * std::sin(t), height * (1 - double(k) / double(rings)) });
+    }
+  auto index = [&](std::size_t k, std::size_t i) { return 1 + (k - 1) * around + (i % around); };
+  for(std::size_t i = 0; i < around; ++i)
+    s.triangles.push_back({ 0, index(1, i), index(1, i + 1) });
+  for(std::size_t k = 1; k < rings; ++k)
+    for(std::size_t i = 0; i < around; ++i)
+    {
+      const std::size_t a = index(k, i), b = index(k + 1, i), c = index(k + 1, i + 1), d = index(k, i + 1);
+      s.triangles.push_back({ a, b, c });
+      s.triangles.push_back({ a, c, d });
+    }
+  return s;
+}
+
+// The cube [0, size]^3, outward oriented: 6 quads, or 12 triangles (each quad split along one
+// diagonal). Vertex x + 2y + 4z is the corner (x, y, z) * size.
+template <typename Point>
+CGAL::Surface_mesh<Point> make_cube(double size = 1, bool triangulated = true)
+{
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  Mesh cube;
+  std::vector<typename Mesh::Vertex_index> v;
+  for(int i = 0; i < 8; ++i)
+    v.push_back(cube.add_vertex(Point(size * (i & 1), size * ((i >> 1) & 1), size * ((i >> 2) & 1))));
+  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 },
+                            { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for(const auto& q : quads)
+  {
+    if(triangulated)
+    {
+      cube.add_face(v[q[0]], v[q[1]], v[q[2]]);
+      cube.add_face(v[q[0]], v[q[2]], v[q[3]]);
+    }
+    else
+      cube.add_face(v[q[0]], v[q[1]], v[q[2]], v[q[3]]);
+  }
+  return cube;
+}
+
 // ------------------------------------------------------------------------------------------------
 // Measurements on meshes.
 

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -69,7 +70,9 @@ public:
       result.number_of_iterations = report.iteration;
       result.max_displacement = report.max_displacement;
       result.final_cone_angle = report.cone_angle;
-      if(m_settings.convergence_threshold > 0 && report.max_displacement < m_settings.convergence_threshold)
+      result.max_deviation = max_deviation();
+      const bool may_converge = !m_settings.converge_only_at_minimum_cone_angle || m_settings.at_minimum_cone_angle(k);
+      if(may_converge && m_settings.convergence_threshold > 0 && report.max_displacement < m_settings.convergence_threshold)
         result.converged = true;
       if(!visitor(static_cast<const Developable_approximation_iteration&>(report)))
       {
@@ -98,6 +101,7 @@ private:
 
     if(!m_stitching.template solve<ConcurrencyTag>(m_points, m_geometry, m_targets, m_next))
       return false;
+    report.vertices_at_deviation_bound = bound_deviation(m_next);
     double max_displacement = 0;
     for(std::size_t v = 0; v < m_points.size(); ++v)
       max_displacement = (std::max)(max_displacement, (m_next[v] - m_points[v]).norm());
@@ -114,6 +118,36 @@ private:
     report.local_step_seconds = std::chrono::duration<double>(local_end - start).count();
     report.global_step_seconds = std::chrono::duration<double>(end - local_end).count();
     return true;
+  }
+
+  // The bound of `maximum_deviation`: a vertex farther than d from its input position is brought
+  // back onto the sphere of radius d about it (the closest point of the allowed ball), so the
+  // next local step sees the mesh the bound allows. Returns how many were.
+  std::size_t bound_deviation(std::vector<Eigen::Vector3d>& points) const
+  {
+    const double d = m_settings.maximum_deviation_normalized;
+    if(!(d < std::numeric_limits<double>::infinity()))
+      return 0;
+    std::size_t count = 0;
+    for(std::size_t v = 0; v < points.size(); ++v)
+    {
+      const Eigen::Vector3d offset = points[v] - m_mesh.points[v];
+      const double distance = offset.norm();
+      if(distance > d)
+      {
+        points[v] = m_mesh.points[v] + offset * (d / distance);
+        ++count;
+      }
+    }
+    return count;
+  }
+
+  double max_deviation() const
+  {
+    double largest = 0;
+    for(std::size_t v = 0; v < m_points.size(); ++v)
+      largest = (std::max)(largest, (m_points[v] - m_mesh.points[v]).norm());
+    return largest;
   }
 
   static bool fail(Developable_approximation_result& result, Developable_approximation_status status,

@@ -43,15 +43,18 @@ inline bool check_settings(const Settings& settings, Developable_approximation_r
   return invalid.empty() || refuse(result, Developable_approximation_status::INVALID_PARAMETER, invalid);
 }
 
-// The settings that depend on the mesh: the radius given in edge lengths becomes a radius, and a
-// run without data term needs a fixed vertex in each component.
+// The settings that depend on the mesh: the radius given in edge lengths becomes a radius, the
+// deviation bound moves to the normalised frame, and a run without data term needs a fixed vertex
+// in each component.
 inline bool resolve_settings(const Settings& settings, const Indexed_mesh& mesh, Settings& resolved,
                              Developable_approximation_result& result)
 {
   resolved = settings;
-  if(settings.position_weight == 0 && !every_component_has_a_constrained_vertex(mesh))
+  resolved.maximum_deviation_normalized = settings.maximum_deviation * mesh.normalization.scale;
+  if(settings.position_weight == 0 && settings.input_position_weight == 0 &&
+     !every_component_has_a_constrained_vertex(mesh))
     return refuse(result, Developable_approximation_status::INVALID_PARAMETER,
-                  "named parameter position_weight = 0 requires a constrained vertex in every "
+                  "named parameters position_weight = 0 and input_position_weight = 0 require a constrained vertex in every "
                   "connected component of the mesh (otherwise the system is singular)");
   if(settings.relative_radius_given)
   {

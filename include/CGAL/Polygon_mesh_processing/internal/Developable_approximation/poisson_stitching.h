@@ -151,7 +151,7 @@ public:
     apply_mass_floor();
     Sparse system = laplacian + Sparse(m_settings.fairing_weight * (laplacian.transpose() * laplacian));
     for(std::size_t v = 0; v < m_mass.size(); ++v)
-      system.coeffRef(v, v) += m_settings.position_weight * m_mass[v];
+      system.coeffRef(v, v) += (m_settings.position_weight + m_settings.input_position_weight) * m_mass[v];
     restrict_to_free_vertices(system);
     const std::size_t n = m_free_vertices.size();
     if(n == 0)
@@ -163,11 +163,9 @@ public:
 
   // Rotates each face of `current` (whose normals are in `geometry`) onto `targets` by the
   // shortest rotation and solves eq. 8 for `next`. The data term pulls toward `current` (V of
-  // Algorithm 1, the previous iterate), as the paper writes it. Pulling toward the input instead
-  // (`Position_anchor::INPUT`) changed neither the angle defects nor the Hausdorff distance by
-  // more than 1 % on the benchmark meshes (`developable_approximation_choices`): with the
-  // barycentric mass of a mesh of unit diameter, lambda_pos M is about 1e-7 of the cotangent
-  // weights, so the term only regularises.
+  // Algorithm 1, the previous iterate), as the paper writes it, and, with input_position_weight,
+  // toward the input as well. With the barycentric mass of a mesh of unit diameter, the paper's
+  // lambda_pos M is about 1e-7 of the cotangent weights: its term only regularises.
   // Returns false if a solve fails or yields a non-finite coordinate.
   template <typename ConcurrencyTag>
   bool solve(const std::vector<Eigen::Vector3d>& current,
@@ -196,8 +194,8 @@ public:
       }
     });
 
-    const std::vector<Eigen::Vector3d>& anchor =
-      m_settings.position_anchor == Position_anchor::INPUT ? m_mesh.points : current;
+    const std::vector<Eigen::Vector3d>& input = m_mesh.points;
+    const double to_current = m_settings.position_weight, to_input = m_settings.input_position_weight;
     const Compressed_rows& around = m_mesh.vertex_faces;
     parallel_loop<ConcurrencyTag>(n, 2048, [&](std::size_t begin, std::size_t end) {
       for(std::size_t r = begin; r < end; ++r)
@@ -212,7 +210,9 @@ public:
           // v is the first end of the edge opposite corner c+2 and the second of that opposite c+1.
           b += m_rotated_edges[f][(c + 2) % 3] - m_rotated_edges[f][(c + 1) % 3];
         }
-        b += m_settings.position_weight * m_mass[v] * anchor[v] - m_constrained_terms[r];
+        b += to_current * m_mass[v] * current[v] - m_constrained_terms[r];
+        if(to_input != 0)
+          b += to_input * m_mass[v] * input[v];
         for(int c = 0; c < 3; ++c)
           m_rhs[c][r] = b[c];
       }

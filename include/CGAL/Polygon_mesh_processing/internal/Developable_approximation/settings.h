@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -28,13 +29,6 @@ enum class Face_adjacency
 {
   SHARED_EDGE,  // the (at most) three faces across the edges
   SHARED_VERTEX // every face that shares a vertex (about twelve), as the authors' code does
-};
-
-// What the data term lambda_pos E_pos (eq. 5) pulls toward.
-enum class Position_anchor
-{
-  PREVIOUS_ITERATE, // V of Algorithm 1, which is set to V' at the start of each iteration
-  INPUT             // the input mesh: a variant, measured by the benchmark
 };
 
 struct Settings
@@ -52,13 +46,35 @@ struct Settings
   double position_weight = 1e-3;    // lambda_pos of eq. 7
   double fairing_weight = 1e-5;     // lambda_fair of eq. 7
   double convergence_threshold = 1e-3;
+  // Beyond the paper. A second data term, lambda_in M |V - V_input|^2, which pulls toward the
+  // input (the paper's pulls toward the previous iterate, V of Algorithm 1, so it only slows the
+  // drift); 0 leaves it out.
+  double input_position_weight = 0;
+  // The largest distance a vertex may move from its input position, in the user's units; after
+  // each global step a vertex farther away is brought back onto the sphere of that radius. Every
+  // point of a face then stays within it of the same point of the input face (the faces are
+  // affine images), so it bounds the Hausdorff distance. Infinite: no bound.
+  double maximum_deviation = std::numeric_limits<double>::infinity();
+  // Whether the convergence test waits until the cone angle has reached minimum_cone_angle.
+  // Without the wait, the test stopped runs after 3-15 iterations at 12-23 degrees, so that
+  // minimum_cone_angle changed nothing; with it, the developable fraction rose on all seven
+  // quality meshes (`developable_approximation_quality`). The paper's runs (a fixed number of
+  // iterations) have convergence_threshold = 0, which the wait does not change.
+  bool converge_only_at_minimum_cone_angle = true;
+  // The same bound in the normalised frame (set by `resolve_settings()`).
+  double maximum_deviation_normalized = std::numeric_limits<double>::infinity();
 
   // Choices the paper leaves open; the defaults and their reasons are given in
   // `Gauss_image_thinning`. They are settings (not named parameters) so that the benchmark can
   // measure their effect.
   Face_adjacency adjacency = Face_adjacency::SHARED_VERTEX;
   bool area_weighted_fit = false;
-  Position_anchor position_anchor = Position_anchor::PREVIOUS_ITERATE;
+
+  // Whether eq. 3 has reached minimum_cone_angle at the 0-based iteration k.
+  bool at_minimum_cone_angle(std::size_t k) const
+  {
+    return initial_cone_angle * std::pow(cone_angle_decay, double(k)) <= minimum_cone_angle;
+  }
 
   // Eq. 3, in radians, for the 0-based iteration k.
   double cone_angle(std::size_t k) const
@@ -99,6 +115,9 @@ struct Settings
           "fairing_weight", fairing_weight, "finite and >= 0");
     check(finite(convergence_threshold) && convergence_threshold >= 0,
           "convergence_threshold", convergence_threshold, "finite and >= 0 (0 disables the test)");
+    check(finite(input_position_weight) && input_position_weight >= 0,
+          "input_position_weight", input_position_weight, "finite and >= 0");
+    check(maximum_deviation > 0, "maximum_deviation", maximum_deviation, "> 0");
     return out.str();
   }
 };
@@ -128,6 +147,9 @@ Settings settings_from_named_parameters(const NamedParameters& np)
   s.fairing_weight = choose_parameter(get_parameter(np, np_tags::fairing_weight), s.fairing_weight);
   s.convergence_threshold =
     choose_parameter(get_parameter(np, np_tags::convergence_threshold), s.convergence_threshold);
+  s.input_position_weight =
+    choose_parameter(get_parameter(np, np_tags::input_position_weight), s.input_position_weight);
+  s.maximum_deviation = choose_parameter(get_parameter(np, np_tags::maximum_deviation), s.maximum_deviation);
   return s;
 }
 

@@ -1,0 +1,178 @@
+// How close to the input the result is at a given developability: for each mesh, the authors'
+// figures (their program, 100 iterations at omega_min 2.5 degrees, from
+// ../shared/reference/quality.md) and this package's runs: the paper's setting (the same run),
+// the defaults, and the quality preset. Per run: Hausdorff distance (symmetric, % of the input's
+// bounding-box diagonal), developable fraction (angle defect < 1e-3 rad), median |angle defect|,
+// iterations, seconds, and whether the run reaches at least the authors' fraction at no more than
+// half their Hausdorff distance.
+// Usage: developable_approximation_quality [--setting NAME=VALUE ...] [MESH ...]
+//   A --setting adds a run with the preset changed (e.g. --setting input_position_weight=1,iterations=50);
+//   names: iterations, minimum_cone_angle, input_position_weight, position_weight,
+//   maximum_deviation (% of the bounding-box diagonal; 0: none), convergence_threshold,
+//   wait_for_minimum (0 or 1: whether the convergence test waits for minimum_cone_angle). Meshes default to the shared meshes (when ../shared is there) and CGAL's elephant,
+//   cow and bull.
+#include "benchmark_support.h"
+
+#include <cstdlib>
+#include <map>
+
+using namespace benchmark_support;
+
+namespace {
+
+// The authors' figures (quality.md): Hausdorff % and developable fraction.
+struct Reference
+{
+  const char* name;
+  double hausdorff_percent;
+  double developable_fraction;
+};
+const Reference references[] = {
+  { "bunny_small", 3.20, 0.460 }, { "bunny", 3.31, 0.717 }, { "drill", 2.63, 0.573 },
+  { "fandisk", 0.936, 0.909 },    { "elephant", 3.03, 0.240 }, { "cow", 2.85, 0.268 },
+  { "bull", 3.81, 0.204 },
+};
+
+const Reference* reference_of(const std::string& file)
+{
+  const std::string stem = std::filesystem::path(file).stem().string();
+  for(const Reference& r : references)
+    if(stem == r.name)
+      return &r;
+  return nullptr;
+}
+
+struct Configuration
+{
+  std::string name;
+  impl::Settings settings;
+  double maximum_deviation_percent = 0; // 0: no bound
+};
+
+impl::Settings paper_setting()
+{
+  impl::Settings s; // the paper's parameters, run as the authors' program runs them
+  s.convergence_threshold = 0;
+  return s;
+}
+
+// The quality preset of the manual (developable_approximation_quality_parameters()), with its
+// deviation bound of 1.2 % of the bounding-box diagonal.
+Configuration quality_preset()
+{
+  Configuration c{ "", impl::Settings(), 1.2 };
+  c.settings.minimum_cone_angle = 5;
+  c.settings.position_weight = 0;
+  c.settings.input_position_weight = 10;
+  c.settings.convergence_threshold = 1e-4;
+  return c;
+}
+
+bool apply_one(const std::string& assignment, Configuration& c)
+{
+  const std::size_t eq = assignment.find('=');
+  if(eq == std::string::npos)
+    return false;
+  const std::string key = assignment.substr(0, eq);
+  const double value = std::atof(assignment.c_str() + eq + 1);
+  impl::Settings& s = c.settings;
+  if(key == "iterations") s.number_of_iterations = static_cast<long long>(value);
+  else if(key == "minimum_cone_angle") s.minimum_cone_angle = value;
+  else if(key == "input_position_weight") s.input_position_weight = value;
+  else if(key == "position_weight") s.position_weight = value;
+  else if(key == "convergence_threshold") s.convergence_threshold = value;
+  else if(key == "wait_for_minimum") s.converge_only_at_minimum_cone_angle = value != 0;
+  else if(key == "maximum_deviation") c.maximum_deviation_percent = value;
+  else return false;
+  c.name += (c.name.empty() ? "" : " ") + assignment;
+  return true;
+}
+
+// NAME=VALUE[,NAME=VALUE...]
+bool apply(const std::string& assignments, Configuration& c)
+{
+  std::size_t begin = 0;
+  for(std::size_t comma; (comma = assignments.find(',', begin)) != std::string::npos; begin = comma + 1)
+    if(!apply_one(assignments.substr(begin, comma - begin), c))
+      return false;
+  return apply_one(assignments.substr(begin), c);
+}
+
+void print_row(const char* label, double hausdorff, double fraction, double median, std::size_t iterations,
+               double seconds, const Reference* ref)
+{
+  std::printf("  %-40s %9.3f %8.3f %10.2e %5zu %8.2f", label, hausdorff, fraction, median, iterations, seconds);
+  if(ref)
+    std::printf("  %s", fraction >= ref->developable_fraction && hausdorff <= 0.5 * ref->hausdorff_percent ? "yes" : "no");
+  std::printf("\n");
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Configuration preset = quality_preset();
+  preset.name = "quality preset (deviation 1.2 %)";
+  std::vector<Configuration> configurations = { { "paper setting (100 it, threshold 0)", paper_setting(), 0 },
+                                                { "defaults", impl::Settings(), 0 }, preset };
+  std::vector<std::string> files;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if(arg == "--setting" && i + 1 < argc)
+    {
+      Configuration c = quality_preset();
+      if(!apply(argv[++i], c))
+      {
+        std::fprintf(stderr, "unknown setting %s\n", argv[i]);
+        return 2;
+      }
+      configurations.push_back(c);
+    }
+    else
+      files.push_back(arg);
+  }
+  if(files.empty())
+  {
+    const std::string dir = shared_mesh_directory();
+    if(!dir.empty())
+      for(const char* name : { "bunny_small.off", "bunny.off", "drill.off", "fandisk.off" })
+        files.push_back(dir + "/" + name);
+    for(const char* name : { "meshes/elephant.off", "meshes/cow.off", "meshes/bull.off" })
+      files.push_back(CGAL::data_file_path(name));
+  }
+
+  std::printf("developable_approximation quality; goal: fraction >= authors' at Hausdorff <= half theirs\n");
+  for(const std::string& file : files)
+  {
+    Mesh input;
+    if(!read(file, input))
+      return 1;
+    const Reference* ref = reference_of(file);
+    const PMP::Angle_defect_statistics in = defects(input);
+    std::printf("\n%s: %zu vertices, input fraction %.3f\n", std::filesystem::path(file).filename().c_str(),
+                std::size_t(num_vertices(input)), in.developable_fraction);
+    std::printf("  %-40s %9s %8s %10s %5s %8s  %s\n", "run", "Hausdorff%", "fraction", "median|K|", "its",
+                "seconds", "goal");
+    if(ref)
+      std::printf("  %-40s %9.3f %8.3f %10s %5d %8s\n", "authors' program", ref->hausdorff_percent,
+                  ref->developable_fraction, "", 100, "");
+    for(Configuration& c : configurations)
+    {
+      impl::Settings s = c.settings;
+      if(c.maximum_deviation_percent > 0)
+        s.maximum_deviation = 0.01 * c.maximum_deviation_percent * bbox_diagonal(input);
+      Mesh output = input;
+      const Run r = run<CGAL::Parallel_if_available_tag>(output, s);
+      if(!r.result)
+      {
+        std::printf("  %-40s failed: %s\n", c.name.c_str(), r.result.message.c_str());
+        continue;
+      }
+      const PMP::Angle_defect_statistics out = defects(output);
+      print_row(c.name.c_str(), hausdorff_percent(input, output), out.developable_fraction, out.median,
+                r.result.number_of_iterations, r.total_seconds, ref);
+    }
+  }
+  return 0;
+}
