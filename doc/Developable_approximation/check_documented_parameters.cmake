@@ -117,7 +117,8 @@ foreach(dir "${CGAL_INCLUDE_DIR}" "/usr/include" "/usr/local/include")
   endif()
 endforeach()
 
-# The named parameters read by `text`: get_parameter(np, TAG) and get_parameter_reference(np, TAG).
+# The named parameters read by `text`: get_parameter(np, TAG) and get_parameter_reference(np, TAG),
+# and face_index_map through CGAL's get_initialized_face_index_map(mesh, np).
 # `where` names the file for the messages.
 function(parameters_read text where out)
   set(names "")
@@ -149,6 +150,10 @@ function(parameters_read text where out)
       list(APPEND names "${name}")
     endif()
   endforeach()
+  # CGAL's helper get_initialized_face_index_map(mesh, np) reads face_index_map.
+  if(text MATCHES "get_initialized_face_index_map${ws}\\(${ws}[A-Za-z_][A-Za-z0-9_]*${ws},${ws}np${ws}\\)")
+    list(APPEND names face_index_map)
+  endif()
   if(names)
     list(REMOVE_DUPLICATES names)
   endif()

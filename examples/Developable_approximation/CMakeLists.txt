@@ -57,6 +57,12 @@ add_test(NAME cli_quality_preset COMMAND ${cli} --quality --iterations 10 "${mes
                                          "${CMAKE_CURRENT_BINARY_DIR}/cli_quality.off"
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_quality_preset PROPERTIES PASS_REGULAR_EXPRESSION "largest deviation from the input")
+# The pieces of the result: every one within the strain bound, the files written.
+add_test(NAME cli_pieces COMMAND ${cli} --quiet --iterations 5 --patches cli_patches.ply --pieces cli_pieces.obj
+                                 "${meshes}/fandisk.off" cli_pieces.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_pieces PROPERTIES PASS_REGULAR_EXPRESSION
+                     "area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_patches\\.ply[^\n]*\nWrote [^\n]*cli_pieces\\.obj")
 # The defaults of --help are the library's, and the default output is <input stem>_developable.off.
 add_test(NAME cli_help_defaults_are_the_library_defaults
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DMESH=${meshes}/helmet.off
@@ -82,6 +88,9 @@ set(cli_failures
   "negative_iterations|2|--iterations,-1,${meshes}/fandisk.off,${cli_output}|number_of_iterations"
   "zero_deviation|2|--max-deviation,0,${meshes}/fandisk.off,${cli_output}|maximum_deviation"
   "negative_input_weight|2|--lambda-input,-1,${meshes}/fandisk.off,${cli_output}|input_position_weight"
+  "zero_strain|2|--max-strain,0,${meshes}/fandisk.off,${cli_output}|--max-strain"
+  "patches_not_ply|1|--iterations,100000,--patches,${CMAKE_CURRENT_BINARY_DIR}/patches.txt,${meshes}/fandisk.off,${cli_output}|extension must be .ply"
+  "pieces_not_obj|1|--iterations,100000,--pieces,${CMAKE_CURRENT_BINARY_DIR}/pieces.off,${meshes}/fandisk.off,${cli_output}|extension must be .obj"
   "missing_file|1|/nonexistent/mesh.off,${cli_output}"
   "directory|1|${CMAKE_CURRENT_BINARY_DIR},${cli_output}"
   "unknown_input_format|1|${CMAKE_CURRENT_BINARY_DIR}/mesh.unknown,${cli_output}"

@@ -13,6 +13,10 @@
 #include <CGAL/Polygon_mesh_processing/angle_defects.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/surface_deviation.h>
+#include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/IO/Color.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <boost/lexical_cast.hpp>
@@ -74,13 +78,17 @@ std::string format_list()
   return list;
 }
 
+std::string lower_case(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return text;
+}
+
 bool has_known_format(const fs::path& file)
 {
-  std::string extension = file.extension().string();
+  const std::string extension = lower_case(file.extension().string());
   if(extension.empty())
     return false;
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
   return std::find(std::begin(mesh_formats), std::end(mesh_formats), extension.substr(1)) != std::end(mesh_formats);
 }
 
@@ -150,13 +158,15 @@ std::string input_problem(const fs::path& input)
 
 // Why `output` cannot be written, or "". Checked before the run, which may take long. Whether the
 // folder is writable is only known by trying, so this creates `temporary` and removes it.
-std::string output_problem(const fs::path& output, const fs::path& temporary)
+std::string output_problem(const fs::path& output, const fs::path& temporary, const std::string& extension = "")
 {
   std::error_code error;
   if(fs::is_directory(output, error))
     return output.string() + ": the output is a directory; give a file name";
-  if(!has_known_format(output))
+  if(extension.empty() && !has_known_format(output))
     return output.string() + ": cannot write this format (the extension must be one of " + format_list() + ")";
+  if(!extension.empty() && lower_case(output.extension().string()) != extension)
+    return output.string() + ": the extension must be " + extension;
   const fs::path folder = output.has_parent_path() ? output.parent_path() : fs::path(".");
   if(!fs::is_directory(folder, error))
     return output.string() + ": the folder " + folder.string() + " does not exist";
@@ -204,6 +214,8 @@ struct Options
   bool method_given = false; // a parameter of the method, which all then get passed: see approximate()
   bool radius_in_edges_given = false;
   bool max_deviation_is_relative = false; // --quality without --max-deviation: 1.2 % of the diagonal
+  double max_strain = 0.005;
+  std::string patches, pieces; // files of the flat pieces, if asked for
   std::string input, output;
 };
 
@@ -227,6 +239,9 @@ po::options_description visible_options(Options& o)
     ("lambda-input", documented_default(&o.lambda_input, "0"), "weight of a data term toward the input [input_position_weight]")
     ("max-deviation", po::value(&o.max_deviation), "no vertex farther than this from its input position, in the mesh's units; bounds the Hausdorff distance [maximum_deviation]")
     ("quality", po::bool_switch(&o.quality), "the quality preset: --min-angle 5 --lambda-pos 0 --lambda-input 10 --threshold 1e-4, and --max-deviation 1.2 % of the bounding-box diagonal unless given [developable_approximation_quality_parameters()]")
+    ("patches", po::value(&o.patches), "cut the result into pieces that unfold within --max-strain; write them to this PLY file (patch id and colour per face) and the seams to its name with .polylines.txt [segment_developable_patches()]")
+    ("pieces", po::value(&o.pieces), "cut as --patches; write the flat pieces to this OBJ file (one group per piece, flat positions as per-corner texture coordinates, in mesh units) [unfold_developable_patches()]")
+    ("max-strain", documented_default(&o.max_strain, "0.005"), "largest edge-length strain |l_flat / l_3D - 1| of a piece [maximum_edge_strain]")
     ("threads", documented_default(&o.threads, "0"), "number of threads; 0: all")
     ("quiet,q", po::bool_switch(&o.quiet), "no progress line per iteration");
   return options;
@@ -243,6 +258,8 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
   po::notify(vm);
   if(o.threads < 0)
     throw std::invalid_argument("--threads must be >= 0");
+  if(!(o.max_strain > 0 && o.max_strain < 1))
+    throw std::invalid_argument("--max-strain must be in (0, 1)");
   const char* const method_options[] = { "min-angle", "start-angle", "decay", "radius", "radius-edges",
                                          "sigma", "lambda-pos", "lambda-fair", "threshold", "lambda-input",
                                          "max-deviation", "quality" };
@@ -341,6 +358,91 @@ void print_summary(const PMP::Developable_approximation_result& result, double s
                  deviation.hausdorff_distance, deviation.hausdorff_percent());
 }
 
+fs::path seams_path(const std::string& patches) { return fs::path(patches).replace_extension(".polylines.txt"); }
+
+
+// The pieces of the result: segment, unfold, print the summary, write the files asked for.
+// Returns why writing failed, or "".
+std::string cut_into_pieces(const Mesh& result_mesh, const Options& o)
+{
+  Mesh mesh = result_mesh;
+  auto patch = mesh.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
+  auto seam = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  const auto start = std::chrono::steady_clock::now();
+  const PMP::Developable_patches_result cut =
+    PMP::segment_developable_patches(mesh, patch, seam, PMP::parameters::maximum_edge_strain(o.max_strain));
+  if(!cut.ok())
+    return "cannot cut the result into pieces: " + cut.message;
+  auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  const PMP::Developable_patches_result flat =
+    PMP::unfold_developable_patches(mesh, patch, uv, PMP::parameters::maximum_edge_strain(o.max_strain).edge_is_constrained_map(seam));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::size_t arap = 0;
+  for(const auto& r : flat.patches)
+    arap += r.method == PMP::Patch_unfolding_method::ARAP;
+  std::fprintf(stderr, "Pieces: %zu (%zu laid flat by ARAP, the others exactly) in %.2f s; seam length %.4g "
+                       "(%.3g x sqrt(area)); edge strain max %.3g, rms %.3g (bound %.3g); area within the bound %.1f%%\n",
+               flat.number_of_patches, arap, seconds, flat.seam_length, flat.seam_length / std::sqrt(PMP::area(mesh)),
+               flat.max_edge_strain, flat.rms_edge_strain, o.max_strain, 100 * flat.area_share_within_strain_bound);
+
+  if(!o.patches.empty())
+  {
+    auto color = mesh.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
+    for(Mesh::Face_index f : faces(mesh))
+    {
+      // A well-spread colour per id (golden-ratio hue steps).
+      const double hue = std::fmod(0.618033988749895 * double(patch[f]), 1.) * 6;
+      const int sector = int(hue);
+      const double t = hue - sector;
+      const unsigned char hi = 230, lo = 60, up = static_cast<unsigned char>(lo + (hi - lo) * t),
+                          down = static_cast<unsigned char>(hi - (hi - lo) * t);
+      const unsigned char rgb[6][3] = { { hi, up, lo }, { down, hi, lo }, { lo, hi, up },
+                                        { lo, down, hi }, { up, lo, hi }, { hi, lo, down } };
+      color[f] = CGAL::IO::Color(rgb[sector][0], rgb[sector][1], rgb[sector][2]);
+    }
+    std::ofstream ply(o.patches, std::ios::binary);
+    if(!ply || !CGAL::IO::write_PLY(ply, mesh, CGAL::parameters::stream_precision(17)))
+      return "cannot write " + o.patches;
+    std::ofstream polylines(seams_path(o.patches));
+    polylines.precision(17);
+    for(Mesh::Edge_index e : edges(mesh))
+      if(seam[e])
+        polylines << "2 " << mesh.point(source(halfedge(e, mesh), mesh)) << " " << mesh.point(target(halfedge(e, mesh), mesh)) << "\n";
+    if(!polylines)
+      return "cannot write " + seams_path(o.patches).string();
+    std::cerr << "Wrote " << fs::absolute(o.patches).string() << " and " << fs::absolute(seams_path(o.patches)).string() << "\n";
+  }
+  if(!o.pieces.empty())
+  {
+    std::ofstream obj(o.pieces);
+    obj.precision(17);
+    obj << "# " << flat.number_of_patches << " flat pieces: v = 3D position, vt = flat position (mesh units)\n";
+    for(Mesh::Vertex_index v : vertices(mesh))
+      obj << "v " << mesh.point(v) << "\n";
+    std::vector<std::vector<Mesh::Face_index> > by_patch(flat.number_of_patches);
+    for(Mesh::Face_index f : faces(mesh))
+      by_patch[std::size_t(patch[f])].push_back(f);
+    std::size_t corner = 0;
+    for(std::size_t p = 0; p < by_patch.size(); ++p)
+    {
+      obj << "g piece_" << p << "\n";
+      for(Mesh::Face_index f : by_patch[p])
+      {
+        for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, mesh), mesh))
+          obj << "vt " << uv[h].x() << " " << uv[h].y() << "\n";
+        obj << "f";
+        for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, mesh), mesh))
+          obj << " " << std::size_t(target(h, mesh)) + 1 << "/" << ++corner;
+        obj << "\n";
+      }
+    }
+    if(!obj)
+      return "cannot write " + o.pieces;
+    std::cerr << "Wrote " << fs::absolute(o.pieces).string() << "\n";
+  }
+  return "";
+}
+
 // Writes `mesh` to `temporary`, then renames it to `output` (see temporary_beside()). Returns why
 // this failed, or "".
 std::string write_via(const fs::path& temporary, const Mesh& mesh, const std::string& output)
@@ -401,6 +503,10 @@ int run(int argc, char* argv[])
   std::string problem = input_problem(o.input);
   if(problem.empty())
     problem = output_problem(o.output, temporary);
+  if(problem.empty() && !o.patches.empty())
+    problem = output_problem(o.patches, temporary_beside(o.patches), ".ply");
+  if(problem.empty() && !o.pieces.empty())
+    problem = output_problem(o.pieces, temporary_beside(o.pieces), ".obj");
   if(!problem.empty())
     return fail(problem);
 
@@ -425,6 +531,12 @@ int run(int argc, char* argv[])
   if(!problem.empty())
     return fail(problem);
   std::cerr << "Wrote " << fs::absolute(o.output).string() << "\n";
+  if(!o.patches.empty() || !o.pieces.empty())
+  {
+    problem = cut_into_pieces(mesh, o);
+    if(!problem.empty())
+      return fail(problem);
+  }
   return 0;
 }
 

@@ -40,7 +40,8 @@ namespace internal_np {
   X(input_position_weight_t, input_position_weight, input_position_weight)  \
   X(maximum_deviation_t, maximum_deviation, maximum_deviation)        \
   X(angle_defect_threshold_t, angle_defect_threshold, angle_defect_threshold)  \
-  X(relative_hausdorff_error_bound_t, relative_hausdorff_error_bound, relative_hausdorff_error_bound)
+  X(relative_hausdorff_error_bound_t, relative_hausdorff_error_bound, relative_hausdorff_error_bound) \
+  X(maximum_edge_strain_t, maximum_edge_strain, maximum_edge_strain)
 
 #define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG)

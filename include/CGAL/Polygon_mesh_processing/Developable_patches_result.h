@@ -1,0 +1,107 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Public types: what segment_developable_patches() and unfold_developable_patches() report, per
+// patch and for the whole mesh.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_PATCHES_RESULT_H
+#define CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_PATCHES_RESULT_H
+
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_result.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * How a patch was laid flat.
+ */
+enum class Patch_unfolding_method
+{
+  NONE,      ///< not laid out
+  ISOMETRIC, ///< triangle by triangle across the edges of a breadth-first tree, each with its exact shape
+  ARAP       ///< the isometric layout refined as rigidly as possible (the local-global ARAP of Liu et al. 2008)
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * One patch laid flat: its size and how much the flat piece differs from it. The <em>strain</em>
+ * of an edge is \f$ |\ell_{2D} / \ell_{3D} - 1| \f$, its relative change of length (edges of zero
+ * length are left out).
+ */
+struct Developable_patch_report
+{
+  /// the number of faces
+  std::size_t number_of_faces = 0;
+  /// the area of the patch in 3D, in squared mesh units
+  double area = 0;
+  /// the signed area of the flat piece, in squared mesh units
+  double unfolded_area = 0;
+  /// `unfolded_area / area` (1 for a piece cut without stretching)
+  double area_ratio = 1;
+  /// the largest strain of its edges
+  double max_edge_strain = 0;
+  /// the root mean square of the strains of its edges, each edge counted once
+  double rms_edge_strain = 0;
+  /// the number of faces whose flat triangle is flipped or flat, among faces of positive area
+  std::size_t number_of_flipped_faces = 0;
+  /// whether the patch is a topological disk: edge-connected, with one border loop that passes each
+  /// of its vertices once, and Euler characteristic 1
+  bool is_disk = false;
+  /// whether the border of the flat piece is a simple polygon (no self-intersection); with no flipped
+  /// face this means that the piece does not overlap itself
+  bool outline_is_simple = false;
+  /// the length of its border, in mesh units
+  double outline_length = 0;
+  /// how it was laid flat
+  Patch_unfolding_method method = Patch_unfolding_method::NONE;
+  /// whether the piece can be made from a flat sheet within the strain bound: a disk, no flipped
+  /// face, a simple outline, and `max_edge_strain` at most the bound
+  bool within_strain_bound = false;
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * What `segment_developable_patches()` and `unfold_developable_patches()` return.
+ */
+struct Developable_patches_result
+{
+  /// `SUCCESS`, or why the input was refused (then no output map was written)
+  Developable_approximation_status status = Developable_approximation_status::SUCCESS;
+  /// an English explanation when the input was refused
+  std::string message;
+  /// the number of patches; the patch ids are `0` to `number_of_patches - 1`
+  std::size_t number_of_patches = 0;
+  /// the total length of the seams (edges between two patches), in mesh units
+  double seam_length = 0;
+  /// the largest edge strain over all pieces
+  double max_edge_strain = 0;
+  /// the root mean square of the edge strains over all pieces, each edge of each piece counted once
+  double rms_edge_strain = 0;
+  /// the share of the mesh's area in pieces within the strain bound, in [0, 1]
+  double area_share_within_strain_bound = 0;
+  /// the strain bound the pieces were measured against
+  double maximum_edge_strain = 0;
+  /// one report per patch, in the order of the patch ids
+  std::vector<Developable_patch_report> patches;
+
+  /// whether the input was accepted
+  bool ok() const { return status == Developable_approximation_status::SUCCESS; }
+  /// whether every piece is within the strain bound
+  bool all_within_strain_bound() const
+  {
+    for(const Developable_patch_report& p : patches)
+      if(!p.within_strain_bound)
+        return false;
+    return ok();
+  }
+};
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_PATCHES_RESULT_H

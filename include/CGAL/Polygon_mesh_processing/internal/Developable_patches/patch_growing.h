@@ -1,0 +1,253 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Cuts a mesh into patches that can each be made from a flat sheet: grows a patch face by face
+// from a seed, keeping it a topological disk and the angle defect of its inner vertices within a
+// budget; lays it flat; if the layout breaks the strain bound (or overlaps itself), grows it again
+// with half the budget, and after a few halvings keeps only the longest prefix of its growth order
+// that holds it (the other faces grow into later patches).
+//
+// Why these rules:
+// - A spherical cap of total curvature K flattens with an edge strain of about K / (6 pi); the
+//   patches of a mesh after the flow, neither round nor of one sign, measured about three times
+//   that under ARAP (bunny, eps = 0.5 %). Hence the budget: |sum of the inner defects| <= 2 pi eps
+//   and sum of their absolute values <= 6 pi eps. The layout is what decides; the budget only keeps
+//   the number of retries low. Once it is spent the patch stops: growing on could only add faces
+//   around vertices that cannot close (slits), not area.
+// - A vertex whose own defect exceeds the budget can never become inner: it stays on a seam.
+//   After developable_approximation() these are the vertices where the flow concentrated the Gauss
+//   curvature, so the seams follow the creases.
+// - Growing by distance from the seed keeps patches round: little seam per area.
+// - Each prefix of a growth order is itself a disk (every step keeps the disk), so the prefix
+//   search always ends with a piece, and one face is always a piece: the loop terminates.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_GROWING_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_GROWING_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Developable_patches {
+
+class Patch_growing
+{
+public:
+  Patch_growing(const Patch_input& input, double maximum_edge_strain)
+    : m_input(input),
+      m_maximum_edge_strain(maximum_edge_strain),
+      m_signed_budget(2 * CGAL_PI * maximum_edge_strain),
+      m_absolute_budget(3 * m_signed_budget),
+      m_compactness(16),
+      m_builder(input, maximum_edge_strain),
+      m_patch_of(input.number_of_faces(), no_index),
+      m_in_growing_patch(input.number_of_faces(), 0),
+      m_faces_in_patch_at(input.number_of_wedges(), 0),
+      m_is_blocked(input.number_of_wedges(), 0)
+  {}
+
+  // Fills `patches` (each a list of faces, the seed first) and their layouts.
+  void segment(std::vector<Patch_layout>& layouts)
+  {
+    layouts.clear();
+    const std::vector<Index> seeds = seed_order();
+    std::size_t assigned = 0;
+    while(assigned < m_input.number_of_faces())
+      for(Index seed : seeds)
+      {
+        if(m_patch_of[seed] != no_index)
+          continue;
+        Patch_layout layout;
+        grow_makeable(seed, layout);
+        for(Index f : layout.faces)
+          m_patch_of[f] = Index(layouts.size());
+        assigned += layout.faces.size();
+        layouts.push_back(std::move(layout));
+      }
+  }
+
+  const std::vector<Index>& patch_of() const { return m_patch_of; }
+
+private:
+  // Flattest faces first (least angle defect at their corners), so that patches start inside
+  // smooth regions and end at creases.
+  std::vector<Index> seed_order() const
+  {
+    const std::size_t nf = m_input.number_of_faces();
+    std::vector<std::pair<double, Index> > cost(nf);
+    for(Index f = 0; f < nf; ++f)
+    {
+      double c = 0;
+      for(Index v : m_input.faces[f])
+        c += m_input.can_be_interior[v] ? std::abs(m_input.angle_defect[v]) : 0.;
+      cost[f] = { c, f };
+    }
+    std::sort(cost.begin(), cost.end());
+    std::vector<Index> order(nf);
+    for(std::size_t i = 0; i < nf; ++i)
+      order[i] = cost[i].second;
+    return order;
+  }
+
+  // Grows a disk from `seed` over unassigned faces, within `share` of the budget; returns its
+  // faces in the order they joined.
+  std::vector<Index> grow(Index seed, double share)
+  {
+    const double signed_budget = share * m_signed_budget, absolute_budget = share * m_absolute_budget;
+    std::vector<Index> patch;
+    std::vector<Index> touched_wedges;
+    typedef std::pair<double, Index> Candidate; // (distance to the seed, face)
+    std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate> > candidates;
+    const Eigen::Vector3d center = m_input.centroid(seed);
+    double signed_defect = 0, absolute_defect = 0;
+    double area = 0, perimeter = 0;
+    auto side_length = [&](Index f, int k) { return m_input.edge_length[m_input.edge_of[f][k]]; };
+
+    auto add = [&](Index f) {
+      patch.push_back(f);
+      area += m_input.area(f);
+      for(int k = 0; k < 3; ++k)
+        perimeter += (!m_input.side_is_cut(f, k) && m_in_growing_patch[m_input.across[f][k]] ? -1. : 1.) * side_length(f, k);
+      m_in_growing_patch[f] = 1;
+      for(Index w : m_input.corner_wedge[f])
+        if(m_faces_in_patch_at[w]++ == 0)
+          touched_wedges.push_back(w);
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index g = m_input.across[f][k];
+        if(!m_input.side_is_cut(f, k) && m_patch_of[g] == no_index && !m_in_growing_patch[g])
+          candidates.emplace((m_input.centroid(g) - center).norm(), g);
+      }
+    };
+
+    add(seed);
+    while(!candidates.empty())
+    {
+      const Index f = candidates.top().second;
+      candidates.pop();
+      if(m_in_growing_patch[f])
+        continue;
+      // Sides shared with the patch (a seam is not shared), and corners already in it.
+      const auto& wedges = m_input.corner_wedge[f];
+      if(m_is_blocked[wedges[0]] || m_is_blocked[wedges[1]] || m_is_blocked[wedges[2]])
+        continue;
+      int shared_sides = 0, corners_in = 0, free_side = -1;
+      for(int k = 0; k < 3; ++k)
+      {
+        if(!m_input.side_is_cut(f, k) && m_in_growing_patch[m_input.across[f][k]])
+          ++shared_sides;
+        else
+          free_side = k;
+        corners_in += m_faces_in_patch_at[wedges[k]] > 0;
+      }
+      if(shared_sides == 1 && corners_in == 2) // glued along one edge: still a disk
+      {
+        // A face that adds a vertex lengthens the border; where vertices cannot close (their
+        // defects are above the budget) the patch would grow as a tree of triangles, valid but
+        // with a seam through every vertex. Keep it compact: perimeter^2 <= 16 (4 pi area), a
+        // strip about 60 times longer than wide.
+        double new_perimeter = perimeter;
+        for(int k = 0; k < 3; ++k)
+          new_perimeter += (!m_input.side_is_cut(f, k) && m_in_growing_patch[m_input.across[f][k]] ? -1. : 1.) * side_length(f, k);
+        const double new_area = area + m_input.area(f);
+        if(patch.size() > 4 && new_perimeter * new_perimeter > m_compactness * 4 * CGAL_PI * new_area)
+          continue;
+        add(f);
+        continue;
+      }
+      if(shared_sides != 2 || corners_in != 3)
+        continue; // it would pinch the patch or close a hole
+      // Two sides: the corner between them, opposite the free side, becomes an inner vertex (its
+      // umbrella closes).
+      const int corner = (free_side + 2) % 3;
+      const Index w = wedges[corner];
+      const double defect = m_input.angle_defect[m_input.wedge_vertex[w]];
+      if(!m_input.wedge_is_closed[w] || m_faces_in_patch_at[w] + 1 != m_input.wedge_faces[w] ||
+         std::abs(defect) > signed_budget)
+      {
+        // A cone vertex (or one that cannot be inner): it stays on the border. Growing on around it
+        // would wrap the patch around it with a slit, which overlaps itself once flat where the
+        // vertex is a saddle.
+        m_is_blocked[w] = 1;
+        continue;
+      }
+      if(std::abs(signed_defect + defect) > signed_budget || absolute_defect + std::abs(defect) > absolute_budget)
+        break; // the budget is spent: growing on would only add slits, not area around inner vertices
+      signed_defect += defect;
+      absolute_defect += std::abs(defect);
+      add(f);
+    }
+
+    for(Index f : patch)
+      m_in_growing_patch[f] = 0;
+    for(Index w : touched_wedges)
+    {
+      m_faces_in_patch_at[w] = 0;
+      m_is_blocked[w] = 0;
+    }
+    return patch;
+  }
+
+  // Grows from `seed` and lays the patch flat; while it breaks the bound, grows it again with half
+  // the budget (one layout each, of a smaller patch); after a few halvings, keeps the longest
+  // makeable prefix of the last growth, found by bisection (its other faces return to the pool).
+  void grow_makeable(Index seed, Patch_layout& layout)
+  {
+    std::vector<Index> grown;
+    for(double share = 1; share > 0.1; share /= 2)
+    {
+      grown = grow(seed, share);
+      m_builder.lay_out(grown, layout);
+      if(layout.measures.makeable(m_maximum_edge_strain) || grown.size() == 1)
+        return;
+    }
+    keep_makeable_prefix(grown, layout);
+  }
+
+  void keep_makeable_prefix(const std::vector<Index>& grown, Patch_layout& layout) const
+  {
+    std::size_t good = 1, bad = grown.size();
+    Patch_layout good_layout, trial;
+    m_builder.lay_out(std::vector<Index>(grown.begin(), grown.begin() + 1), good_layout);
+    while(bad - good > 1)
+    {
+      const std::size_t middle = good + (bad - good) / 2;
+      m_builder.lay_out(std::vector<Index>(grown.begin(), grown.begin() + middle), trial);
+      if(trial.measures.makeable(m_maximum_edge_strain))
+      {
+        good = middle;
+        std::swap(good_layout, trial);
+      }
+      else
+        bad = middle;
+    }
+    layout = std::move(good_layout);
+  }
+
+  const Patch_input& m_input;
+  double m_maximum_edge_strain;
+  double m_signed_budget, m_absolute_budget;
+  double m_compactness; // largest perimeter^2 / (4 pi area) of a growing patch
+  Patch_layout_builder m_builder;
+  std::vector<Index> m_patch_of;
+  std::vector<char> m_in_growing_patch;
+  std::vector<Index> m_faces_in_patch_at; // per wedge
+  std::vector<char> m_is_blocked; // wedges the growing patch must not wrap around
+};
+
+} // namespace Developable_patches
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_GROWING_H

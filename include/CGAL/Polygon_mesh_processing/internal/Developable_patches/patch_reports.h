@@ -1,0 +1,121 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What segment_developable_patches() and unfold_developable_patches() share: the checks of their
+// input, the per-patch reports and the totals of the result, and the writing of the layouts into
+// the user's per-corner map.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_REPORTS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_REPORTS_H
+
+#include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/input_checks.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Developable_patches {
+
+inline bool refuse(Developable_patches_result& result, Developable_approximation_status status,
+                   const std::string& message)
+{
+  result.status = status;
+  result.message = message;
+  return false;
+}
+
+// The mesh checks of developable_approximation() (empty, structure, triangles, finite
+// coordinates), and the strain bound.
+template <typename TriangleMesh, typename VertexPointMap, typename GeomTraits>
+bool check_patch_input(const TriangleMesh& tmesh, const VertexPointMap& vpm, const GeomTraits& gt,
+                       double maximum_edge_strain, Developable_patches_result& result)
+{
+  result.maximum_edge_strain = maximum_edge_strain;
+  if(!(maximum_edge_strain > 0 && maximum_edge_strain < 1))
+    return refuse(result, Developable_approximation_status::INVALID_PARAMETER,
+                  "named parameter maximum_edge_strain must be in (0, 1), got " + std::to_string(maximum_edge_strain));
+  Developable_approximation_result mesh_check;
+  if(!Developable_approximation::check_input_mesh(tmesh, vpm, gt, mesh_check))
+    return refuse(result, mesh_check.status, mesh_check.message);
+  return true;
+}
+
+inline Developable_patch_report report_of(const Patch_measures& m, double maximum_edge_strain)
+{
+  Developable_patch_report r;
+  r.number_of_faces = m.number_of_faces;
+  r.area = m.area;
+  r.unfolded_area = m.unfolded_area;
+  r.area_ratio = m.area > 0 ? m.unfolded_area / m.area : 1.;
+  r.max_edge_strain = m.max_edge_strain;
+  r.rms_edge_strain = m.rms_edge_strain;
+  r.number_of_flipped_faces = m.number_of_flipped_faces;
+  r.is_disk = m.is_disk;
+  r.outline_is_simple = m.outline_is_simple;
+  r.outline_length = m.outline_length;
+  r.method = m.method == Layout_method::ARAP        ? Patch_unfolding_method::ARAP
+             : m.method == Layout_method::ISOMETRIC ? Patch_unfolding_method::ISOMETRIC
+                                                    : Patch_unfolding_method::NONE;
+  r.within_strain_bound = m.makeable(maximum_edge_strain);
+  return r;
+}
+
+// The reports in patch order and the totals; `patch_of` gives the patch of every face.
+inline void summarize(const Patch_input& input, const std::vector<Patch_layout>& layouts,
+                      const std::vector<Index>& patch_of, Developable_patches_result& result)
+{
+  result.number_of_patches = layouts.size();
+  result.patches.clear();
+  double area = 0, area_within = 0, squares = 0, edges = 0;
+  for(const Patch_layout& layout : layouts)
+  {
+    result.patches.push_back(report_of(layout.measures, result.maximum_edge_strain));
+    const Developable_patch_report& r = result.patches.back();
+    area += r.area;
+    if(r.within_strain_bound)
+      area_within += r.area;
+    if(layout.faces.empty())
+      continue;
+    result.max_edge_strain = (std::max)(result.max_edge_strain, r.max_edge_strain);
+    // The rms over all edges from the per-patch rms: weight each by its edge count.
+    const double patch_edges = double(layout.vertices.size() + layout.faces.size()) - 1.; // Euler, for a disk
+    squares += r.rms_edge_strain * r.rms_edge_strain * patch_edges;
+    edges += patch_edges;
+  }
+  result.rms_edge_strain = edges > 0 ? std::sqrt(squares / edges) : 0.;
+  result.area_share_within_strain_bound = area > 0 ? area_within / area : 1.;
+  result.seam_length = 0;
+  for(std::size_t f = 0; f < input.number_of_faces(); ++f)
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index g = input.across[f][k];
+      if(g != no_index && g > f && (patch_of[g] != patch_of[f] || input.edge_is_user_seam[input.edge_of[f][k]]))
+        result.seam_length += input.edge_length[input.edge_of[f][k]];
+    }
+}
+
+// Corner k of face f is the target of halfedges_of_face[f][k].
+template <typename HalfedgeUVMap, typename Point_2, typename Halfedges>
+void write_layouts(const std::vector<Patch_layout>& layouts, const Halfedges& halfedges_of_face, HalfedgeUVMap uv_map)
+{
+  for(const Patch_layout& layout : layouts)
+    for(std::size_t i = 0; i < layout.faces.size(); ++i)
+      for(int k = 0; k < 3; ++k)
+      {
+        const Eigen::Vector2d& q = layout.uv[layout.corners[i][k]];
+        put(uv_map, halfedges_of_face[layout.faces[i]][k], Point_2(q.x(), q.y()));
+      }
+}
+
+} // namespace Developable_patches
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_REPORTS_H

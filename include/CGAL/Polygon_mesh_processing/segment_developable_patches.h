@@ -1,0 +1,173 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Public API: segment_developable_patches(), the cut of a mesh into patches that can each be made
+// from a flat sheet within a strain bound.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_SEGMENT_DEVELOPABLE_PATCHES_H
+#define CGAL_POLYGON_MESH_PROCESSING_SEGMENT_DEVELOPABLE_PATCHES_H
+
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_growing.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ *
+ * \brief cuts `tmesh` into patches that can each be made from a flat sheet: every patch is a
+ * topological disk that unfolds without flipped triangles or self-overlap and with an edge-length
+ * strain of at most \f$ \varepsilon \f$ (named parameter `maximum_edge_strain`).
+ *
+ * Meant for the output of `developable_approximation()`, whose Gauss curvature is concentrated on
+ * a few creases: the seams follow them and the patches are few. It works on any triangle mesh,
+ * with more patches where more curvature is spread over the surface.
+ *
+ * A patch grows from a seed face, from the flattest faces first, over the faces nearest the seed,
+ * as long as it stays a disk and the angle defects \f$ K_i \f$ of its inner vertices stay within a
+ * budget, \f$ |\sum K_i| \le 2\pi\varepsilon \f$ and \f$ \sum |K_i| \le 6\pi\varepsilon \f$ (a
+ * spherical cap of total curvature \f$ K \f$ flattens with an edge strain of about
+ * \f$ K / 6\pi \f$; patches of other shapes measured about three times more). A vertex whose own
+ * defect exceeds the budget stays on a seam. The patch is then laid flat as `unfold_developable_patches()` does;
+ * if the flat piece breaks the bound, only the longest part of the patch that holds it is kept and
+ * the rest grows again. The guarantee therefore comes from the layout that is measured, not from the
+ * budget: every patch of the result holds it (reported per patch by
+ * `Developable_patch_report::within_strain_bound`), except a face of zero area, which is a patch of
+ * its own and is reported as not within the bound. Seams never cross a border of the mesh; user
+ * seams (named parameter `edge_is_constrained_map`) are always cut.
+ *
+ * The result is deterministic; the unfolding of the same patches by `unfold_developable_patches()`
+ * gives the layouts measured here.
+ *
+ * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
+ * \tparam FacePatchMap a model of `WritablePropertyMap` with
+ *         `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and an integer type
+ *         (such as `std::size_t`) as value type
+ * \tparam EdgeIsSeamMap a model of `WritablePropertyMap` with
+ *         `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as value type
+ * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ *
+ * \param tmesh a triangle mesh; it is not modified
+ * \param face_patch_map receives the patch id of every face, from `0` to the number of patches minus one
+ * \param edge_is_seam_map receives for every edge whether it is a seam: its two faces are in
+ *        different patches, or it is a user seam (which may lie inside a patch, as the seam that opens
+ *        a cylinder); border edges are not seams
+ * \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones
+ *        listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{maximum_edge_strain}
+ *     \cgalParamDescription{the bound \f$ \varepsilon \f$ on the strain \f$ |\ell_{2D}/\ell_{3D} - 1| \f$
+ *       of every edge of every flat piece. At the default, a 100 mm edge is cut between 99.5 and
+ *       100.5 mm long: below what folding and glue absorb in paper and card, and the dimensional
+ *       tolerance of a laser-cut sheet-metal part of 200 mm (not the metal's elastic limit: thin
+ *       sheet bends, it does not stretch); fabric takes 0.02 to 0.05.}
+ *     \cgalParamType{`double`, in (0, 1)}
+ *     \cgalParamDefault{`0.005`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map}
+ *     \cgalParamDescription{edges that must be seams (a sharp edge of the part, a hidden side);
+ *       they are never inside a patch}
+ *     \cgalParamType{a class model of `ReadablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as value type}
+ *     \cgalParamDefault{no user seam}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
+ *     \cgalParamType{a class model of `ReadablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and `%Point_3` as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, tmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class; its `FT` must convert to
+ *       `double` with `CGAL::to_double()`}
+ *     \cgalParamType{a class model of `Kernel`}
+ *     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{face_index_map}
+ *     \cgalParamDescription{a property map associating to each face of `tmesh` a unique index
+ *       between `0` and `num_faces(tmesh) - 1`; patches grow in the same way whatever the numbering}
+ *     \cgalParamType{a class model of `ReadablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns the number of patches, the seam length, the strains and one report per patch; a status
+ * other than `SUCCESS` if the input is refused (no face, a face that is not a triangle, an invalid
+ * halfedge structure, a non-finite coordinate, a strain bound out of range), in which case the
+ * output maps are not written.
+ *
+ * \sa `unfold_developable_patches()`
+ */
+template <typename TriangleMesh, typename FacePatchMap, typename EdgeIsSeamMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+Developable_patches_result segment_developable_patches(const TriangleMesh& tmesh, FacePatchMap face_patch_map,
+                                                       EdgeIsSeamMap edge_is_seam_map,
+                                                       const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::edge_is_constrained_t, NamedParameters,
+    Static_boolean_property_map<typename Graph_traits::edge_descriptor, false> >::type User_seam_map;
+  typedef typename boost::property_traits<FacePatchMap>::value_type Patch_id;
+  namespace np_tags = internal::Developable_approximation::internal_np;
+  namespace impl = internal::Developable_patches;
+
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tmesh));
+  const User_seam_map user_seams = choose_parameter<User_seam_map>(get_parameter(np, CGAL::internal_np::edge_is_constrained));
+  const double maximum_edge_strain = choose_parameter(get_parameter(np, np_tags::maximum_edge_strain), 0.005);
+
+  Developable_patches_result result;
+  if(!impl::check_patch_input(tmesh, vpm, gt, maximum_edge_strain, result))
+    return result;
+  const auto face_index = CGAL::get_initialized_face_index_map(tmesh, np);
+
+  impl::Patch_input input;
+  std::vector<typename Graph_traits::face_descriptor> faces_in_order;
+  std::vector<std::array<typename Graph_traits::halfedge_descriptor, 3> > halfedges_of_face;
+  std::vector<typename Graph_traits::edge_descriptor> edges_in_order;
+  impl::make_patch_input(tmesh, vpm, gt, face_index, user_seams, input, faces_in_order, halfedges_of_face,
+                         edges_in_order);
+
+  impl::Patch_growing growing(input, maximum_edge_strain);
+  std::vector<impl::Patch_layout> layouts;
+  growing.segment(layouts);
+  impl::summarize(input, layouts, growing.patch_of(), result);
+
+  for(std::size_t f = 0; f < faces_in_order.size(); ++f)
+    put(face_patch_map, faces_in_order[f], static_cast<Patch_id>(growing.patch_of()[f]));
+  std::vector<char> is_seam(edges_in_order.size(), 0);
+  for(std::size_t f = 0; f < input.number_of_faces(); ++f)
+    for(int k = 0; k < 3; ++k)
+    {
+      const impl::Index g = input.across[f][k];
+      if(g != impl::no_index && (growing.patch_of()[g] != growing.patch_of()[f] || input.side_is_cut(impl::Index(f), k)))
+        is_seam[input.edge_of[f][k]] = 1;
+    }
+  for(std::size_t e = 0; e < edges_in_order.size(); ++e)
+    put(edge_is_seam_map, edges_in_order[e], is_seam[e] != 0);
+  return result;
+}
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_SEGMENT_DEVELOPABLE_PATCHES_H

@@ -1,0 +1,175 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Public API: unfold_developable_patches(), every patch of a mesh laid flat at true scale, with
+// its strain, flips and outline measured.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_UNFOLD_DEVELOPABLE_PATCHES_H
+#define CGAL_POLYGON_MESH_PROCESSING_UNFOLD_DEVELOPABLE_PATCHES_H
+
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ *
+ * \brief lays every patch of `tmesh` flat, in the units of the mesh (true scale), and measures
+ * each flat piece: its strain, flipped triangles, and whether its outline is a simple polygon.
+ *
+ * The patches are the sets of faces with the same id in `face_patch_map`, typically filled by
+ * `segment_developable_patches()`. A vertex on a seam has one flat position per patch: the layout
+ * is written per corner, to the halfedges of each face (corner = target of the halfedge).
+ *
+ * Each patch is first unfolded triangle by triangle across the edges of a breadth-first tree,
+ * each triangle with its exact 3D shape. That layout is exact (strains at rounding level) on a
+ * patch without angle defect inside, such as a cylinder or a cone opened by a seam. If it breaks
+ * the strain bound and the patch has inner vertices, it is refined as rigidly as possible (the
+ * local-global ARAP of Liu et al. 2008, with cotangent weights clamped to [0.01, 100], up to 100
+ * iterations), which spreads the misfit of the curvature left inside over all edges; the layout
+ * that holds the bound (or, if neither does, the one with the smaller strain) is kept. (CGAL's
+ * `ARAP_parameterizer_3` was measured first: its linear system could not be solved on many of the
+ * larger patches of fandisk after `developable_approximation()`, whose thin triangles give
+ * unclamped cotangent weights; the segmentation then needed 140 pieces and 25 s there, against 112
+ * pieces and 1.7 s now.) A patch that is not a disk is laid
+ * out and reported as such (`Developable_patch_report::is_disk`).
+ *
+ * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
+ * \tparam FacePatchMap a model of `ReadablePropertyMap` with
+ *         `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and an integer type as
+ *         value type
+ * \tparam HalfedgeUVMap a model of `WritablePropertyMap` with
+ *         `boost::graph_traits<TriangleMesh>::%halfedge_descriptor` as key type and the `Point_2` of
+ *         the geometric traits as value type
+ * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ *
+ * \param tmesh a triangle mesh; it is not modified
+ * \param face_patch_map the patch id of every face, from `0` to `num_faces(tmesh) - 1`
+ * \param halfedge_uv_map receives, for every halfedge `h` of a face, the flat position of
+ *        `target(h, tmesh)` in the piece of `face(h, tmesh)`
+ * \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones
+ *        listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{maximum_edge_strain}
+ *     \cgalParamDescription{the strain bound the pieces are measured against (see
+ *       `segment_developable_patches()`)}
+ *     \cgalParamType{`double`, in (0, 1)}
+ *     \cgalParamDefault{`0.005`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map}
+ *     \cgalParamDescription{the seams: edges cut open inside a patch (the `edge_is_seam_map` filled
+ *       by `segment_developable_patches()`); edges between two patches are cut in any case}
+ *     \cgalParamType{a class model of `ReadablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as value type}
+ *     \cgalParamDefault{no seam inside patches}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
+ *     \cgalParamType{a class model of `ReadablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and `%Point_3` as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, tmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class; its `FT` must convert to
+ *       `double` with `CGAL::to_double()`}
+ *     \cgalParamType{a class model of `Kernel`}
+ *     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{face_index_map}
+ *     \cgalParamDescription{a property map associating to each face of `tmesh` a unique index
+ *       between `0` and `num_faces(tmesh) - 1`}
+ *     \cgalParamType{a class model of `ReadablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and `std::size_t` as value type}
+ *     \cgalParamDefault{an automatically indexed internal map}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns one report per patch id (a patch id with no face gets an empty report), the seam length
+ * and the strains; a status other than `SUCCESS` if the input is refused (as by
+ * `segment_developable_patches()`, or a patch id out of range), in which case `halfedge_uv_map` is
+ * not written.
+ *
+ * \sa `segment_developable_patches()`
+ */
+template <typename TriangleMesh, typename FacePatchMap, typename HalfedgeUVMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+Developable_patches_result unfold_developable_patches(const TriangleMesh& tmesh, const FacePatchMap& face_patch_map,
+                                                      HalfedgeUVMap halfedge_uv_map,
+                                                      const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
+  typedef typename Geom_traits::Point_2 Point_2;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::edge_is_constrained_t, NamedParameters,
+    Static_boolean_property_map<typename Graph_traits::edge_descriptor, false> >::type Seam_map;
+  namespace np_tags = internal::Developable_approximation::internal_np;
+  namespace impl = internal::Developable_patches;
+
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tmesh));
+  const double maximum_edge_strain = choose_parameter(get_parameter(np, np_tags::maximum_edge_strain), 0.005);
+  const Seam_map seams = choose_parameter<Seam_map>(get_parameter(np, CGAL::internal_np::edge_is_constrained));
+
+  Developable_patches_result result;
+  if(!impl::check_patch_input(tmesh, vpm, gt, maximum_edge_strain, result))
+    return result;
+  const auto face_index = CGAL::get_initialized_face_index_map(tmesh, np);
+
+  impl::Patch_input input;
+  std::vector<typename Graph_traits::face_descriptor> faces_in_order;
+  std::vector<std::array<typename Graph_traits::halfedge_descriptor, 3> > halfedges_of_face;
+  std::vector<typename Graph_traits::edge_descriptor> edges_in_order;
+  impl::make_patch_input(tmesh, vpm, gt, face_index, seams, input, faces_in_order, halfedges_of_face, edges_in_order);
+
+  const std::size_t nf = faces_in_order.size();
+  std::vector<impl::Index> patch_of(nf);
+  std::size_t number_of_patches = 0;
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const long long id = static_cast<long long>(get(face_patch_map, faces_in_order[f]));
+    if(id < 0 || std::size_t(id) >= nf)
+    {
+      impl::refuse(result, Developable_approximation_status::INVALID_PARAMETER,
+                   "the patch id of the face at index " + std::to_string(f) + " is not in [0, number of faces)");
+      return result;
+    }
+    patch_of[f] = impl::Index(id);
+    number_of_patches = (std::max)(number_of_patches, std::size_t(id) + 1);
+  }
+  std::vector<std::vector<impl::Index> > patch_faces(number_of_patches);
+  for(std::size_t f = 0; f < nf; ++f)
+    patch_faces[patch_of[f]].push_back(impl::Index(f));
+
+  const impl::Patch_layout_builder builder(input, maximum_edge_strain);
+  std::vector<impl::Patch_layout> layouts(number_of_patches);
+  for(std::size_t p = 0; p < number_of_patches; ++p)
+    if(!patch_faces[p].empty())
+      builder.lay_out(patch_faces[p], layouts[p]);
+  impl::summarize(input, layouts, patch_of, result);
+  impl::write_layouts<HalfedgeUVMap, Point_2>(layouts, halfedges_of_face, halfedge_uv_map);
+  return result;
+}
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_UNFOLD_DEVELOPABLE_PATCHES_H
