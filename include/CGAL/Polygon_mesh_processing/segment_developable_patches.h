@@ -41,9 +41,11 @@ namespace Polygon_mesh_processing {
  * spherical cap of total curvature \f$ K \f$ flattens with an edge strain of about
  * \f$ K / 6\pi \f$; patches of other shapes measured about three times more). A vertex whose own
  * defect exceeds the budget stays on a seam. The patch is then laid flat as `unfold_developable_patches()` does;
- * if the flat piece breaks the bound, only the longest part of the patch that holds it is kept and
- * the rest grows again. The guarantee therefore comes from the layout that is measured, not from the
- * budget: every patch of the result holds it (reported per patch by
+ * if the flat piece breaks the bound, the patch grows again with half the budget, and after three
+ * halvings only the longest part of its growth that holds the bound is kept (the rest grows again).
+ * Last, each patch of fewer than 10 faces joins the neighbour it shares the longest border with if
+ * their union is still such a piece. The guarantee therefore comes from the layout that is
+ * measured, not from the budget: every patch of the result holds it (reported per patch by
  * `Developable_patch_report::within_strain_bound`), except a face of zero area, which is a patch of
  * its own and is reported as not within the bound. Seams never cross a border of the mesh; user
  * seams (named parameter `edge_is_constrained_map`) are always cut.

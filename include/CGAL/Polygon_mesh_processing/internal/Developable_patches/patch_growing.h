@@ -5,7 +5,8 @@
 // from a seed, keeping it a topological disk and the angle defect of its inner vertices within a
 // budget; lays it flat; if the layout breaks the strain bound (or overlaps itself), grows it again
 // with half the budget, and after a few halvings keeps only the longest prefix of its growth order
-// that holds it (the other faces grow into later patches).
+// that holds it (the other faces grow into later patches). Last, small patches join a neighbour
+// where the union still holds the bound.
 //
 // Why these rules:
 // - A spherical cap of total curvature K flattens with an edge strain of about K / (6 pi); the
@@ -74,11 +75,82 @@ public:
         assigned += layout.faces.size();
         layouts.push_back(std::move(layout));
       }
+    merge_small_patches(layouts);
   }
 
   const std::vector<Index>& patch_of() const { return m_patch_of; }
 
 private:
+  // The greedy growth leaves small patches where the last seeds fill what is left (around the
+  // vertices of large defect). Each patch of fewer than `small_patch` faces, smallest first, joins
+  // the neighbour it shares the longest border with whose union is still a makeable piece (the
+  // union is laid out and measured like any patch); then the ids are made consecutive again.
+  void merge_small_patches(std::vector<Patch_layout>& layouts)
+  {
+    const std::size_t small_patch = 10;
+    std::vector<std::pair<std::size_t, Index> > small;
+    for(std::size_t p = 0; p < layouts.size(); ++p)
+      if(layouts[p].faces.size() < small_patch)
+        small.emplace_back(layouts[p].faces.size(), Index(p));
+    std::sort(small.begin(), small.end());
+    Patch_layout merged;
+    for(const auto& entry : small)
+    {
+      const Index p = entry.second;
+      if(layouts[p].faces.empty() || layouts[p].faces.size() >= small_patch)
+        continue; // already merged into another, or grown by merges
+      // The neighbours and the length of border shared with each.
+      std::vector<std::pair<Index, double> > shared;
+      for(Index f : layouts[p].faces)
+        for(int k = 0; k < 3; ++k)
+        {
+          if(m_input.side_is_cut(f, k))
+            continue;
+          const Index q = m_patch_of[m_input.across[f][k]];
+          if(q != p)
+            shared.emplace_back(q, m_input.edge_length[m_input.edge_of[f][k]]);
+        }
+      std::sort(shared.begin(), shared.end());
+      std::vector<std::pair<double, Index> > by_length;
+      for(std::size_t i = 0; i < shared.size();)
+      {
+        double length = 0;
+        std::size_t j = i;
+        for(; j < shared.size() && shared[j].first == shared[i].first; ++j)
+          length += shared[j].second;
+        by_length.emplace_back(-length, shared[i].first);
+        i = j;
+      }
+      std::sort(by_length.begin(), by_length.end());
+      for(const auto& candidate : by_length)
+      {
+        const Index q = candidate.second;
+        std::vector<Index> faces = layouts[q].faces;
+        faces.insert(faces.end(), layouts[p].faces.begin(), layouts[p].faces.end());
+        m_builder.lay_out(faces, merged);
+        if(!merged.measures.makeable(m_maximum_edge_strain))
+          continue;
+        for(Index f : layouts[p].faces)
+          m_patch_of[f] = q;
+        layouts[q] = std::move(merged);
+        layouts[p] = Patch_layout();
+        break;
+      }
+    }
+    // Consecutive ids, in the order of the patches that remain.
+    std::vector<Index> new_id(layouts.size(), no_index);
+    std::vector<Patch_layout> kept;
+    for(std::size_t p = 0; p < layouts.size(); ++p)
+      if(!layouts[p].faces.empty())
+      {
+        new_id[p] = Index(kept.size());
+        kept.push_back(std::move(layouts[p]));
+      }
+    for(Index& id : m_patch_of)
+      id = new_id[id];
+    layouts.swap(kept);
+  }
+
   // Flattest faces first (least angle defect at their corners), so that patches start inside
   // smooth regions and end at creases.
   std::vector<Index> seed_order() const
