@@ -53,6 +53,7 @@ struct Patch_measures
   bool is_disk = false;
   bool outline_is_simple = false;
   double outline_length = 0; // in 3D
+  std::size_t number_of_edges = 0; // of the flat piece: a seam inside the patch counts twice
   Layout_method method = Layout_method::NONE;
 
   bool makeable(double maximum_edge_strain) const
@@ -87,29 +88,26 @@ public:
     layout.faces = patch_faces;
     order_from_middle(layout.faces);
     number_locally(layout);
-    std::vector<Index> sorted_faces = patch_faces;
-    std::sort(sorted_faces.begin(), sorted_faces.end());
-    // Whether side k of face f joins it to a face of the patch (a seam does not).
-    auto in_patch = [&](Index f, int k) {
-      return !m_input.side_is_cut(f, k) &&
-             std::binary_search(sorted_faces.begin(), sorted_faces.end(), m_input.across[f][k]);
+    // (global face, local index), sorted: the patch's faces, looked up by binary search.
+    std::vector<std::pair<Index, Index> > local_faces(layout.faces.size());
+    for(std::size_t i = 0; i < layout.faces.size(); ++i)
+      local_faces[i] = { layout.faces[i], Index(i) };
+    std::sort(local_faces.begin(), local_faces.end());
+    auto local_of = [&](Index f) {
+      const auto it = std::lower_bound(local_faces.begin(), local_faces.end(), std::make_pair(f, Index(0)));
+      return it != local_faces.end() && it->first == f ? it->second : no_index;
     };
+    // The local index of the face across side k of face f, or no_index if that side is cut (a
+    // border, a seam) or leads out of the patch.
+    auto across_in_patch = [&](Index f, int k) { return m_input.side_is_cut(f, k) ? no_index : local_of(m_input.across[f][k]); };
 
-    Patch_measures topology;
     std::vector<Index> outline; // local vertices, in order
-    measure_topology(layout, in_patch, topology, outline);
-    layout.measures = topology;
-    if(!topology.is_disk)
-    {
-      // Not a disk (a user's patch): no layout can be exact; report the isometric one.
-      lay_out_isometrically(layout, in_patch);
-      measure_layout(layout, outline);
-      return;
-    }
-
-    lay_out_isometrically(layout, in_patch);
+    measure_topology(layout, across_in_patch, outline);
+    // Not a disk (a user's patch): no layout can be exact; the isometric one is reported.
+    lay_out_isometrically(layout, across_in_patch);
     measure_layout(layout, outline);
-    if(layout.measures.makeable(m_maximum_edge_strain) || !has_inner_vertex(layout, outline))
+    if(!layout.measures.is_disk || layout.measures.makeable(m_maximum_edge_strain) ||
+       !has_inner_vertex(layout, outline))
       return;
 
     Patch_layout arap = layout;
@@ -184,10 +182,10 @@ private:
 
   // A disk: connected through its inner edges, V - E + F = 1, and one border loop that passes
   // each of its vertices once.
-  template <typename InPatch>
-  void measure_topology(const Patch_layout& layout, const InPatch& in_patch, Patch_measures& m,
-                        std::vector<Index>& outline) const
+  template <typename AcrossInPatch>
+  void measure_topology(Patch_layout& layout, const AcrossInPatch& across_in_patch, std::vector<Index>& outline) const
   {
+    Patch_measures& m = layout.measures;
     m.number_of_faces = layout.faces.size();
     const std::size_t nv = layout.vertices.size();
     std::vector<Index> next_on_border(nv, no_index);
@@ -199,7 +197,7 @@ private:
       m.area += m_input.area(f);
       for(int k = 0; k < 3; ++k)
       {
-        if(in_patch(f, k))
+        if(across_in_patch(f, k) != no_index)
         {
           ++inner_sides;
           continue;
@@ -232,26 +230,24 @@ private:
         outline.clear();
     }
     const bool one_loop = !outline.empty() && outline.size() == border_edges;
-    m.is_disk = euler_disk && one_loop && connected(layout, in_patch);
+    m.number_of_edges = ne;
+    m.is_disk = euler_disk && one_loop && connected(layout, across_in_patch);
   }
 
-  template <typename InPatch>
-  bool connected(const Patch_layout& layout, const InPatch& in_patch) const
+  template <typename AcrossInPatch>
+  bool connected(const Patch_layout& layout, const AcrossInPatch& across_in_patch) const
   {
-    std::vector<Index> reached{ layout.faces.front() };
-    std::vector<Index> sorted = layout.faces;
-    std::sort(sorted.begin(), sorted.end());
-    std::vector<char> seen(sorted.size(), 0);
-    auto position = [&](Index f) { return std::size_t(std::lower_bound(sorted.begin(), sorted.end(), f) - sorted.begin()); };
-    seen[position(layout.faces.front())] = 1;
+    std::vector<Index> reached{ 0 }; // local indices
+    std::vector<char> seen(layout.faces.size(), 0);
+    seen[0] = 1;
     for(std::size_t i = 0; i < reached.size(); ++i)
       for(int k = 0; k < 3; ++k)
       {
-        const Index g = m_input.across[reached[i]][k];
-        if(in_patch(reached[i], k) && !seen[position(g)])
+        const Index j = across_in_patch(layout.faces[reached[i]], k);
+        if(j != no_index && !seen[j])
         {
-          seen[position(g)] = 1;
-          reached.push_back(g);
+          seen[j] = 1;
+          reached.push_back(j);
         }
       }
     return reached.size() == layout.faces.size();
@@ -264,18 +260,10 @@ private:
 
   // Breadth-first from the first face; each new triangle keeps its 3D shape, hinged on the edge
   // it shares with the triangle it is reached from.
-  template <typename InPatch>
-  void lay_out_isometrically(Patch_layout& layout, const InPatch& in_patch) const
+  template <typename AcrossInPatch>
+  void lay_out_isometrically(Patch_layout& layout, const AcrossInPatch& across_in_patch) const
   {
     const std::size_t nf = layout.faces.size();
-    std::vector<Index> sorted(layout.faces.begin(), layout.faces.end());
-    std::sort(sorted.begin(), sorted.end());
-    std::vector<Index> local_face(nf);
-    for(std::size_t i = 0; i < nf; ++i)
-      local_face[std::size_t(std::lower_bound(sorted.begin(), sorted.end(), layout.faces[i]) - sorted.begin())] = Index(i);
-    auto local_of = [&](Index f) {
-      return local_face[std::size_t(std::lower_bound(sorted.begin(), sorted.end(), f) - sorted.begin())];
-    };
 
     layout.uv.assign(layout.vertices.size(), Eigen::Vector2d::Zero());
     std::vector<char> placed(layout.vertices.size(), 0), reached(nf, 0);
@@ -304,11 +292,8 @@ private:
         const Index fi = layout.faces[i];
         for(int k = 0; k < 3; ++k)
         {
-          if(!in_patch(fi, k))
-            continue;
-          const Index g = m_input.across[fi][k];
-          const Index j = local_of(g);
-          if(reached[j])
+          const Index j = across_in_patch(fi, k);
+          if(j == no_index || reached[j])
             continue;
           reached[j] = 1;
           for(int s = 0; s < 3; ++s)

@@ -84,7 +84,7 @@ inline void summarize(const Patch_input& input, const std::vector<Patch_layout>&
       continue;
     result.max_edge_strain = (std::max)(result.max_edge_strain, r.max_edge_strain);
     // The rms over all edges from the per-patch rms: weight each by its edge count.
-    const double patch_edges = double(layout.vertices.size() + layout.faces.size()) - 1.; // Euler, for a disk
+    const double patch_edges = double(layout.measures.number_of_edges);
     squares += r.rms_edge_strain * r.rms_edge_strain * patch_edges;
     edges += patch_edges;
   }
