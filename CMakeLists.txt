@@ -67,6 +67,21 @@ else()
   message(STATUS "Developable_approximation: TBB not found, the function runs sequentially.")
 endif()
 
+# DXF cut patterns (write_cut_pattern()) use dxflib (Debian: libdxflib-dev), found through
+# pkg-config; without it, write_cut_pattern() writes SVG only.
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(DXFLIB QUIET IMPORTED_TARGET GLOBAL dxflib)
+endif()
+if(TARGET PkgConfig::DXFLIB)
+  target_link_libraries(CGAL_Developable_approximation INTERFACE PkgConfig::DXFLIB)
+  target_compile_definitions(CGAL_Developable_approximation INTERFACE CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
+  set(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB ON)
+else()
+  message(STATUS "Developable_approximation: dxflib not found, cut patterns are written as SVG only.")
+  set(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB OFF)
+endif()
+
 # Installation: the headers and a package configuration that makes CGAL::Developable_approximation
 # from the CGAL, Eigen and TBB found where the package is used.
 include(GNUInstallDirs)

@@ -22,6 +22,8 @@ create_single_source_cgal_program("developable_approximation_example.cpp")
 target_link_libraries(developable_approximation_example PRIVATE CGAL::Developable_approximation)
 create_single_source_cgal_program("developable_approximation_constrained_polyhedron.cpp")
 target_link_libraries(developable_approximation_constrained_polyhedron PRIVATE CGAL::Developable_approximation)
+create_single_source_cgal_program("developable_cut_pattern_example.cpp")
+target_link_libraries(developable_cut_pattern_example PRIVATE CGAL::Developable_approximation)
 
 find_package(Boost QUIET COMPONENTS program_options)
 if(NOT TARGET Boost::program_options)
@@ -47,6 +49,9 @@ enable_testing()
 set(cli $<TARGET_FILE:developable_approximation_cli>)
 add_test(NAME example_developable_approximation COMMAND developable_approximation_example "${meshes}/elephant.off"
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME example_developable_cut_pattern COMMAND developable_cut_pattern_example "${meshes}/elephant.off" 300
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(example_developable_cut_pattern PROPERTIES PASS_REGULAR_EXPRESSION "Wrote cut_pattern_tabs.svg")
 add_test(NAME example_developable_approximation_constrained_polyhedron
          COMMAND developable_approximation_constrained_polyhedron "${meshes}/three_peaks.off"
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
@@ -63,6 +68,27 @@ add_test(NAME cli_pieces COMMAND ${cli} --quiet --iterations 5 --patches cli_pat
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_pieces PROPERTIES PASS_REGULAR_EXPRESSION
                      "area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_patches\\.ply[^\n]*\nWrote [^\n]*cli_pieces\\.obj")
+# The cut patterns of the result: SVG with glue tabs (fandisk taken as metres, one sheet that holds
+# all), DXF with an allowance on given sheets; the summary reports them.
+add_test(NAME cli_pattern_svg COMMAND ${cli} --quiet --iterations 5 --pattern cli_pattern.svg --unit m --tabs
+                                      "${meshes}/fandisk.off" cli_pattern.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_pattern_svg PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Pattern: [0-9]+ pieces on 1 sheet[^\n]*[1-9][0-9]* tabs[^\n]*\nWrote [^\n]*cli_pattern\.svg")
+if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
+  add_test(NAME cli_pattern_dxf COMMAND ${cli} --quiet --iterations 5 --pattern cli_pattern.dxf --unit m --sheet 1.2x0.8
+                                        --allowance 0.01 "${meshes}/fandisk.off" cli_pattern.off
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(cli_pattern_dxf PROPERTIES PASS_REGULAR_EXPRESSION
+                       "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 1\\.2 x 0\\.8 m[^\n]*\nWrote [^\n]*cli_pattern\.dxf")
+endif()
+# A sheet smaller than a piece is found once the pieces are known: the error names the piece.
+add_test(NAME cli_pattern_sheet_smaller_than_a_piece
+         COMMAND ${cli} --quiet --iterations 2 --pattern small_sheet.svg --unit m --sheet 0.01x0.01
+                 "${meshes}/fandisk.off" cli_pattern_small.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_pattern_sheet_smaller_than_a_piece PROPERTIES PASS_REGULAR_EXPRESSION
+                     "developable_approximation: cannot write the cut pattern small_sheet\\.svg: piece [0-9]+ \\([^)]*\\) does not fit on a 0\\.01 m x 0\\.01 m sheet")
 # The defaults of --help are the library's, and the default output is <input stem>_developable.off.
 add_test(NAME cli_help_defaults_are_the_library_defaults
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DMESH=${meshes}/helmet.off
@@ -91,6 +117,11 @@ set(cli_failures
   "zero_strain|2|--max-strain,0,${meshes}/fandisk.off,${cli_output}|--max-strain"
   "patches_not_ply|1|--iterations,100000,--patches,${CMAKE_CURRENT_BINARY_DIR}/patches.txt,${meshes}/fandisk.off,${cli_output}|extension must be .ply"
   "pieces_not_obj|1|--iterations,100000,--pieces,${CMAKE_CURRENT_BINARY_DIR}/pieces.off,${meshes}/fandisk.off,${cli_output}|extension must be .obj"
+  "pattern_not_svg_or_dxf|1|--iterations,100000,--pattern,${CMAKE_CURRENT_BINARY_DIR}/pattern.pdf,${meshes}/fandisk.off,${cli_output}|extension must be .svg"
+  "pattern_unwritable|1|--iterations,100000,--pattern,/nonexistent/folder/pattern.svg,${meshes}/fandisk.off,${cli_output}|does not exist"
+  "bad_sheet|2|--sheet,0x400,${meshes}/fandisk.off,${cli_output}|--sheet"
+  "bad_unit|2|--unit,furlong,${meshes}/fandisk.off,${cli_output}|--unit"
+  "tabs_and_allowance|2|--tabs,--allowance,3,${meshes}/fandisk.off,${cli_output}|exclude each other"
   "missing_file|1|/nonexistent/mesh.off,${cli_output}"
   "directory|1|${CMAKE_CURRENT_BINARY_DIR},${cli_output}"
   "unknown_input_format|1|${CMAKE_CURRENT_BINARY_DIR}/mesh.unknown,${cli_output}"

@@ -46,7 +46,7 @@ endfunction()
 
 run(library)
 run(help ${defaults})
-check_same_files("${WORK}/library/fandisk_developable.off" "${WORK}/help/fandisk_developable.off")
+check_same_files("${WORK}/library/elephant_developable.off" "${WORK}/help/elephant_developable.off")
 run(library "${MESH}" out.off)
 run(help ${defaults} "${MESH}" out.off)
 check_same_files("${WORK}/library/out.off" "${WORK}/help/out.off")

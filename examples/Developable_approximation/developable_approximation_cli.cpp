@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_mesh_processing/surface_deviation.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/IO/Color.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -216,6 +217,10 @@ struct Options
   bool max_deviation_is_relative = false; // --quality without --max-deviation: 1.2 % of the diagonal
   double max_strain = 0.005;
   std::string patches, pieces; // files of the flat pieces, if asked for
+  std::string pattern, unit = "mm", sheet; // the cut pattern, if asked for
+  double allowance = 0, tab_width = 0, spacing = -1;
+  bool tabs = false;
+  double sheet_width = 0, sheet_height = 0;
   std::string input, output;
 };
 
@@ -242,6 +247,13 @@ po::options_description visible_options(Options& o)
     ("patches", po::value(&o.patches), "cut the result into pieces that unfold within --max-strain; write them to this PLY file (patch id and colour per face) and the seams to its name with .polylines.txt [segment_developable_patches()]")
     ("pieces", po::value(&o.pieces), "cut as --patches; write the flat pieces to this OBJ file (one group per piece, flat positions as per-corner texture coordinates, in mesh units) [unfold_developable_patches()]")
     ("max-strain", documented_default(&o.max_strain, "0.005"), "largest edge-length strain |l_flat / l_3D - 1| of a piece [maximum_edge_strain]")
+    ("pattern", po::value(&o.pattern), "cut as --patches; write the flat pieces as a cut pattern to this SVG or DXF file: numbered pieces, seam marks, nested on sheets [write_cut_pattern()]")
+    ("unit", documented_default(&o.unit, "mm"), "the unit of the mesh's coordinates, and of the lengths below: mm, cm, m or in [length_unit_in_millimeters]")
+    ("sheet", po::value(&o.sheet), "sheet size WIDTHxHEIGHT, e.g. 600x400; default: one sheet that holds all pieces [sheet_width, sheet_height]")
+    ("allowance", documented_default(&o.allowance, "0"), "seam allowance around each piece (sewing, gluing over) [seam_allowance]")
+    ("tabs", po::bool_switch(&o.tabs), "glue tabs on one side of each seam (papercraft), --tab-width wide")
+    ("tab-width", po::value(&o.tab_width), "width of the glue tabs; default: 1.5 % of the sheet's shorter side [glue_tab_width]")
+    ("spacing", po::value(&o.spacing), "smallest distance between nested pieces; default: 0.5 % of the sheet's shorter side [piece_spacing]")
     ("threads", documented_default(&o.threads, "0"), "number of threads; 0: all")
     ("quiet,q", po::bool_switch(&o.quiet), "no progress line per iteration");
   return options;
@@ -260,6 +272,28 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--threads must be >= 0");
   if(!(o.max_strain > 0 && o.max_strain < 1))
     throw std::invalid_argument("--max-strain must be in (0, 1)");
+  if(o.unit != "mm" && o.unit != "cm" && o.unit != "m" && o.unit != "in")
+    throw std::invalid_argument("--unit must be mm, cm, m or in");
+  if(!o.sheet.empty())
+  {
+    char separator = 0, extra = 0;
+    std::istringstream in(o.sheet);
+    if(!(in >> o.sheet_width >> separator >> o.sheet_height) || (separator != 'x' && separator != 'X') || (in >> extra) ||
+       !(o.sheet_width > 0) || !(o.sheet_height > 0) || !std::isfinite(o.sheet_width) || !std::isfinite(o.sheet_height))
+      throw std::invalid_argument("--sheet must be WIDTHxHEIGHT with both > 0, e.g. 600x400");
+  }
+  if(!(o.allowance >= 0) || !std::isfinite(o.allowance))
+    throw std::invalid_argument("--allowance must be >= 0");
+  if(given(vm, "tab-width"))
+  {
+    if(!(o.tab_width > 0) || !std::isfinite(o.tab_width))
+      throw std::invalid_argument("--tab-width must be > 0");
+    o.tabs = true;
+  }
+  if(o.tabs && o.allowance > 0)
+    throw std::invalid_argument("--tabs and --allowance exclude each other");
+  if(given(vm, "spacing") && (!(o.spacing >= 0) || !std::isfinite(o.spacing)))
+    throw std::invalid_argument("--spacing must be >= 0");
   const char* const method_options[] = { "min-angle", "start-angle", "decay", "radius", "radius-edges",
                                          "sigma", "lambda-pos", "lambda-fair", "threshold", "lambda-input",
                                          "max-deviation", "quality" };
@@ -284,7 +318,10 @@ void print_help(const po::options_description& visible)
   std::cout << "Usage: developable_approximation [options] [INPUT [OUTPUT]]\n\n"
                "Deforms a triangle mesh into a nearby piecewise developable surface by Gauss image\n"
                "thinning (Binninger et al., SGP 2021). Reads and writes the formats " << format_list() << ".\n"
-               "Without INPUT, runs on CGAL's demo mesh meshes/fandisk.off (CGAL::data_file_path()).\n"
+               "Without INPUT, runs on CGAL's demo mesh meshes/elephant.off (CGAL::data_file_path()), taken as 1 m\n"
+               "tall, and (unless --patches, --pieces or --pattern is given) also writes its pieces to\n"
+               "elephant_pieces.obj and a cut pattern to elephant_pattern.svg (with --tabs, on 1 x 0.7 m sheets\n"
+               "unless --unit or --sheet is given).\n"
                "Without OUTPUT, writes INPUT's name with _developable added, in the current folder.\n\n"
             << visible << "\n"
                "Exit status: 0 success; 1 the input cannot be read or is refused, or the output\n"
@@ -440,6 +477,28 @@ std::string cut_into_pieces(const Mesh& result_mesh, const Options& o)
       return "cannot write " + o.pieces;
     std::cerr << "Wrote " << fs::absolute(o.pieces).string() << "\n";
   }
+  if(!o.pattern.empty())
+  {
+    const double unit_in_mm = o.unit == "mm" ? 1. : o.unit == "cm" ? 10. : o.unit == "m" ? 1000. : 25.4;
+    double tab_width = 0;
+    if(o.tabs)
+      tab_width = o.tab_width > 0 ? o.tab_width
+                  : o.sheet_width > 0 ? 0.015 * (std::min)(o.sheet_width, o.sheet_height)
+                                      : 0.01 * std::sqrt(PMP::area(mesh));
+    auto np = PMP::parameters::length_unit_in_millimeters(unit_in_mm).sheet_width(o.sheet_width).sheet_height(o.sheet_height)
+                .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(seam);
+    const auto pattern_start = std::chrono::steady_clock::now();
+    const PMP::Cut_pattern_result written = o.spacing >= 0 ? PMP::write_cut_pattern(o.pattern, mesh, patch, uv, np.piece_spacing(o.spacing))
+                                                           : PMP::write_cut_pattern(o.pattern, mesh, patch, uv, np);
+    if(!written.ok())
+      return "cannot write the cut pattern " + o.pattern + ": " + written.message;
+    std::fprintf(stderr, "Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s, material used %.1f%%, %zu seam marks, %zu tabs, "
+                         "in %.2f s\n",
+                 written.number_of_pieces, written.number_of_sheets, written.sheet_width, written.sheet_height,
+                 written.unit.c_str(), 100 * written.material_utilisation, written.number_of_seam_marks, written.number_of_tabs,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - pattern_start).count());
+    std::cerr << "Wrote " << fs::absolute(o.pattern).string() << "\n";
+  }
   return "";
 }
 
@@ -484,8 +543,29 @@ int run(int argc, char* argv[])
   }
   if(o.input.empty())
   {
-    o.input = CGAL::data_file_path("meshes/fandisk.off");
-    std::cerr << "No input given: using the default mesh " << o.input << "\n";
+    // The demonstration: CGAL's elephant (1 unit tall, clearly not developable), taken as a 1 m
+    // sculpture, made developable, cut into pieces, and written as a papercraft pattern on
+    // 1 x 0.7 m sheets with glue tabs, unless the command line says otherwise.
+    o.input = CGAL::data_file_path("meshes/elephant.off");
+    std::cerr << "No input given: using the default mesh " << o.input;
+    if(o.patches.empty() && o.pieces.empty() && o.pattern.empty())
+    {
+      o.pieces = "elephant_pieces.obj";
+      o.pattern = "elephant_pattern.svg";
+      if(!given(vm, "unit"))
+      {
+        o.unit = "m";
+        if(o.sheet.empty())
+        {
+          o.sheet_width = 1;
+          o.sheet_height = 0.7;
+        }
+      }
+      if(!o.tabs && !(o.allowance > 0))
+        o.tabs = true;
+      std::cerr << ", taken as " << (given(vm, "unit") ? "1 " + o.unit : std::string("1 m")) << " tall; writing its pieces and a cut pattern";
+    }
+    std::cerr << "\n";
   }
   if(o.output.empty())
   {
@@ -507,6 +587,11 @@ int run(int argc, char* argv[])
     problem = output_problem(o.patches, temporary_beside(o.patches), ".ply");
   if(problem.empty() && !o.pieces.empty())
     problem = output_problem(o.pieces, temporary_beside(o.pieces), ".obj");
+  if(problem.empty() && !o.pattern.empty())
+  {
+    const std::string extension = lower_case(fs::path(o.pattern).extension().string());
+    problem = output_problem(o.pattern, temporary_beside(o.pattern), extension == ".dxf" ? ".dxf" : ".svg");
+  }
   if(!problem.empty())
     return fail(problem);
 
@@ -531,7 +616,7 @@ int run(int argc, char* argv[])
   if(!problem.empty())
     return fail(problem);
   std::cerr << "Wrote " << fs::absolute(o.output).string() << "\n";
-  if(!o.patches.empty() || !o.pieces.empty())
+  if(!o.patches.empty() || !o.pieces.empty() || !o.pattern.empty())
   {
     problem = cut_into_pieces(mesh, o);
     if(!problem.empty())

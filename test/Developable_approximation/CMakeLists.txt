@@ -34,6 +34,18 @@ target_compile_definitions(test_against_reference_implementation_sse2 PRIVATE CG
 add_test(NAME test_against_reference_implementation_sse2 COMMAND test_against_reference_implementation_sse2)
 list(APPEND DEVELOPABLE_TESTS test_against_reference_implementation_sse2)
 
+# The cut patterns, read back by independent readers: ezdxf (python3-ezdxf) for DXF, Python's XML
+# parser and rsvg-convert (librsvg2-bin) for SVG.
+# Debian's interpreter, which has python3-ezdxf (another python3 first on the PATH may not).
+find_program(DEVELOPABLE_APPROXIMATION_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(DEVELOPABLE_APPROXIMATION_PYTHON3 python3)
+add_executable(test_cut_pattern test_cut_pattern.cpp)
+target_include_directories(test_cut_pattern PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(test_cut_pattern PRIVATE CGAL::Developable_approximation CGAL::Data)
+add_test(NAME test_cut_pattern
+         COMMAND test_cut_pattern ${DEVELOPABLE_APPROXIMATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/read_dxf_pattern.py ${CMAKE_CURRENT_SOURCE_DIR}/read_svg_pattern.py)
+list(APPEND DEVELOPABLE_TESTS test_cut_pattern)
+
 # A test runs in a few seconds at most; this bounds a hang.
 set_tests_properties(${DEVELOPABLE_TESTS} PROPERTIES TIMEOUT 120)
 

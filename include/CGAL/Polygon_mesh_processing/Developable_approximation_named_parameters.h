@@ -41,7 +41,13 @@ namespace internal_np {
   X(maximum_deviation_t, maximum_deviation, maximum_deviation)        \
   X(angle_defect_threshold_t, angle_defect_threshold, angle_defect_threshold)  \
   X(relative_hausdorff_error_bound_t, relative_hausdorff_error_bound, relative_hausdorff_error_bound) \
-  X(maximum_edge_strain_t, maximum_edge_strain, maximum_edge_strain)
+  X(maximum_edge_strain_t, maximum_edge_strain, maximum_edge_strain)  \
+  X(length_unit_in_millimeters_t, length_unit_in_millimeters, length_unit_in_millimeters) \
+  X(sheet_width_t, sheet_width, sheet_width)                          \
+  X(sheet_height_t, sheet_height, sheet_height)                       \
+  X(seam_allowance_t, seam_allowance, seam_allowance)                 \
+  X(glue_tab_width_t, glue_tab_width, glue_tab_width)                 \
+  X(piece_spacing_t, piece_spacing, piece_spacing)
 
 #define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG)

@@ -1,0 +1,88 @@
+// Cut patterns: write_cut_pattern() on the pieces of each mesh after developable_approximation()
+// at its defaults (pieces at a strain bound of 0.5 %), the mesh scaled so that its largest extent
+// is 300 mm. Three patterns per mesh: SVG with 5 mm glue tabs on A3 sheets (papercraft), DXF with a
+// 3 mm seam allowance on 600 x 400 mm sheets (a cutter), DXF of the bare outlines on 600 x 400 mm.
+// Per pattern: pieces, sheets, material utilisation (the pieces' cut area over the sheets' area),
+// seam marks, tabs, and the time of write_cut_pattern() (outlines, labels, allowance or tabs,
+// nesting, writing), also in iterations of the flow on the same mesh in the same run.
+// Usage: cut_patterns [--size MM] [MESH ...]
+//   Meshes default to bunny and fandisk of ../shared/data (when there) and CGAL's elephant.
+#include "benchmark_support.h"
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
+
+#include <cstdlib>
+#include <cstring>
+
+using namespace benchmark_support;
+
+int main(int argc, char* argv[])
+{
+  double size = 300;
+  std::vector<char*> files_argv{ argv[0] };
+  for(int i = 1; i < argc; ++i)
+  {
+    if(std::strcmp(argv[i], "--size") == 0 && i + 1 < argc)
+      size = std::atof(argv[++i]);
+    else
+      files_argv.push_back(argv[i]);
+  }
+  std::vector<std::string> files = input_meshes(int(files_argv.size()), files_argv.data(), { "bunny.off", "fandisk.off" });
+  if(files_argv.size() == 1)
+    files.push_back(CGAL::data_file_path("meshes/elephant.off"));
+
+  std::printf("Cut patterns of the pieces after the flow (strain bound 0.5 %%), each mesh %.0f mm across\n", size);
+  std::printf("  %-28s %7s %7s %9s %7s %7s %9s %9s\n", "", "pieces", "sheets", "material", "marks", "tabs", "write s",
+              "in iter.");
+  for(const std::string& file : files)
+  {
+    Mesh mesh;
+    if(!read(file, mesh))
+      continue;
+    const CGAL::Bbox_3 box = PMP::bbox(mesh);
+    const double scale = size / (std::max)({ box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin() });
+    for(Mesh::Vertex_index v : vertices(mesh))
+      mesh.point(v) = K::Point_3(scale * mesh.point(v).x(), scale * mesh.point(v).y(), scale * mesh.point(v).z());
+    const auto start = std::chrono::steady_clock::now();
+    const auto result = PMP::developable_approximation(mesh);
+    const double per_iteration = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+                                 double((std::max)(std::size_t(1), result.number_of_iterations));
+    auto patch = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
+    auto seam = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam").first;
+    auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+    PMP::segment_developable_patches(mesh, patch, seam);
+    PMP::unfold_developable_patches(mesh, patch, uv, PMP::parameters::edge_is_constrained_map(seam));
+    const std::string stem = std::filesystem::path(file).stem().string();
+    std::printf("%s: %zu faces, %.0f mm across; flow %zu iterations, %.3f s per iteration\n", stem.c_str(),
+                std::size_t(num_faces(mesh)), size, result.number_of_iterations, per_iteration);
+    struct Case
+    {
+      const char* name;
+      std::string file;
+      double width, height, allowance, tabs;
+    };
+    const Case cases[] = { { "SVG, 5 mm tabs, A3", stem + "_pattern_tabs.svg", 420, 297, 0, 5 },
+                           { "DXF, 3 mm allowance, 600x400", stem + "_pattern_allowance.dxf", 600, 400, 3, 0 },
+                           { "DXF, outlines, 600x400", stem + "_pattern.dxf", 600, 400, 0, 0 } };
+    for(const Case& c : cases)
+    {
+      const auto write_start = std::chrono::steady_clock::now();
+      const PMP::Cut_pattern_result r = PMP::write_cut_pattern(
+        c.file, mesh, patch, uv,
+        PMP::parameters::sheet_width(c.width).sheet_height(c.height).seam_allowance(c.allowance).glue_tab_width(c.tabs)
+          .edge_is_constrained_map(seam));
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+      if(!r.ok())
+      {
+        std::printf("  %-28s refused: %s\n", c.name, r.message.c_str());
+        continue;
+      }
+      std::printf("  %-28s %7zu %7zu %8.1f%% %7zu %7zu %9.2f %9.1f\n", c.name, r.number_of_pieces, r.number_of_sheets,
+                  100 * r.material_utilisation, r.number_of_seam_marks, r.number_of_tabs, seconds, seconds / per_iteration);
+    }
+  }
+  return 0;
+}

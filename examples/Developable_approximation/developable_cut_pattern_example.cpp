@@ -1,0 +1,82 @@
+// From a mesh to something a person can make: the mesh made piecewise developable, cut into flat
+// pieces within a strain bound, and written as cut patterns: an SVG with glue tabs for card
+// (papercraft) and a DXF with a seam allowance for a laser or knife cutter, both nested on sheets.
+// Usage: developable_cut_pattern_example [mesh [size_in_mm]]
+//   (default: CGAL's demo mesh elephant.off, scaled to 300 mm)
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/developable_approximation.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+int main(int argc, char* argv[])
+{
+  const std::string input = argc > 1 ? argv[1] : CGAL::data_file_path("meshes/elephant.off");
+  const double size_in_mm = argc > 2 ? std::atof(argv[2]) : 300.;
+  Mesh mesh;
+  if(!PMP::IO::read_polygon_mesh(input, mesh) || !(size_in_mm > 0))
+  {
+    std::cerr << "Usage: developable_cut_pattern_example [mesh [size_in_mm]]; cannot read " << input << "\n";
+    return EXIT_FAILURE;
+  }
+  // The model at its real size, in millimetres: its largest extent becomes size_in_mm.
+  const CGAL::Bbox_3 box = PMP::bbox(mesh);
+  const double scale = size_in_mm / (std::max)({ box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin() });
+  for(Mesh::Vertex_index v : vertices(mesh))
+    mesh.point(v) = K::Point_3(scale * mesh.point(v).x(), scale * mesh.point(v).y(), scale * mesh.point(v).z());
+
+  const PMP::Developable_approximation_result approximation = PMP::developable_approximation(mesh);
+  if(!approximation)
+  {
+    std::cerr << "Approximation failed: " << approximation.message << "\n";
+    return EXIT_FAILURE;
+  }
+
+  // Pieces that unfold with edges within 0.5 % of their length.
+  auto patch = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:patch", 0).first;
+  auto seam = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  const PMP::Developable_patches_result cut = PMP::segment_developable_patches(mesh, patch, seam);
+  const PMP::Developable_patches_result flat =
+    PMP::unfold_developable_patches(mesh, patch, uv, CGAL::parameters::edge_is_constrained_map(seam));
+  if(!cut.ok() || !flat.ok())
+  {
+    std::cerr << "Cutting failed: " << cut.message << flat.message << "\n";
+    return EXIT_FAILURE;
+  }
+  std::cout << flat.number_of_patches << " pieces, largest edge strain " << 100 * flat.max_edge_strain << " %\n";
+
+  // Papercraft: A4 sheets (millimetres, the mesh's unit), 5 mm glue tabs.
+  const PMP::Cut_pattern_result card = PMP::write_cut_pattern(
+    "cut_pattern_tabs.svg", mesh, patch, uv,
+    PMP::parameters::sheet_width(297).sheet_height(210).glue_tab_width(5).edge_is_constrained_map(seam));
+  // A cutter: 600 x 400 mm sheets, 3 mm seam allowance, 2 mm between pieces.
+  const PMP::Cut_pattern_result cutter = PMP::write_cut_pattern(
+    "cut_pattern_allowance.dxf", mesh, patch, uv,
+    PMP::parameters::sheet_width(600).sheet_height(400).seam_allowance(3).piece_spacing(2).edge_is_constrained_map(seam));
+  for(const PMP::Cut_pattern_result* r : { &card, &cutter })
+  {
+    if(!r->ok())
+    {
+      std::cerr << "Writing a pattern failed: " << r->message << "\n";
+      return EXIT_FAILURE;
+    }
+    std::cout << r->number_of_pieces << " pieces on " << r->number_of_sheets << " sheets of " << r->sheet_width << " x "
+              << r->sheet_height << " " << r->unit << ", " << 100 * r->material_utilisation << " % of the material used, "
+              << r->number_of_seam_marks << " seams marked, " << r->number_of_tabs << " glue tabs\n";
+  }
+  std::cout << "Wrote cut_pattern_tabs.svg and cut_pattern_allowance.dxf\n";
+  return EXIT_SUCCESS;
+}

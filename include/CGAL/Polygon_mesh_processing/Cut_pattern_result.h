@@ -1,0 +1,85 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Public types: what write_cut_pattern() reports.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_CUT_PATTERN_RESULT_H
+#define CGAL_POLYGON_MESH_PROCESSING_CUT_PATTERN_RESULT_H
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * The outcome of `write_cut_pattern()`.
+ */
+enum class Cut_pattern_status
+{
+  SUCCESS = 0,        ///< the file was written
+  EMPTY_PATTERN,      ///< the mesh has no face, hence no piece
+  INVALID_PARAMETER,  ///< a named parameter is out of its range, or the file name has no known extension
+  INVALID_PIECE,      ///< a patch id is out of range, a patch is not a disk, or a flat piece is not a simple polygon
+  PIECE_TOO_LARGE,    ///< a piece does not fit on a sheet in any orientation
+  FORMAT_UNAVAILABLE, ///< DXF was asked for but the package was built without dxflib
+  WRITE_FAILED        ///< the file could not be written (no partial file is left)
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * One piece of a cut pattern: where it went and how large it is. Lengths are in the pattern's
+ * unit (see `write_cut_pattern()`), areas in its square.
+ */
+struct Cut_pattern_piece_report
+{
+  /// the patch id of the piece
+  std::size_t patch = 0;
+  /// the sheet it is nested on, from 0
+  std::size_t sheet = 0;
+  /// the area of the 3D patch
+  double area_3d = 0;
+  /// the area inside its outline, flat (without allowance or tabs)
+  double flat_area = 0;
+  /// the area inside its cut line (with allowance or tabs): the material it takes
+  double cut_area = 0;
+  /// the number of its seam runs that carry a glue tab
+  std::size_t number_of_tabs = 0;
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * What `write_cut_pattern()` did.
+ */
+struct Cut_pattern_result
+{
+  /// `SUCCESS`, or why nothing was written
+  Cut_pattern_status status = Cut_pattern_status::SUCCESS;
+  /// a sentence saying what went wrong (empty on success)
+  std::string message;
+  /// the number of pieces (patches with faces)
+  std::size_t number_of_pieces = 0;
+  /// the number of sheets the pieces are nested on
+  std::size_t number_of_sheets = 0;
+  /// the sheet size used, in the pattern's unit
+  double sheet_width = 0, sheet_height = 0;
+  /// the unit of the file: `"mm"`, `"cm"`, `"m"` or `"in"`
+  std::string unit;
+  /// the number of seams marked (each seam: one code on each of its two pieces)
+  std::size_t number_of_seam_marks = 0;
+  /// the number of glue tabs
+  std::size_t number_of_tabs = 0;
+  /// the sum of the pieces' cut areas over the area of the sheets used
+  double material_utilisation = 0;
+  /// one report per piece, in patch order
+  std::vector<Cut_pattern_piece_report> pieces;
+  /// whether the file was written
+  bool ok() const { return status == Cut_pattern_status::SUCCESS; }
+};
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_CUT_PATTERN_RESULT_H

@@ -1,0 +1,489 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Writes a cut pattern as an ASCII DXF file with dxflib (the DXF library of LibreCAD and QCAD),
+// for cutting plotters, laser cutters and CAD programs. Four layers, each of its own colour:
+//   CUT   each piece's cut line as one closed LWPOLYLINE (red);
+//   FOLD  each fold line as an open LWPOLYLINE, dashed (blue);
+//   LABEL each label as a TEXT centred on its position (green);
+//   SHEET each sheet as a closed rectangle (grey), sheet k at x = k (sheet_width + sheet_gap).
+// The header sets $INSUNITS and $MEASUREMENT from the pattern's unit, so that a program opening
+// the file draws it at its real size.
+//
+// Why so:
+// - DXF R2000 (AC1015), not R12: it is the newest version dxflib writes, the first with a
+//   standard $INSUNITS and with LWPOLYLINE, one entity per outline with a "closed" flag (R12 only
+//   has POLYLINE + VERTEX + SEQEND, three entity types per outline), and every CAD program and
+//   cutter driver of the last twenty years reads it.
+// - dxflib lays out the sections, tables, handles and entities; only the last step, turning group
+//   codes and values into text, is ours (Dxf_text_writer): dxflib's own DL_WriterA prints
+//   integers through the program's C++ locale, reals with 16 fixed decimals into a 256-byte buffer
+//   (a value above 1e238 overflows it) and flushes the file after every number. Ours prints in
+//   the classic locale the shortest decimals that read back as the same double, into memory.
+// - The whole file is built in memory, written to FILENAME.part next to the target and renamed
+//   over it: a reader never sees half a file, and a failure leaves none behind. Everything is
+//   validated before the file is created, so invalid input creates no file either.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_DXF_WRITER_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_DXF_WRITER_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
+
+// dxflib's constructors name their parameters after the members they set.
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
+#endif
+#include <dl_dxf.h>
+#include <dl_writer_ascii.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <locale>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Cut_pattern {
+
+namespace dxf_writer_impl {
+
+// A DL_WriterA that writes into a string instead of its own std::ofstream (left unopened: the
+// empty file name opens nothing). DL_Dxf calls these virtual functions for every group it writes.
+class Dxf_text_writer : public DL_WriterA
+{
+public:
+  Dxf_text_writer() : DL_WriterA("", DL_Codes::AC1015)
+  {
+    m_number.imbue(std::locale::classic());
+    m_reread.imbue(std::locale::classic());
+  }
+
+  void dxfReal(int gc, double value) const override { put(gc, real_to_text(value)); }
+  void dxfInt(int gc, int value) const override { put(gc, std::to_string(value)); }
+  void dxfHex(int gc, int value) const override
+  {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%X", static_cast<unsigned int>(value));
+    dxfString(gc, std::string(text));
+  }
+  void dxfString(int gc, const char* value) const override { dxfString(gc, std::string(value)); }
+  void dxfString(int gc, const std::string& value) const override
+  {
+    if((gc == 5 || gc == 105) && m_previous_string == "$HANDSEED")
+      m_handseed_position = m_text.size() + group_code_text(gc).size();
+    else if(gc == 5 || gc == 105) // a handle
+      m_largest_handle = (std::max)(m_largest_handle, std::strtoul(value.c_str(), nullptr, 16));
+    put(gc, value);
+    m_previous_string = value;
+  }
+
+  // dxflib writes $HANDSEED as FFFF before it knows how many handles it will give out; DXF wants
+  // it above every handle in the file, so raise it if the file needed more.
+  std::string finished_text() const
+  {
+    std::string text = m_text;
+    const unsigned long seed = (std::max)(getNextHandle(), m_largest_handle + 1);
+    if(m_handseed_position != std::string::npos && seed > 0xFFFF)
+    {
+      const std::size_t end = text.find('\n', m_handseed_position);
+      char seed_text[32];
+      std::snprintf(seed_text, sizeof(seed_text), "%lX", seed);
+      text.replace(m_handseed_position, end - m_handseed_position, seed_text);
+    }
+    return text;
+  }
+
+private:
+  // Group codes right-aligned in three columns, as dxflib and AutoCAD write them.
+  static std::string group_code_text(int gc)
+  {
+    return (gc < 10 ? "  " : (gc < 100 ? " " : "")) + std::to_string(gc) + "\n";
+  }
+
+  void put(int gc, const std::string& value) const
+  {
+    m_text += group_code_text(gc);
+    m_text += value;
+    m_text += '\n';
+    m_previous_string.clear();
+  }
+
+  // The shortest of 15 or 17 significant digits that reads back as `value` (17 always does),
+  // with a decimal point so that every reader takes it for a real.
+  std::string real_to_text(double value) const
+  {
+    std::string text;
+    for(int digits : {15, 17})
+    {
+      m_number.str(std::string());
+      m_number << std::setprecision(digits) << value;
+      text = m_number.str();
+      m_reread.clear();
+      m_reread.str(text);
+      double reread = 0;
+      m_reread >> reread;
+      if(reread == value)
+        break;
+    }
+    if(text.find_first_of(".e") == std::string::npos)
+      text += ".0";
+    return text;
+  }
+
+  mutable std::string m_text;
+  mutable std::string m_previous_string; // to find the value of $HANDSEED
+  mutable std::size_t m_handseed_position = std::string::npos;
+  mutable unsigned long m_largest_handle = 0;
+  mutable std::ostringstream m_number;
+  mutable std::istringstream m_reread;
+};
+
+// A piece of the output, in file coordinates, checked before anything is written.
+struct Dxf_text
+{
+  double x, y, height, angle;
+  std::string text;
+};
+
+inline bool is_finite_point(const Point_2d& p)
+{
+  return std::isfinite(p[0]) && std::isfinite(p[1]);
+}
+
+// DXF TEXT holds one line in the file's code page: escape every non-ASCII character as \U+XXXX
+// (as AutoCAD does before R2007; four hex digits, so only the Basic Multilingual Plane) and
+// refuse control characters and broken UTF-8.
+inline bool dxf_text_string(const std::string& utf8, std::string& out)
+{
+  out.clear();
+  for(std::size_t i = 0; i < utf8.size();)
+  {
+    const unsigned char c = static_cast<unsigned char>(utf8[i]);
+    if(c < 0x80)
+    {
+      if(c < 0x20 || c == 0x7F)
+        return false;
+      out += static_cast<char>(c);
+      ++i;
+      continue;
+    }
+    std::size_t length = 0;
+    if(c >= 0xC2 && c <= 0xDF)
+      length = 2;
+    else if(c >= 0xE0 && c <= 0xEF)
+      length = 3;
+    else
+      return false; // a continuation byte, an overlong form or beyond the BMP
+    if(i + length > utf8.size())
+      return false;
+    unsigned long code = c & (length == 2 ? 0x1Fu : 0x0Fu);
+    for(std::size_t k = 1; k < length; ++k)
+    {
+      const unsigned char d = static_cast<unsigned char>(utf8[i + k]);
+      if((d & 0xC0) != 0x80)
+        return false;
+      code = (code << 6) | (d & 0x3Fu);
+    }
+    if((length == 3 && code < 0x800) || (code >= 0xD800 && code <= 0xDFFF))
+      return false;
+    char escaped[16];
+    std::snprintf(escaped, sizeof(escaped), "\\U+%04lX", code);
+    out += escaped;
+    i += length;
+  }
+  return true;
+}
+
+// " (reason)" from errno, which the C library sets when a file operation fails.
+inline std::string system_reason(int code)
+{
+  return code == 0 ? std::string() : " (" + std::string(std::strerror(code)) + ")";
+}
+
+// Removes the temporary file unless the rename has consumed it, also when an exception passes.
+struct Remove_unless_kept
+{
+  std::string path;
+  bool keep = false;
+  ~Remove_unless_kept()
+  {
+    if(!keep)
+      std::remove(path.c_str());
+  }
+};
+
+} // namespace dxf_writer_impl
+
+// Writes `pattern` as a DXF file (AutoCAD 2000 / AC1015, see above) to `filename`.
+// Returns false and sets `error` (a sentence naming the file) when the file cannot be written; then
+// no file is left behind.
+inline bool write_pattern_dxf(const Pattern& pattern, const std::string& filename,
+                              std::string& error)
+{
+  using namespace dxf_writer_impl;
+  const std::string failure = "Cannot write the DXF file '" + filename + "': ";
+  auto fail = [&](const std::string& reason) {
+    error = failure + reason + ".";
+    return false;
+  };
+
+  // The unit: $INSUNITS code, $MEASUREMENT (0 imperial, 1 metric) and the size of a millimetre,
+  // to draw the fold dashes a few millimetres long whatever the unit.
+  int insunits = 0, measurement = 1;
+  double millimetre = 1;
+  if(pattern.unit == "mm")
+    insunits = 4, millimetre = 1;
+  else if(pattern.unit == "cm")
+    insunits = 5, millimetre = 0.1;
+  else if(pattern.unit == "m")
+    insunits = 6, millimetre = 0.001;
+  else if(pattern.unit == "in")
+    insunits = 1, measurement = 0, millimetre = 1 / 25.4;
+  else
+    return fail("the unit '" + pattern.unit + "' is none of mm, cm, m, in");
+
+  // Validate everything and compute the file coordinates before creating any file.
+  const double w = pattern.sheet_width, h = pattern.sheet_height, gap = pattern.sheet_gap;
+  if(pattern.number_of_sheets > 0 || !pattern.pieces.empty())
+  {
+    if(!(std::isfinite(w) && w > 0 && std::isfinite(h) && h > 0))
+      return fail("the sheet size is not finite and positive");
+    if(!(std::isfinite(gap) && gap >= 0))
+      return fail("the sheet gap is not finite and nonnegative");
+  }
+  auto sheet_x = [&](std::size_t k) { return static_cast<double>(k) * (w + gap); };
+  if(pattern.number_of_sheets > 0 && !std::isfinite(sheet_x(pattern.number_of_sheets - 1) + w))
+    return fail("the sheets reach beyond the largest coordinate");
+
+  std::vector<Polyline_2d> cut_lines, fold_lines;
+  std::vector<Dxf_text> texts;
+  double x_min = 0, y_min = 0, x_max = 0, y_max = 0;
+  bool has_extent = false;
+  auto extend = [&](double x, double y) {
+    x_min = has_extent ? (std::min)(x_min, x) : x;
+    x_max = has_extent ? (std::max)(x_max, x) : x;
+    y_min = has_extent ? (std::min)(y_min, y) : y;
+    y_max = has_extent ? (std::max)(y_max, y) : y;
+    has_extent = true;
+  };
+  if(pattern.number_of_sheets > 0)
+  {
+    extend(0, 0);
+    extend(sheet_x(pattern.number_of_sheets - 1) + w, h);
+  }
+  // Moves a polyline onto its sheet; false if a shifted coordinate is not finite (then either the
+  // coordinate was not, or the shift overflowed).
+  auto place = [&](const Polyline_2d& line, double dx, Polyline_2d& placed) {
+    placed.clear();
+    for(const Point_2d& p : line)
+    {
+      const Point_2d q = {{p[0] + dx, p[1]}};
+      if(!is_finite_point(q))
+        return false;
+      placed.push_back(q);
+      extend(q[0], q[1]);
+    }
+    return true;
+  };
+  for(std::size_t i = 0; i < pattern.pieces.size(); ++i)
+  {
+    const Pattern_piece& piece = pattern.pieces[i];
+    const std::string name =
+      "piece " + std::to_string(i) + " (patch " + std::to_string(piece.patch) + ")";
+    if(piece.sheet >= pattern.number_of_sheets)
+      return fail(name + " is on sheet " + std::to_string(piece.sheet) + " of " +
+                  std::to_string(pattern.number_of_sheets));
+    const double dx = sheet_x(piece.sheet);
+    if(piece.cut_line.size() < 3)
+      return fail(name + " has a cut line of fewer than 3 vertices");
+    cut_lines.emplace_back();
+    if(!place(piece.cut_line, dx, cut_lines.back()))
+      return fail(name + " has a cut line coordinate that is not finite");
+    for(const Polyline_2d& fold : piece.fold_lines)
+    {
+      if(fold.size() < 2)
+        return fail(name + " has a fold line of fewer than 2 vertices");
+      fold_lines.emplace_back();
+      if(!place(fold, dx, fold_lines.back()))
+        return fail(name + " has a fold line coordinate that is not finite");
+    }
+    for(const Pattern_text& label : piece.labels)
+    {
+      if(label.text.empty())
+        continue; // nothing to draw
+      Dxf_text text;
+      text.x = label.position[0] + dx;
+      text.y = label.position[1];
+      text.height = label.height;
+      text.angle = label.angle;
+      if(!(std::isfinite(text.x) && std::isfinite(text.y) && std::isfinite(text.angle) &&
+           std::isfinite(text.height) && text.height > 0))
+        return fail(name + " has a label '" + label.text +
+                    "' whose position, angle or height is not finite (or the height not positive)");
+      if(!dxf_text_string(label.text, text.text))
+        return fail(name + " has a label that is not one line of UTF-8 text in the Basic"
+                           " Multilingual Plane");
+      extend(text.x, text.y);
+      texts.push_back(text);
+    }
+  }
+
+  DL_Dxf dxf;
+  if(dxf.getVersion() != DL_Codes::AC1015) // DL_Dxf writes the entities of its own version
+    return fail("dxflib does not default to DXF R2000");
+  Dxf_text_writer dw;
+
+  // HEADER
+  dxf.writeHeader(dw);
+  dw.dxfString(9, "$INSUNITS");
+  dw.dxfInt(70, insunits);
+  dw.dxfString(9, "$MEASUREMENT");
+  dw.dxfInt(70, measurement);
+  if(has_extent) // lets a viewer open the file zoomed on the drawing
+  {
+    dw.dxfString(9, "$EXTMIN");
+    dw.coord(10, x_min, y_min);
+    dw.dxfString(9, "$EXTMAX");
+    dw.coord(10, x_max, y_max);
+  }
+  dw.sectionEnd();
+
+  // TABLES, in the order and with the entries DXF R2000 requires.
+  dw.sectionTables();
+  dxf.writeVPort(dw);
+  double dashes[2] = {4 * millimetre, -2 * millimetre}; // a dash, then a gap
+  dw.tableLinetypes(4);
+  dxf.writeLinetype(dw, DL_LinetypeData("BYBLOCK", "BYBLOCK", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
+  dxf.writeLinetype(dw, DL_LinetypeData("DASHED", "Dashed __ __ __", 0, 2, 6 * millimetre, dashes));
+  dw.tableEnd();
+
+  struct Layer { const char* name; int colour; const char* linetype; };
+  const Layer layers[] = {{"0", DL_Codes::white, "CONTINUOUS"},
+                          {"CUT", DL_Codes::red, "CONTINUOUS"},
+                          {"FOLD", DL_Codes::blue, "DASHED"},
+                          {"LABEL", DL_Codes::green, "CONTINUOUS"},
+                          {"SHEET", DL_Codes::gray, "CONTINUOUS"}};
+  dw.tableLayers(static_cast<int>(sizeof(layers) / sizeof(layers[0])));
+  for(const Layer& layer : layers)
+    dxf.writeLayer(dw, DL_LayerData(layer.name, 0),
+                   DL_Attributes("", layer.colour, -3, layer.linetype, 1.0));
+  dw.tableEnd();
+
+  // Fixed height 0: each TEXT's own height applies.
+  dw.tableStyle(1);
+  dxf.writeStyle(dw, DL_StyleData("Standard", 0, 0.0, 1.0, 0.0, 0, 2.5, "txt", ""));
+  dw.tableEnd();
+  dxf.writeView(dw);
+  dxf.writeUcs(dw);
+  dw.tableAppid(1);
+  dxf.writeAppid(dw, "ACAD");
+  dw.tableEnd();
+  dxf.writeDimStyle(dw, 1, 1, 1, 1, 1);
+  dxf.writeBlockRecord(dw);
+  dw.tableEnd();
+  dw.sectionEnd();
+
+  // BLOCKS: the model and paper spaces every R2000 file has.
+  dw.sectionBlocks();
+  for(const char* block : {"*Model_Space", "*Paper_Space", "*Paper_Space0"})
+  {
+    dxf.writeBlock(dw, DL_BlockData(block, 0, 0.0, 0.0, 0.0));
+    dxf.writeEndBlock(dw, block);
+  }
+  dw.sectionEnd();
+
+  // ENTITIES: colour, line type and line weight follow the layer.
+  dw.sectionEntities();
+  auto polyline = [&](const Polyline_2d& line, const char* layer, int flags) {
+    dxf.writePolyline(dw, DL_PolylineData(static_cast<int>(line.size()), 0, 0, flags),
+                      DL_Attributes(layer, DL_Codes::bylayer, -1, "BYLAYER", 1.0));
+    for(const Point_2d& p : line)
+      dxf.writeVertex(dw, DL_VertexData(p[0], p[1]));
+    dxf.writePolylineEnd(dw);
+  };
+  const int closed = 1, continuous_linetype = 128; // LWPOLYLINE flags
+  for(std::size_t k = 0; k < pattern.number_of_sheets; ++k)
+  {
+    const double x0 = sheet_x(k);
+    polyline({{{x0, 0}}, {{x0 + w, 0}}, {{x0 + w, h}}, {{x0, h}}}, "SHEET", closed);
+  }
+  for(const Polyline_2d& line : cut_lines)
+    polyline(line, "CUT", closed);
+  // The dash pattern runs on across the vertices of a fold line drawn in many short segments.
+  for(const Polyline_2d& line : fold_lines)
+    polyline(line, "FOLD", continuous_linetype);
+  // Horizontal alignment 1 (centre) and vertical 2 (middle): the alignment point, which then
+  // places the text, is the centre of the text. dxflib takes the angle in radians.
+  for(const Dxf_text& text : texts)
+    dxf.writeText(dw, DL_TextData(text.x, text.y, 0, text.x, text.y, 0, text.height, 1.0, 0, 1, 2,
+                                  text.text, "Standard", text.angle),
+                  DL_Attributes("LABEL", DL_Codes::bylayer, -1, "BYLAYER", 1.0));
+  dw.sectionEnd();
+
+  dxf.writeObjects(dw);
+  dxf.writeObjectsEnd(dw);
+  dw.dxfEOF();
+  const std::string text = dw.finished_text();
+
+  // Write FILENAME.part, then rename it over FILENAME.
+  Remove_unless_kept part;
+  part.path = filename + ".part";
+  {
+    errno = 0; // so that a stale errno is not reported as the reason
+    std::ofstream out(part.path.c_str(), std::ios::out | std::ios::binary | std::ios::trunc);
+    if(!out)
+    {
+      const int code = errno;
+      part.keep = true; // it was not created, and must not remove someone else's file
+      return fail("cannot create the temporary file '" + part.path + "'" + system_reason(code));
+    }
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if(!out)
+    {
+      const int code = errno;
+      return fail("writing '" + part.path + "' failed" + system_reason(code));
+    }
+  }
+  errno = 0;
+  if(std::rename(part.path.c_str(), filename.c_str()) != 0)
+  {
+#ifdef _WIN32
+    // Windows' rename does not replace an existing file.
+    std::remove(filename.c_str());
+    if(std::rename(part.path.c_str(), filename.c_str()) == 0)
+    {
+      part.keep = true;
+      return true;
+    }
+#endif
+    const int code = errno;
+    return fail("cannot rename '" + part.path + "' to it" + system_reason(code));
+  }
+  part.keep = true;
+  return true;
+}
+
+} // namespace Cut_pattern
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_DXF_WRITER_H

@@ -1,0 +1,199 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Puts a cut pattern together from the flat pieces: cut line (outline, allowance or tabs), fold
+// lines, labels, then nests the cut lines on sheets and moves everything of a piece with it.
+// Labels and tabs are made before nesting, in the piece's own frame, and turn with it.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_ASSEMBLY_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_ASSEMBLY_H
+
+#include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_lines.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/piece_marks.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/sheet_nesting.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Cut_pattern {
+
+struct Pattern_options
+{
+  std::string unit;               // of the pattern (the flat pieces are already scaled to it)
+  double sheet_width = 0, sheet_height = 0; // 0: one sheet sized to the pieces
+  double seam_allowance = 0;
+  double glue_tab_width = 0;
+  double piece_spacing = 0;
+};
+
+inline bool refuse(Cut_pattern_result& result, Cut_pattern_status status, const std::string& message)
+{
+  result.status = status;
+  result.message = message;
+  return false;
+}
+
+inline std::string length_text(double value, const std::string& unit)
+{
+  std::ostringstream s;
+  s.precision(4);
+  s << value << ' ' << unit;
+  return s.str();
+}
+
+// Fills `pattern` (placed) and the counts of `result`.
+inline bool assemble_pattern(const std::vector<Flat_piece>& pieces, const Pattern_options& options,
+                             Pattern& pattern, Cut_pattern_result& result)
+{
+  for(const Flat_piece& piece : pieces)
+    if(!is_simple_polygon(piece.outline))
+      return refuse(result, Cut_pattern_status::INVALID_PIECE,
+                    "the flat outline of patch " + std::to_string(piece.patch) + " is not a simple polygon");
+
+  std::size_t number_of_marks = 0;
+  const std::vector<std::vector<Seam_run> > runs = find_seam_runs(pieces, number_of_marks);
+  result.number_of_seam_marks = number_of_marks;
+
+  pattern.pieces.assign(pieces.size(), Pattern_piece());
+  std::vector<std::vector<double> > tab_width(pieces.size());
+  for(std::size_t k = 0; k < pieces.size(); ++k)
+    tab_width[k].assign(runs[k].size(), 0.);
+
+  // Tabs: one per seam, on the first of its pieces where the cut line stays simple.
+  if(options.glue_tab_width > 0)
+  {
+    std::vector<char> mark_has_tab(number_of_marks, 0);
+    for(int pass = 0; pass < 2; ++pass) // pass 0: the piece with the smaller patch id; 1: the other
+      for(std::size_t k = 0; k < pieces.size(); ++k)
+        for(std::size_t r = 0; r < runs[k].size(); ++r)
+        {
+          const Seam_run& run = runs[k][r];
+          if(mark_has_tab[run.mark] || (pass == 0) != (pieces[k].patch <= run.neighbor))
+            continue;
+          for(double width : { options.glue_tab_width, options.glue_tab_width / 2 })
+          {
+            tab_width[k][r] = width;
+            if(is_simple_polygon(cut_line_with_tabs(pieces[k].outline, runs[k], tab_width[k])))
+            {
+              mark_has_tab[run.mark] = 1;
+              break;
+            }
+            tab_width[k][r] = 0;
+          }
+        }
+  }
+
+  for(std::size_t k = 0; k < pieces.size(); ++k)
+  {
+    const Flat_piece& piece = pieces[k];
+    Pattern_piece& out = pattern.pieces[k];
+    out.patch = piece.patch;
+    out.area_3d = piece.area_3d;
+    out.outline_area = std::abs(signed_area(piece.outline));
+    if(options.seam_allowance > 0)
+    {
+      out.cut_line = offset_outline(piece.outline, options.seam_allowance);
+      if(out.cut_line.size() < 3)
+        return refuse(result, Cut_pattern_status::INVALID_PIECE,
+                      "the seam allowance of patch " + std::to_string(piece.patch) + " could not be computed");
+      Polyline_2d seam_line = piece.outline;
+      seam_line.push_back(piece.outline.front());
+      out.fold_lines.push_back(seam_line);
+    }
+    else
+    {
+      out.cut_line = cut_line_with_tabs(piece.outline, runs[k], tab_width[k]);
+      for(std::size_t r = 0; r < runs[k].size(); ++r)
+        if(tab_width[k][r] > 0)
+          out.fold_lines.push_back(run_polyline(piece.outline, runs[k][r]));
+    }
+    out.labels.push_back(piece_number_label(piece.outline, piece.patch));
+    for(const Seam_run& run : runs[k])
+      out.labels.push_back(seam_mark_label(piece.outline, run, out.labels.front().height));
+  }
+
+  // Sheets: the given size, or one square sheet that holds everything.
+  std::vector<Polyline_2d> cut_lines;
+  double total_area = 0, largest_extent = 0;
+  for(const Pattern_piece& piece : pattern.pieces)
+  {
+    cut_lines.push_back(piece.cut_line);
+    total_area += std::abs(signed_area(piece.cut_line));
+    double x0 = piece.cut_line[0][0], x1 = x0, y0 = piece.cut_line[0][1], y1 = y0;
+    for(const Point_2d& p : piece.cut_line)
+    {
+      x0 = (std::min)(x0, p[0]); x1 = (std::max)(x1, p[0]);
+      y0 = (std::min)(y0, p[1]); y1 = (std::max)(y1, p[1]);
+    }
+    largest_extent = (std::max)({ largest_extent, x1 - x0, y1 - y0 });
+  }
+  double width = options.sheet_width, height = options.sheet_height;
+  if(!(width > 0))
+  {
+    width = height = (std::max)(1.05 * largest_extent + 2 * options.piece_spacing, 2.5 * std::sqrt(total_area));
+  }
+  const Nesting_result nesting = nest_on_sheets(cut_lines, width, height, options.piece_spacing);
+  if(!nesting.ok)
+  {
+    const Pattern_piece& piece = pattern.pieces[nesting.too_large_piece];
+    return refuse(result, Cut_pattern_status::PIECE_TOO_LARGE,
+                  "piece " + std::to_string(piece.patch) + " (" + length_text(nesting.too_large_width, options.unit) +
+                  " x " + length_text(nesting.too_large_height, options.unit) + ", with its allowance or tabs) does not fit on a " +
+                  length_text(width, options.unit) + " x " + length_text(height, options.unit) + " sheet");
+  }
+
+  pattern.sheet_width = width;
+  pattern.sheet_height = height;
+  pattern.number_of_sheets = nesting.number_of_sheets;
+  pattern.sheet_gap = 0.05 * width;
+  pattern.unit = options.unit;
+  result.pieces.clear();
+  for(std::size_t k = 0; k < pattern.pieces.size(); ++k)
+  {
+    Pattern_piece& piece = pattern.pieces[k];
+    const double rotation = nesting.rotation[k];
+    const Point_2d& shift = nesting.translation[k];
+    piece.sheet = nesting.sheet[k];
+    piece.cut_line = place(piece.cut_line, rotation, shift);
+    for(Polyline_2d& fold : piece.fold_lines)
+      fold = place(fold, rotation, shift);
+    for(Pattern_text& label : piece.labels)
+    {
+      label.position = place(Polyline_2d(1, label.position), rotation, shift).front();
+      label.angle = upright(label.angle + rotation);
+    }
+    Cut_pattern_piece_report report;
+    report.patch = piece.patch;
+    report.sheet = piece.sheet;
+    report.area_3d = piece.area_3d;
+    report.flat_area = piece.outline_area;
+    report.cut_area = std::abs(signed_area(piece.cut_line));
+    for(double w : tab_width[k])
+      report.number_of_tabs += w > 0;
+    result.number_of_tabs += report.number_of_tabs;
+    result.pieces.push_back(report);
+  }
+  result.number_of_pieces = pattern.pieces.size();
+  result.number_of_sheets = pattern.number_of_sheets;
+  result.sheet_width = width;
+  result.sheet_height = height;
+  result.unit = options.unit;
+  result.material_utilisation = total_area / (double(pattern.number_of_sheets) * width * height);
+  return true;
+}
+
+} // namespace Cut_pattern
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_ASSEMBLY_H

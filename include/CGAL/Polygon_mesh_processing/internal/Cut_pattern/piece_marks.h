@@ -1,0 +1,203 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The marks a person assembles the pieces from: each piece's number in its middle, and on each
+// seam a letter code, the same on the two pieces it joins, so that the edges that meet are found.
+//
+// A seam is marked once per run of outline sides shared with one neighbour, not once per mesh edge
+// (a run has tens of edges). The two sides of a seam are paired through the mesh edges they come
+// from: the first piece that meets a run gives it a new code, the other piece finds the code on
+// its edges. Text is sized to what it labels: the number to the piece, a seam code to its run.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PIECE_MARKS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PIECE_MARKS_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Cut_pattern {
+
+// A run of consecutive outline sides of one piece along one neighbour: sides first, first+1, ...,
+// first+count-1 (modulo the outline size), i.e. the polyline of outline vertices first .. first+count.
+struct Seam_run
+{
+  std::size_t first = 0, count = 0;
+  std::size_t neighbor = no_patch;
+  std::size_t mark = 0; // the code shared by the two pieces of the seam
+  double length = 0;
+};
+
+// "A", ..., "Z", "AA", "AB", ...
+inline std::string seam_code(std::size_t mark)
+{
+  std::string code;
+  for(std::size_t m = mark + 1; m > 0; m = (m - 1) / 26)
+    code.insert(code.begin(), char('A' + (m - 1) % 26));
+  return code;
+}
+
+inline double distance(const Point_2d& a, const Point_2d& b) { return std::hypot(b[0] - a[0], b[1] - a[1]); }
+
+// The runs of every piece, with their codes.
+inline std::vector<std::vector<Seam_run> > find_seam_runs(const std::vector<Flat_piece>& pieces,
+                                                          std::size_t& number_of_marks)
+{
+  std::vector<std::vector<Seam_run> > runs(pieces.size());
+  std::unordered_map<std::size_t, std::size_t> mark_of_edge;
+  number_of_marks = 0;
+  for(std::size_t k = 0; k < pieces.size(); ++k)
+  {
+    const Flat_piece& piece = pieces[k];
+    const std::size_t n = piece.outline.size();
+    // Start at a side where the neighbour changes, so that no run wraps around the start (a piece
+    // surrounded by one neighbour is one run from side 0).
+    std::size_t start = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(piece.side_neighbor[i] != piece.side_neighbor[(i + n - 1) % n])
+      {
+        start = i;
+        break;
+      }
+    for(std::size_t done = 0; done < n;)
+    {
+      Seam_run run;
+      run.first = (start + done) % n;
+      run.neighbor = piece.side_neighbor[run.first];
+      while(done < n && piece.side_neighbor[(start + done) % n] == run.neighbor)
+      {
+        const std::size_t i = (start + done) % n;
+        run.length += distance(piece.outline[i], piece.outline[(i + 1) % n]);
+        ++run.count;
+        ++done;
+      }
+      if(run.neighbor == no_patch)
+        continue; // the border of the mesh: nothing joins there
+      run.mark = number_of_marks;
+      for(std::size_t j = 0; j < run.count; ++j)
+      {
+        const auto found = mark_of_edge.find(piece.side_edge[(run.first + j) % n]);
+        if(found != mark_of_edge.end())
+        {
+          run.mark = found->second;
+          break;
+        }
+      }
+      if(run.mark == number_of_marks)
+        ++number_of_marks;
+      for(std::size_t j = 0; j < run.count; ++j)
+        mark_of_edge.emplace(piece.side_edge[(run.first + j) % n], run.mark);
+      runs[k].push_back(run);
+    }
+  }
+  return runs;
+}
+
+// The point at arc length `s` along the run, and the direction of the side it lies on.
+inline void point_along(const Polyline_2d& outline, const Seam_run& run, double s, Point_2d& point, Point_2d& direction)
+{
+  const std::size_t n = outline.size();
+  for(std::size_t j = 0; j < run.count; ++j)
+  {
+    const Point_2d& a = outline[(run.first + j) % n];
+    const Point_2d& b = outline[(run.first + j + 1) % n];
+    const double l = distance(a, b);
+    if(l > 0 && (s <= l || j + 1 == run.count))
+    {
+      const double t = (std::min)(1., s / l);
+      point = { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) };
+      direction = { (b[0] - a[0]) / l, (b[1] - a[1]) / l };
+      return;
+    }
+    s -= l;
+  }
+  point = outline[run.first % n];
+  direction = { 1, 0 };
+}
+
+// Text upright on the sheet: angles in (-pi/2, pi/2].
+inline double upright(double angle)
+{
+  while(angle > CGAL_PI / 2)
+    angle -= CGAL_PI;
+  while(angle <= -CGAL_PI / 2)
+    angle += CGAL_PI;
+  return angle;
+}
+
+// The piece number, at the middle of the longest horizontal chord through the area centroid (the
+// centroid itself may lie outside a bent piece), sized to the piece and to that chord.
+inline Pattern_text piece_number_label(const Polyline_2d& outline, std::size_t number)
+{
+  const std::size_t n = outline.size();
+  const double area = std::abs(signed_area(outline));
+  double cx = 0, cy = 0, twice = 0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const Point_2d& a = outline[i];
+    const Point_2d& b = outline[(i + 1) % n];
+    const double cross = a[0] * b[1] - a[1] * b[0];
+    twice += cross;
+    cx += (a[0] + b[0]) * cross;
+    cy += (a[1] + b[1]) * cross;
+  }
+  if(twice != 0)
+  {
+    cx /= 3 * twice;
+    cy /= 3 * twice;
+  }
+  std::vector<double> crossings;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const Point_2d& a = outline[i];
+    const Point_2d& b = outline[(i + 1) % n];
+    if((a[1] <= cy) != (b[1] <= cy))
+      crossings.push_back(a[0] + (cy - a[1]) / (b[1] - a[1]) * (b[0] - a[0]));
+  }
+  std::sort(crossings.begin(), crossings.end());
+  double best = -1, middle = cx;
+  for(std::size_t i = 0; i + 1 < crossings.size(); i += 2)
+    if(crossings[i + 1] - crossings[i] > best)
+    {
+      best = crossings[i + 1] - crossings[i];
+      middle = (crossings[i] + crossings[i + 1]) / 2;
+    }
+  Pattern_text label;
+  label.text = std::to_string(number);
+  label.position = { middle, cy };
+  label.height = 0.2 * std::sqrt(area);
+  if(best > 0)
+    label.height = (std::min)(label.height, best / (0.7 * double(label.text.size()) + 0.6));
+  return label;
+}
+
+// A seam code at the middle of its run, just inside the piece, along the run.
+inline Pattern_text seam_mark_label(const Polyline_2d& outline, const Seam_run& run, double piece_label_height)
+{
+  Pattern_text label;
+  label.text = seam_code(run.mark);
+  Point_2d point, direction;
+  point_along(outline, run, run.length / 2, point, direction);
+  // Small beside the piece number, and short enough to stay along its run.
+  label.height = (std::min)(0.3 * piece_label_height, run.length / (0.7 * double(label.text.size()) + 1.5));
+  const Point_2d inward = { -direction[1], direction[0] }; // left of a counterclockwise outline
+  label.position = { point[0] + 1.2 * label.height * inward[0], point[1] + 1.2 * label.height * inward[1] };
+  label.angle = upright(std::atan2(direction[1], direction[0]));
+  return label;
+}
+
+} // namespace Cut_pattern
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PIECE_MARKS_H

@@ -1,0 +1,267 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Public API: write_cut_pattern(), the flat pieces of a mesh written as a cut pattern (SVG or DXF)
+// for cutting machines and people: numbered pieces, marked seams, allowance or glue tabs, nested
+// on sheets.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_WRITE_CUT_PATTERN_H
+#define CGAL_POLYGON_MESH_PROCESSING_WRITE_CUT_PATTERN_H
+
+#include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_assembly.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/svg_writer.h>
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/dxf_writer.h>
+#endif
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <cmath>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ *
+ * \brief writes the flat pieces of `tmesh` to `filename` as a cut pattern at true scale: SVG
+ * (extension `.svg`) or DXF (`.dxf`, AutoCAD 2000), for laser and knife cutters, plotters and
+ * printers.
+ *
+ * The pieces are the patches of `face_patch_map` laid flat by `halfedge_uv_map`, as filled by
+ * `segment_developable_patches()` and `unfold_developable_patches()`; each must be a topological
+ * disk whose flat outline is a simple polygon (which these functions guarantee). The file has four
+ * layers:
+ * - `CUT`: one closed polygon per piece, where the sheet is cut: the outline, or the outline grown
+ *   by `seam_allowance`, or the outline with glue tabs;
+ * - `FOLD`: where a glue tab folds, or, with an allowance, the outline (the line to sew or glue on);
+ * - `LABEL`: the piece's number (its patch id) in its middle, and on each seam a letter code, the
+ *   same on the two pieces that meet there, placed inside each piece along the seam, sized to it;
+ * - `SHEET`: the sheets, side by side, on which the pieces are nested without overlap.
+ *
+ * Nesting places the pieces, largest first, at the lowest and then leftmost free place of the
+ * first sheet where they fit, turned to their minimum-area bounding rectangle or a quarter turn
+ * of it; it never mirrors a piece. Pieces are kept at least `piece_spacing` apart (the test is
+ * conservative, on a fine grid, so pieces never overlap). Glue tabs have 45-degree ends and go on
+ * one of the two pieces of each seam, where they do not overlap the piece itself.
+ *
+ * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
+ * \tparam FacePatchMap a model of `ReadablePropertyMap` with
+ *         `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and an integer type as
+ *         value type
+ * \tparam HalfedgeUVMap a model of `ReadablePropertyMap` with
+ *         `boost::graph_traits<TriangleMesh>::%halfedge_descriptor` as key type and a 2D point type
+ *         with `x()` and `y()` as value type
+ * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ *
+ * \param filename the file to write, ending in `.svg` or `.dxf`
+ * \param tmesh a triangle mesh; it is not modified
+ * \param face_patch_map the patch id of every face, from `0` to `num_faces(tmesh) - 1`
+ * \param halfedge_uv_map for every halfedge `h` of a face, the flat position of `target(h, tmesh)`
+ *        in the piece of `face(h, tmesh)`, in mesh units
+ * \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones
+ *        listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{length_unit_in_millimeters}
+ *     \cgalParamDescription{the length of one mesh unit in millimetres: `1` (mm), `10` (cm),
+ *       `1000` (m) or `25.4` (inch) write the file in that unit; any other value writes it in
+ *       millimetres}
+ *     \cgalParamType{`double`, \f$ > 0 \f$}
+ *     \cgalParamDefault{`1`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{sheet_width}
+ *     \cgalParamDescription{the width of a sheet, in mesh units; `0` with `sheet_height` `0`: one
+ *       square sheet large enough for all pieces}
+ *     \cgalParamType{`double`, \f$ \ge 0 \f$}
+ *     \cgalParamDefault{`0`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{sheet_height}
+ *     \cgalParamDescription{the height of a sheet, in mesh units}
+ *     \cgalParamType{`double`, \f$ \ge 0 \f$, positive if and only if `sheet_width` is}
+ *     \cgalParamDefault{`0`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{seam_allowance}
+ *     \cgalParamDescription{a uniform margin added around each piece for sewing or gluing, in mesh
+ *       units (the exterior offset of CGAL's straight skeleton); `0`: none}
+ *     \cgalParamType{`double`, \f$ \ge 0 \f$}
+ *     \cgalParamDefault{`0`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{glue_tab_width}
+ *     \cgalParamDescription{the width of the glue tabs added on one side of each seam, in mesh
+ *       units; `0`: no tabs. Tabs and an allowance exclude each other.}
+ *     \cgalParamType{`double`, \f$ \ge 0 \f$}
+ *     \cgalParamDefault{`0`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{piece_spacing}
+ *     \cgalParamDescription{the smallest distance between two nested pieces, in mesh units}
+ *     \cgalParamType{`double`, \f$ \ge 0 \f$}
+ *     \cgalParamDefault{0.5 % of the sheet's shorter side}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map}
+ *     \cgalParamDescription{the seams cut inside patches (the `edge_is_seam_map` filled by
+ *       `segment_developable_patches()`); edges between two patches are cut in any case}
+ *     \cgalParamType{a class model of `ReadablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as value type}
+ *     \cgalParamDefault{no seam inside patches}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `tmesh` (for the
+ *       pieces' 3D areas)}
+ *     \cgalParamType{a class model of `ReadablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and `%Point_3` as value type}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, tmesh)`}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns the number of pieces and sheets, the material utilisation and a report per piece; a
+ * status other than `SUCCESS` and a message if nothing was written: no piece, a parameter out of
+ * range, a piece that is not a disk or not simple, a piece larger than the sheet (the message
+ * names it and gives its size), DXF without dxflib, or a file that cannot be written. The file is
+ * written under a temporary name and renamed when complete, so that no partial file is left.
+ *
+ * \sa `segment_developable_patches()`, `unfold_developable_patches()`
+ */
+template <typename TriangleMesh, typename FacePatchMap, typename HalfedgeUVMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+Cut_pattern_result write_cut_pattern(const std::string& filename, const TriangleMesh& tmesh,
+                                     const FacePatchMap& face_patch_map, const HalfedgeUVMap& halfedge_uv_map,
+                                     const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::edge_is_constrained_t, NamedParameters,
+    Static_boolean_property_map<typename Graph_traits::edge_descriptor, false> >::type Seam_map;
+  namespace np_tags = internal::Developable_approximation::internal_np;
+  namespace impl = internal::Cut_pattern;
+
+  Cut_pattern_result result;
+  const double unit_in_mm = choose_parameter(get_parameter(np, np_tags::length_unit_in_millimeters), 1.);
+  const double sheet_width = choose_parameter(get_parameter(np, np_tags::sheet_width), 0.);
+  const double sheet_height = choose_parameter(get_parameter(np, np_tags::sheet_height), 0.);
+  const double allowance = choose_parameter(get_parameter(np, np_tags::seam_allowance), 0.);
+  const double tab_width = choose_parameter(get_parameter(np, np_tags::glue_tab_width), 0.);
+  const double spacing = choose_parameter(get_parameter(np, np_tags::piece_spacing), -1.);
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tmesh));
+  const Seam_map seams = choose_parameter<Seam_map>(get_parameter(np, CGAL::internal_np::edge_is_constrained));
+
+  auto invalid = [&](const std::string& message) {
+    impl::refuse(result, Cut_pattern_status::INVALID_PARAMETER, message);
+    return result;
+  };
+  const std::string extension = filename.size() >= 4 ? filename.substr(filename.size() - 4) : std::string();
+  const bool svg = extension == ".svg" || extension == ".SVG", dxf = extension == ".dxf" || extension == ".DXF";
+  if(!svg && !dxf)
+    return invalid("the cut pattern's file name must end in .svg or .dxf, got \"" + filename + "\"");
+  if(!(unit_in_mm > 0) || !std::isfinite(unit_in_mm))
+    return invalid("named parameter length_unit_in_millimeters must be > 0");
+  if(!(sheet_width >= 0) || !(sheet_height >= 0) || !std::isfinite(sheet_width) || !std::isfinite(sheet_height) ||
+     (sheet_width > 0) != (sheet_height > 0))
+    return invalid("named parameters sheet_width and sheet_height must be both > 0 (or both 0: one sheet that holds all)");
+  if(!(allowance >= 0) || !std::isfinite(allowance))
+    return invalid("named parameter seam_allowance must be >= 0");
+  if(!(tab_width >= 0) || !std::isfinite(tab_width))
+    return invalid("named parameter glue_tab_width must be >= 0");
+  if(allowance > 0 && tab_width > 0)
+    return invalid("a seam allowance and glue tabs exclude each other: give one of seam_allowance, glue_tab_width");
+  if(!(spacing >= 0) && spacing != -1.)
+    return invalid("named parameter piece_spacing must be >= 0");
+#ifndef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
+  if(dxf)
+  {
+    impl::refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
+                 "DXF output needs dxflib (Debian: libdxflib-dev): link CGAL::Developable_approximation found with it, "
+                 "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB and link -ldxflib");
+    return result;
+  }
+#endif
+  if(faces(tmesh).empty())
+  {
+    impl::refuse(result, Cut_pattern_status::EMPTY_PATTERN, "the mesh has no face: there is no piece to write");
+    return result;
+  }
+
+  // The unit of the file, and the factor from mesh units to it.
+  impl::Pattern_options options;
+  double scale = unit_in_mm;
+  options.unit = "mm";
+  for(const auto& named : { std::make_pair(1., "mm"), std::make_pair(10., "cm"), std::make_pair(1000., "m"),
+                            std::make_pair(25.4, "in") })
+    if(unit_in_mm == named.first)
+    {
+      options.unit = named.second;
+      scale = 1;
+    }
+  options.sheet_width = scale * sheet_width;
+  options.sheet_height = scale * sheet_height;
+  options.seam_allowance = scale * allowance;
+  options.glue_tab_width = scale * tab_width;
+  options.piece_spacing = spacing >= 0 ? scale * spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
+
+  // Patch ids, checked like unfold_developable_patches() does.
+  const std::size_t nf = std::size_t(num_faces(tmesh));
+  std::size_t number_of_patches = 0;
+  std::unordered_map<typename Graph_traits::face_descriptor, std::size_t> patch_of;
+  for(auto f : faces(tmesh))
+  {
+    const long long id = static_cast<long long>(get(face_patch_map, f));
+    if(id < 0 || std::size_t(id) >= nf)
+    {
+      impl::refuse(result, Cut_pattern_status::INVALID_PIECE, "a face has patch id " + std::to_string(id) +
+                   ", not in [0, number of faces)");
+      return result;
+    }
+    patch_of[f] = std::size_t(id);
+    number_of_patches = (std::max)(number_of_patches, std::size_t(id) + 1);
+  }
+  std::unordered_map<typename Graph_traits::edge_descriptor, std::size_t> edge_index;
+  for(auto e : edges(tmesh))
+    edge_index.emplace(e, edge_index.size());
+  std::vector<impl::Flat_piece> pieces;
+  std::string error;
+  if(!impl::extract_flat_pieces(tmesh, [&](typename Graph_traits::face_descriptor f) { return patch_of.at(f); },
+                                halfedge_uv_map, seams, vpm, boost::make_assoc_property_map(edge_index),
+                                number_of_patches, scale, pieces, error))
+  {
+    impl::refuse(result, Cut_pattern_status::INVALID_PIECE, error);
+    return result;
+  }
+  if(spacing < 0 && !(options.sheet_width > 0))
+  {
+    double area = 0;
+    for(const impl::Flat_piece& piece : pieces)
+      area += std::abs(impl::signed_area(piece.outline));
+    options.piece_spacing = 0.005 * std::sqrt(area);
+  }
+
+  impl::Pattern pattern;
+  if(!impl::assemble_pattern(pieces, options, pattern, result))
+    return result;
+  const bool written = svg ? impl::write_pattern_svg(pattern, filename, error)
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
+                           : impl::write_pattern_dxf(pattern, filename, error);
+#else
+                           : false;
+#endif
+  if(!written)
+    impl::refuse(result, Cut_pattern_status::WRITE_FAILED, error);
+  return result;
+}
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_WRITE_CUT_PATTERN_H
