@@ -6,7 +6,7 @@
 // Checked: one closed outline per piece; each outline's area is its 3D piece's area within the
 // piece's strain bound; the SVG renders to a non-blank image; every piece number is written and
 // every seam code twice; the allowance and the tabs grow each cut line and keep it simple; nested
-// pieces do not overlap (CGAL's exact do_intersect) and lie inside their sheets; bad input is
+// pieces do not overlap (CGAL's exact predicates on their edges) and lie inside their sheets; bad input is
 // refused with a status and no file.
 //
 // Usage: test_cut_pattern PYTHON READ_DXF_SCRIPT READ_SVG_SCRIPT (PYTHON: Debian's, with ezdxf)
@@ -17,10 +17,9 @@
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
 
-#include <CGAL/Boolean_set_operations_2.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -213,11 +212,23 @@ void test_dxf_with_allowance_on_sheets()
   check_labels(labels_of(json), r, "DXF");
 }
 
+// Whether two simple polygons share a point, with exact predicates: an edge of one crosses or
+// touches an edge of the other, or one lies inside the other.
+template <typename K>
+bool polygons_intersect(const CGAL::Polygon_2<K>& a, const CGAL::Polygon_2<K>& b)
+{
+  for(auto e = a.edges_begin(); e != a.edges_end(); ++e)
+    for(auto f = b.edges_begin(); f != b.edges_end(); ++f)
+      if(CGAL::do_intersect(*e, *f))
+        return true;
+  return a.bounded_side(b[0]) != CGAL::ON_UNBOUNDED_SIDE || b.bounded_side(a[0]) != CGAL::ON_UNBOUNDED_SIDE;
+}
+
 // Exact test of the nesting on the pattern as the writers get it.
 void test_nesting_has_no_overlap()
 {
-  section("nesting: no overlap, inside the sheets (exact)");
-  typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
+  section("nesting: no overlap, inside the sheets (exact predicates)");
+  typedef Kernel EK;
   Pieces p = cut(to_surface_mesh<Point>(make_icosphere(3)), 0.005);
   std::map<Mesh::Edge_index, std::size_t> edge_index;
   for(auto e : edges(p.mesh))
@@ -258,7 +269,7 @@ void test_nesting_has_no_overlap()
     for(std::size_t i = 0; i < polygons.size(); ++i)
       for(std::size_t j = i + 1; j < polygons.size(); ++j)
         if(pattern.pieces[i].sheet == pattern.pieces[j].sheet && CGAL::do_overlap(polygons[i].bbox(), polygons[j].bbox()) &&
-           CGAL::do_intersect(polygons[i], polygons[j]))
+           polygons_intersect(polygons[i], polygons[j]))
           ++overlaps;
     DA_CHECK_MSG(simple, "every cut line is a simple polygon");
     DA_CHECK_MSG(inside, "every piece lies inside its sheet");
