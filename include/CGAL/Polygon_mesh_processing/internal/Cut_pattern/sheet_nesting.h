@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Nests the flat pieces of a cut pattern on rectangular sheets without overlap: a raster
-// bottom-left placement. Each sheet is an occupancy grid of square cells; each piece, in a few
+// bottom-left placement. Each sheet is an occupancy grid of square cells; each piece, in four
 // rotations, is a conservative raster mask of the cells it may touch; the pieces go largest first,
-// each to the first sheet where a mask fits, at the lowest, then leftmost, free position of any of
-// its rotations; a piece that fits no open sheet opens a new one.
+// each to the first sheet where one of its masks fits, at the position whose top is lowest, then
+// leftmost; a piece that fits no open sheet opens a new one.
 //
 // Why this design:
 // - libnest2d (Debian 12) was tried: its NFP placer throws on plain rectangles and its bottom-left
@@ -16,19 +16,21 @@
 //   polygon (so it is inside a span of the scanline y0 or y1) or on one that leaves the polygon
 //   through an edge within the strip (so it is inside the x-range of that edge's part in the strip).
 //   Marking the cells over these spans and ranges covers the polygon. The strip and the ranges are
-//   widened by a guard far larger than the rounding of the rotated and translated coordinates, so
-//   the polygon that place() returns stays inside its cells.
+//   widened by a guard (1e-9 of the coordinates' magnitude) far above the rounding of the rotated
+//   and translated coordinates, so the polygon that place() returns stays inside its cells.
 // - Spacing: the sheet stores each placed mask dilated by k = ceil(spacing / cell) cells; a new
-//   mask must not meet it. Cells k apart in x or y are k cells apart in distance, so the pieces are
-//   at least `spacing` apart, losing less than a cell to rounding up. The sheet border gets no
-//   spacing (the brief: a piece only has to lie inside its sheet).
-// - Rotations: the orientation of the minimum-area enclosing rectangle and its quarter turns, and
-//   the unrotated quarter turns; flat pieces come out of the flattening in arbitrary orientations,
-//   and the min-area rectangle is where their bounding box is tightest.
-// - Speed: masks and sheets are rows of 64-bit words; a mask is tested span by span, each span a
-//   word-wise "highest occupied cell in [a, b]" query whose answer also tells how far right the
-//   piece must jump, and a sheet row whose longest free run is shorter than the piece's widest span
-//   rules the row out at once.
+//   mask must not meet it. Cells k apart in x or y are at least k cells apart, so the pieces are
+//   at least `spacing` apart, losing less than a cell to the rounding up. The sheet border needs
+//   no spacing: a piece only has to lie inside its sheet.
+// - Rotations: the orientation of the minimum-area enclosing rectangle and its quarter turns. The
+//   flattening leaves pieces in arbitrary orientations; the min-area rectangle is where their box
+//   is tightest, and long pieces then lie along the axes.
+// - Speed: masks and sheets are rows of 64-bit words. For each row of positions, a sheet row whose
+//   longest free run is narrower than the mask row over it rules the row out (and the next rows
+//   that put as wide a mask row over it); runs of free cells kept as bits (cells x .. x + 2^l - 1
+//   free) test a few spans at 64 positions per word operation; the positions left are checked span
+//   by span, each a "highest occupied cell in [a, b]" query whose answer tells how far right the
+//   piece must jump. Free vertical runs per sheet column rule out columns the same way.
 // - Deterministic: a single thread, no randomness; ties break by piece index, then rotation order.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_SHEET_NESTING_H
@@ -47,6 +49,7 @@
 #include <iterator>
 #include <limits>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -66,11 +69,13 @@ struct Nesting_result
   std::vector<Point_2d> translation;  // per piece, applied after the rotation: placed = R(rotation) p + translation
 };
 
-// The resolution of the occupancy grids, in cells along the longer side of the sheet; 0 chooses it
-// from the pieces (see automatic_resolution()).
+// The resolution N of the occupancy grids: N cells along the longer side of the sheet, or N / 2
+// along the shorter side when that is finer (a sheet more than twice as long as wide, as a roll),
+// but at most 4 N along the longer side; N <= 4096. 0 chooses N from the pieces (see
+// automatic_resolution()).
 struct Nesting_parameters
 {
-  std::size_t cells_along_longer_side = 0;
+  std::size_t resolution = 0;
 };
 
 namespace sheet_nesting_detail {
@@ -197,10 +202,8 @@ struct Rotated_mask
   std::vector<int> widest_of_row;       // the longest span of each row
   std::vector<std::pair<int, int> > widest_spans; // (length, row) of the rows, longest first
   std::vector<Cell_span> filter_spans;  // a few rows' longest spans, spread over the mask
+  std::vector<std::pair<int, int> > filter_columns; // (length, column) of a few columns' longest runs
   std::size_t number_of_cells = 0;
-  int dilation = 0;                     // the spacing in cells
-  int grown_words = 0;                  // words per row of `grown`
-  std::vector<Word> grown;              // the mask dilated by `dilation`: height + 2 dilation rows
 };
 
 struct Grid
@@ -208,7 +211,7 @@ struct Grid
   double cell = 0;
   int columns = 0, rows = 0;
   int words = 0;    // per row
-  int dilation = 0; // ceil(spacing / cell)
+  int dilation = 0; // ceil(spacing / cell), at most the grid's size (which already fills a sheet)
 };
 
 // The conservative mask of `polygon` rotated by `rotation`, each point grown by `guard` in x and y;
@@ -309,38 +312,56 @@ inline bool make_mask(const Polyline_2d& polygon, double rotation, const Grid& g
         mark(int(line / 2), xs[k], xs[k + 1]);
   }
 
-  // The runs of marked cells.
+  // The runs of marked cells, in rows and in columns.
   mask.spans.clear();
   mask.number_of_cells = 0;
   std::vector<int>& widest_of_row = mask.widest_of_row;
   widest_of_row.assign(std::size_t(height), 0);
+  std::vector<Cell_span> longest_of_row;
+  std::vector<int> column_run(std::size_t(width), 0), tallest_of_column(std::size_t(width), 0);
   for(int j = 0; j < height; ++j)
   {
     const Word* row = &core[std::size_t(j) * words];
+    Cell_span longest = { j, 0, -1 };
     for(int x = next_bit(row, words, 0, true); x < width;)
     {
       const int end = (std::min)(next_bit(row, words, x, false), width) - 1;
       mask.spans.push_back({ j, x, end });
       mask.number_of_cells += std::size_t(end - x + 1);
-      widest_of_row[std::size_t(j)] = (std::max)(widest_of_row[std::size_t(j)], end - x + 1);
+      if(end - x > longest.last - longest.first)
+        longest = mask.spans.back();
       x = next_bit(row, words, end + 1, true);
+    }
+    widest_of_row[std::size_t(j)] = longest.last - longest.first + 1;
+    if(longest.last >= longest.first)
+      longest_of_row.push_back(longest);
+    for(int x = 0; x < width; ++x)
+    {
+      int& run = column_run[std::size_t(x)];
+      run = ((row[x >> 6] >> (x & 63)) & 1) ? run + 1 : 0;
+      tallest_of_column[std::size_t(x)] = (std::max)(tallest_of_column[std::size_t(x)], run);
     }
   }
   std::stable_sort(mask.spans.begin(), mask.spans.end(), [](const Cell_span& s, const Cell_span& t) {
     return s.last - s.first > t.last - t.first;
   });
+  // Widest first; among rows as wide (a rectangle's), spread over the mask (in bit-reversed
+  // order), so that the row check below finds a blocked row early.
   mask.widest_spans.clear();
   for(int j = 0; j < height; ++j)
     if(widest_of_row[std::size_t(j)] > 0)
       mask.widest_spans.emplace_back(widest_of_row[std::size_t(j)], j);
-  std::stable_sort(mask.widest_spans.begin(), mask.widest_spans.end(),
-                   [](const std::pair<int, int>& s, const std::pair<int, int>& t) { return s.first > t.first; });
-  std::vector<Cell_span> longest_of_row; // by row
-  for(const Cell_span& s : mask.spans) // longest first, so the first of each row is its longest
-    if(std::none_of(longest_of_row.begin(), longest_of_row.end(), [&](const Cell_span& t) { return t.row == s.row; }))
-      longest_of_row.push_back(s);
-  std::sort(longest_of_row.begin(), longest_of_row.end(),
-            [](const Cell_span& s, const Cell_span& t) { return s.row < t.row; });
+  auto bit_reversed = [](int j) {
+    unsigned r = 0;
+    for(int b = 0; b < 16; ++b)
+      r |= ((unsigned(j) >> b) & 1u) << (15 - b);
+    return r;
+  };
+  std::sort(mask.widest_spans.begin(), mask.widest_spans.end(),
+            [&](const std::pair<int, int>& s, const std::pair<int, int>& t) {
+              return s.first != t.first ? s.first > t.first : bit_reversed(s.second) < bit_reversed(t.second);
+            });
+  // The filters: a few rows and columns spread over the mask, the longest (most selective) first.
   const std::size_t filter_size = 8;
   mask.filter_spans.clear();
   for(std::size_t i = 0; i < filter_size && !longest_of_row.empty(); ++i)
@@ -349,15 +370,30 @@ inline bool make_mask(const Polyline_2d& polygon, double rotation, const Grid& g
     if(mask.filter_spans.empty() || mask.filter_spans.back().row != s.row)
       mask.filter_spans.push_back(s);
   }
+  std::stable_sort(mask.filter_spans.begin(), mask.filter_spans.end(), [](const Cell_span& s, const Cell_span& t) {
+    return s.last - s.first > t.last - t.first;
+  });
+  mask.filter_columns.clear();
+  for(std::size_t i = 0; i < filter_size; ++i)
+  {
+    const int x = int(i * std::size_t(width - 1) / (filter_size - 1));
+    if(tallest_of_column[std::size_t(x)] > 0 && (mask.filter_columns.empty() || mask.filter_columns.back().second != x))
+      mask.filter_columns.emplace_back(tallest_of_column[std::size_t(x)], x);
+  }
+  std::stable_sort(mask.filter_columns.begin(), mask.filter_columns.end(),
+                   [](const std::pair<int, int>& s, const std::pair<int, int>& t) { return s.first > t.first; });
+  return true;
+}
 
-  // The mask dilated by the spacing: each span widened by k cells on both sides, then each row
-  // ORed over the 2k + 1 rows up to it (in grown rows), by doubling windows: `window[g]` holds
-  // the OR of rows g - size + 1 .. g, and two overlapping windows make any length.
-  const int k = grid.dilation;
-  const int grown_width = width + 2 * k, grown_height = height + 2 * k;
+// The mask dilated by k cells (the spacing), in rows of `words` words for cells -k .. width + k - 1
+// and rows -k .. height + k - 1: each span widened by k cells on both sides, then each row ORed
+// over the 2k + 1 rows up to it, by doubling windows (`window[g]` holds the OR of rows
+// g - size + 1 .. g, and two overlapping windows make any length).
+inline std::vector<Word> dilated(const Rotated_mask& mask, int k, int& words)
+{
+  const int grown_width = mask.width + 2 * k, grown_height = mask.height + 2 * k;
   const std::size_t gw = std::size_t((grown_width + 63) / 64);
-  mask.dilation = k;
-  mask.grown_words = int(gw);
+  words = int(gw);
   std::vector<Word> window(std::size_t(grown_height) * gw, 0);
   for(const Cell_span& s : mask.spans)
     set_bits(&window[std::size_t(s.row) * gw], s.first, s.last + 2 * k);
@@ -367,13 +403,13 @@ inline bool make_mask(const Polyline_2d& polygon, double rotation, const Grid& g
     for(int g = grown_height - 1; g >= size; --g)
       for(std::size_t w = 0; w < gw; ++w)
         window[std::size_t(g) * gw + w] |= window[std::size_t(g - size) * gw + w];
-  mask.grown = window;
+  std::vector<Word> grown = window;
   const int rest = length - size;
   if(rest > 0)
     for(int g = rest; g < grown_height; ++g)
       for(std::size_t w = 0; w < gw; ++w)
-        mask.grown[std::size_t(g) * gw + w] |= window[std::size_t(g - rest) * gw + w];
-  return true;
+        grown[std::size_t(g) * gw + w] |= window[std::size_t(g - rest) * gw + w];
+  return grown;
 }
 
 // Runs of free cells as bits, to test 64 positions of a span at once: in level l (0..6) of a
@@ -385,8 +421,12 @@ struct Sheet
   std::vector<Word> occupied;    // rows of grid.words words: the dilated masks of the placed pieces
   std::vector<Word> free_from;   // per row, its free_levels levels of grid.words words
   std::vector<int> longest_free; // per row, the longest run of free cells
+  std::vector<Word> occupied_columns; // `occupied` transposed: columns of column_words(grid) words
+  std::vector<int> longest_free_column; // per column, the longest run of free cells
   std::size_t free_cells = 0;
 };
+
+inline int column_words(const Grid& grid) { return (grid.rows + 63) / 64; }
 
 inline void update_free_levels(Sheet& sheet, const Grid& grid, int row)
 {
@@ -483,19 +523,14 @@ inline Sheet empty_sheet(const Grid& grid)
                 sheet.free_from.begin() + std::ptrdiff_t(row) * free_levels * grid.words);
   }
   sheet.longest_free.assign(std::size_t(grid.rows), grid.columns);
+  sheet.occupied_columns.assign(std::size_t(grid.columns) * column_words(grid), 0);
+  sheet.longest_free_column.assign(std::size_t(grid.columns), grid.rows);
   sheet.free_cells = std::size_t(grid.rows) * std::size_t(grid.columns);
   return sheet;
 }
 
-// A sheet that takes no more pieces.
-inline Sheet full_sheet(const Grid& grid)
-{
-  Sheet sheet;
-  sheet.occupied.assign(std::size_t(grid.rows) * grid.words, ~Word(0));
-  sheet.free_from.assign(std::size_t(grid.rows) * free_levels * grid.words, 0);
-  sheet.longest_free.assign(std::size_t(grid.rows), 0);
-  return sheet;
-}
+// A sheet that takes no more pieces: no free cell, so find_position() stops at once.
+inline Sheet full_sheet() { return Sheet(); }
 
 // Where the mask's cell (0, 0) goes, ranked by the row of the mask's top, then by column: "lowest"
 // by the top rather than by the bottom lays long pieces flat (measured: up to one sheet in six
@@ -514,7 +549,18 @@ inline bool find_position(const Sheet& sheet, const Grid& grid, const Rotated_ma
   int last_y = grid.rows - mask.height;
   if(best.found)
     last_y = (std::min)(last_y, best.top - mask.height);
-  std::size_t last_collider = 0;
+  // The positions allowed by a few columns: a column of the mask needs a free run at least as long
+  // in the sheet column under it.
+  const int last_column = grid.columns - mask.width;
+  std::vector<Word> allowed(std::size_t(grid.words), 0);
+  set_bits(allowed.data(), 0, last_column);
+  for(const std::pair<int, int>& column : mask.filter_columns)
+    for(int x = 0; x <= last_column; ++x)
+      if(sheet.longest_free_column[std::size_t(x + column.second)] < column.first)
+        allowed[std::size_t(x >> 6)] &= ~(Word(1) << (x & 63));
+  if(std::all_of(allowed.begin(), allowed.end(), [](Word w) { return w == 0; }))
+    return false;
+  std::size_t last_collider = 0, last_filter = 0;
   std::vector<Word> candidates(std::size_t(grid.words));
   for(int y = 0; y <= last_y; ++y)
   {
@@ -543,13 +589,19 @@ inline bool find_position(const Sheet& sheet, const Grid& grid, const Rotated_ma
     // The positions where a few spans fit, 64 at a time...
     const int candidate_words = last_x / 64 + 1;
     for(int w = 0; w < candidate_words; ++w)
-      candidates[std::size_t(w)] = ~Word(0);
+      candidates[std::size_t(w)] = allowed[std::size_t(w)];
     if(last_x % 64 != 63)
-      candidates[std::size_t(candidate_words - 1)] = (Word(2) << (last_x % 64)) - 1;
+      candidates[std::size_t(candidate_words - 1)] &= (Word(2) << (last_x % 64)) - 1;
     bool any = true;
-    for(std::size_t f = 0; f < mask.filter_spans.size() && any; ++f)
+    const std::size_t first_filter = last_filter;
+    for(std::size_t t = 0; t <= mask.filter_spans.size() && any; ++t)
     {
+      // The span that emptied the last row's candidates is the likeliest to empty these.
+      const std::size_t f = (t == 0) ? first_filter : t - 1;
+      if(t != 0 && f == first_filter)
+        continue;
       const Cell_span& span = mask.filter_spans[f];
+      last_filter = f;
       any = false;
       for(int w = 0; w < candidate_words; ++w)
         if(candidates[std::size_t(w)])
@@ -597,11 +649,15 @@ inline bool find_position(const Sheet& sheet, const Grid& grid, const Rotated_ma
   return false;
 }
 
+// Marks the mask placed at (x, y), dilated by the spacing, as occupied.
 inline void occupy(Sheet& sheet, const Grid& grid, const Rotated_mask& mask, int x, int y)
 {
-  const int k = mask.dilation;
+  const int k = grid.dilation;
+  int grown_words = 0;
+  const std::vector<Word> grown = dilated(mask, k, grown_words);
   const long long shift_x = (long long)(x) - k;
   const Word last_word_bits = grid.columns % 64 ? (Word(1) << (grid.columns % 64)) - 1 : ~Word(0);
+  const std::size_t words_per_column = std::size_t(column_words(grid));
   for(int g = 0; g < mask.height + 2 * k; ++g)
   {
     const int row_index = y - k + g;
@@ -613,12 +669,18 @@ inline void occupy(Sheet& sheet, const Grid& grid, const Rotated_mask& mask, int
         return;
       if(w == grid.words - 1)
         bits &= last_word_bits;
-      sheet.free_cells -= std::size_t(number_of_bits(bits & ~row[w]));
+      Word added = bits & ~row[w];
+      sheet.free_cells -= std::size_t(number_of_bits(added));
       row[w] |= bits;
+      for(; added; added &= added - 1)
+      {
+        const std::size_t column = std::size_t(64 * w + lowest_bit(added));
+        sheet.occupied_columns[column * words_per_column + std::size_t(row_index >> 6)] |= Word(1) << (row_index & 63);
+      }
     };
-    for(int w = 0; w < mask.grown_words; ++w)
+    for(int w = 0; w < grown_words; ++w)
     {
-      const Word bits = mask.grown[std::size_t(g) * mask.grown_words + w];
+      const Word bits = grown[std::size_t(g) * grown_words + w];
       if(!bits)
         continue;
       const long long start = shift_x + 64LL * w; // the grid column of bit 0 of this word
@@ -631,6 +693,9 @@ inline void occupy(Sheet& sheet, const Grid& grid, const Rotated_mask& mask, int
     sheet.longest_free[std::size_t(row_index)] = longest_free_run(row, grid.columns);
     update_free_levels(sheet, grid, row_index);
   }
+  for(int column = (std::max)(0, x - k); column < (std::min)(grid.columns, x + mask.width + k); ++column)
+    sheet.longest_free_column[std::size_t(column)] =
+      longest_free_run(&sheet.occupied_columns[std::size_t(column) * words_per_column], grid.rows);
 }
 
 inline double polygon_area(const Polyline_2d& polygon)
@@ -691,17 +756,25 @@ inline std::vector<double> candidate_rotations(double rectangle_rotation)
 }
 
 // Raster waste per piece is about a cell on each side plus the spacing rounded up to cells, so it
-// matters in proportion to cell / (shorter side). Measured: 1024 cells along the sheet are within
-// 1 % of 2048 when the pieces' median shorter side is about 100 cells, at a third of the time;
-// with a median of about 25 cells, 2048 gains 3 %. Finer than 2048 costs seconds.
-inline std::size_t automatic_resolution(std::vector<double> shorter_sides, double sheet_longer_side)
+// matters in proportion to cell / (shorter side). Measured (the check program of the nesting):
+// 1024 cells along the sheet are within 0.5 % of 2048 when the pieces' median shorter side is
+// about 100 cells, at a third of the time; with about 25 cells, 2048 gains 3 %. The time grows
+// with the pieces times the sheets they are tried on: 2048 only up to 1000 pieces (2000 small
+// pieces took 2 s at 1024 and 5 s at 2048).
+inline double cell_size(double width, double height, std::size_t resolution)
 {
-  const std::size_t coarse = 1024, fine = 2048;
-  if(shorter_sides.empty())
+  const double longer = (std::max)(width, height), shorter = (std::min)(width, height), n = double(resolution);
+  return (std::max)(longer / (4 * n), (std::min)(longer / n, shorter / (n / 2)));
+}
+
+inline std::size_t automatic_resolution(std::vector<double> shorter_sides, double width, double height)
+{
+  const std::size_t coarse = 1024, fine = 2048, most_pieces_for_fine = 1000;
+  if(shorter_sides.empty() || shorter_sides.size() > most_pieces_for_fine)
     return coarse;
   std::nth_element(shorter_sides.begin(), shorter_sides.begin() + shorter_sides.size() / 2, shorter_sides.end());
   const double median = shorter_sides[shorter_sides.size() / 2];
-  return median < 64 * sheet_longer_side / coarse ? fine : coarse;
+  return median < 64 * cell_size(width, height, coarse) ? fine : coarse;
 }
 
 } // namespace sheet_nesting_detail
@@ -753,23 +826,22 @@ inline Nesting_result nest_on_sheets(const std::vector<Polyline_2d>& polygons, d
     }
 
   d::Grid grid;
+  const std::size_t max_resolution = 4096; // a sheet's grid then stays under about 20 MB
   const double sheet_longer_side = (std::max)(width, height);
-  const std::size_t resolution = parameters.cells_along_longer_side > 0
-                                   ? parameters.cells_along_longer_side
-                                   : d::automatic_resolution(shorter_sides, sheet_longer_side);
-  const double cells = double((std::min)(resolution, std::size_t(1) << 14)); // a sheet stays under 32 MB
-  grid.cell = sheet_longer_side / cells;
+  const std::size_t resolution = parameters.resolution > 0 ? (std::min)(parameters.resolution, max_resolution)
+                                                           : d::automatic_resolution(shorter_sides, width, height);
+  grid.cell = d::cell_size(width, height, resolution);
+  const double cells = 4 * double(resolution); // at most, along the longer side
   grid.columns = int((std::min)(cells, std::floor(width / grid.cell)));
   grid.rows = int((std::min)(cells, std::floor(height / grid.cell)));
   grid.words = (grid.columns + 63) / 64;
-  // More than the grid's size means "alone on its sheet" already.
-  const double dilation = (std::min)(std::ceil(spacing / grid.cell), cells + 1);
-  grid.dilation = int(dilation);
-  if(grid.dilation * grid.cell < spacing && grid.dilation <= cells)
+  // A dilation by the grid's size already covers the whole grid: a piece then has a sheet alone.
+  grid.dilation = int((std::min)(std::ceil(spacing / grid.cell), double((std::max)(grid.columns, grid.rows))));
+  if(grid.dilation * grid.cell < spacing && grid.dilation < (std::max)(grid.columns, grid.rows))
     ++grid.dilation;
-  // Far above the rounding of coordinates up to the input's and the sheet's: a few units in the
-  // last place. One cell, as first planned, was measured to cost 2 to 9 % of utilisation for
-  // nothing: the exact checks pass with this guard.
+  // Far above the rounding of coordinates up to the input's and the sheet's (a few units in the
+  // last place). A guard of one cell was measured to cost 2 to 7 points of utilisation, and a sheet
+  // more for the strips, for nothing: the exact checks pass with this one.
   const double guard = 1e-9 * (sheet_longer_side + largest_coordinate);
 
   // The masks of the rotations that fit an empty grid. A piece with none may still fit the sheet
@@ -834,7 +906,7 @@ inline Nesting_result nest_on_sheets(const std::vector<Polyline_2d>& polygons, d
       result.sheet[i] = sheets.size();
       result.rotation[i] = alone_rotation[i];
       result.translation[i] = alone_translation[i];
-      sheets.push_back(d::full_sheet(grid));
+      sheets.push_back(d::full_sheet());
       continue;
     }
     for(std::size_t s = 0;; ++s)
@@ -849,8 +921,7 @@ inline Nesting_result nest_on_sheets(const std::vector<Polyline_2d>& polygons, d
           best_mask = m;
       if(!best.found && !new_sheet)
         continue;
-      if(!best.found) // cannot happen: an empty grid takes every mask; never loop anyway
-        best.found = true;
+      // (An empty sheet takes every mask; were it not found there, (0, 0) would still be free.)
       const d::Rotated_mask& mask = masks[i][best_mask];
       d::occupy(sheets[s], grid, mask, best.x, best.y);
       result.sheet[i] = s;
