@@ -311,9 +311,9 @@ void test_refusals()
           PMP::Cut_pattern_status::INVALID_PARAMETER, "an allowance and tabs");
   refused("refused.pdf", PMP::write_cut_pattern("refused.pdf", p.mesh, p.patch, p.uv), PMP::Cut_pattern_status::INVALID_PARAMETER,
           "an unknown extension");
-  refused("/nonexistent/folder/refused.svg", PMP::write_cut_pattern("/nonexistent/folder/refused.svg", p.mesh, p.patch, p.uv),
+  refused("no_such_folder/refused.svg", PMP::write_cut_pattern("no_such_folder/refused.svg", p.mesh, p.patch, p.uv),
           PMP::Cut_pattern_status::WRITE_FAILED, "an unwritable path (SVG)");
-  refused("/nonexistent/folder/refused.dxf", PMP::write_cut_pattern("/nonexistent/folder/refused.dxf", p.mesh, p.patch, p.uv),
+  refused("no_such_folder/refused.dxf", PMP::write_cut_pattern("no_such_folder/refused.dxf", p.mesh, p.patch, p.uv),
           PMP::Cut_pattern_status::WRITE_FAILED, "an unwritable path (DXF)");
   Mesh empty;
   auto patch = empty.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;

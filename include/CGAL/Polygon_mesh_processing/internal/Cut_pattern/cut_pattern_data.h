@@ -52,6 +52,19 @@ struct Pattern
   std::string unit;     // "mm", "cm", "m" or "in"
 };
 
+// Positive for a counterclockwise polygon.
+inline double signed_area(const Polyline_2d& polygon)
+{
+  double twice = 0;
+  for(std::size_t i = 0, n = polygon.size(); i < n; ++i)
+  {
+    const Point_2d& a = polygon[i];
+    const Point_2d& b = polygon[(i + 1) % n];
+    twice += a[0] * b[1] - a[1] * b[0];
+  }
+  return twice / 2;
+}
+
 } // namespace Cut_pattern
 } // namespace internal
 } // namespace Polygon_mesh_processing

@@ -45,18 +45,6 @@ struct Flat_piece
   double area_3d = 0;
 };
 
-inline double signed_area(const Polyline_2d& polygon)
-{
-  double twice = 0;
-  for(std::size_t i = 0, n = polygon.size(); i < n; ++i)
-  {
-    const Point_2d& a = polygon[i];
-    const Point_2d& b = polygon[(i + 1) % n];
-    twice += a[0] * b[1] - a[1] * b[0];
-  }
-  return twice / 2;
-}
-
 inline bool is_simple_polygon(const Polyline_2d& polygon)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;

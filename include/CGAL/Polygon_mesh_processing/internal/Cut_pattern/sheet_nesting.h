@@ -698,17 +698,6 @@ inline void occupy(Sheet& sheet, const Grid& grid, const Rotated_mask& mask, int
       longest_free_run(&sheet.occupied_columns[std::size_t(column) * words_per_column], grid.rows);
 }
 
-inline double polygon_area(const Polyline_2d& polygon)
-{
-  double twice = 0;
-  for(std::size_t i = 0, n = polygon.size(); i < n; ++i)
-  {
-    const Point_2d& a = polygon[i];
-    const Point_2d& b = polygon[(i + 1) % n];
-    twice += a[0] * b[1] - a[1] * b[0];
-  }
-  return std::abs(twice) / 2;
-}
 
 // The rotation that makes the min-area enclosing rectangle axis-parallel, and that rectangle's
 // sides (longer first).
@@ -888,7 +877,7 @@ inline Nesting_result nest_on_sheets(const std::vector<Polyline_2d>& polygons, d
   // Largest first: the small pieces then fill the gaps that the large ones leave.
   std::vector<double> area(n);
   for(std::size_t i = 0; i < n; ++i)
-    area[i] = d::polygon_area(polygons[i]);
+    area[i] = std::abs(signed_area(polygons[i]));
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
