@@ -125,3 +125,12 @@ endif()
 if(DEVELOPABLE_APPROXIMATION_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Developable_approximation)
 endif()
+
+# A target that builds a chosen list of targets in parallel: `cmake --build --target A B` with the
+# Makefile generator builds A, then B, each of them one source file on one core.
+set(DEVELOPABLE_APPROXIMATION_TARGET_GROUP "" CACHE STRING
+    "Targets that the target developable_approximation_target_group builds, in parallel")
+if(DEVELOPABLE_APPROXIMATION_TARGET_GROUP)
+  add_custom_target(developable_approximation_target_group)
+  add_dependencies(developable_approximation_target_group ${DEVELOPABLE_APPROXIMATION_TARGET_GROUP})
+endif()

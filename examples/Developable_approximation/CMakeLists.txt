@@ -77,7 +77,7 @@ set_tests_properties(cli_pattern_svg PROPERTIES PASS_REGULAR_EXPRESSION
                      "Pattern: [0-9]+ pieces on 1 sheet[^\n]*[1-9][0-9]* tabs[^\n]*\nWrote [^\n]*cli_pattern\.svg")
 if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
   add_test(NAME cli_pattern_dxf COMMAND ${cli} --quiet --iterations 5 --pattern cli_pattern.dxf --unit m --sheet 1.2x0.8
-                                        --allowance 0.01 "${meshes}/fandisk.off" cli_pattern.off
+                                        --allowance 0.01 "${meshes}/fandisk.off" cli_pattern_dxf.off
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(cli_pattern_dxf PROPERTIES PASS_REGULAR_EXPRESSION
                        "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 1\\.2 x 0\\.8 m[^\n]*\nWrote [^\n]*cli_pattern\.dxf")
