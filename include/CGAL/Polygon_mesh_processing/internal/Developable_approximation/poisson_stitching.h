@@ -231,6 +231,9 @@ public:
     return true;
   }
 
+  // The solver that factor() factored (the set-up benchmark reads its factor).
+  const SparseSolver& solver() const { return m_solver; }
+
 private:
   // The steps of factor().
 
