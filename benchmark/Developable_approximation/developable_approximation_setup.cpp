@@ -2,7 +2,9 @@
 // first iteration, timed on its own, in the order of the call (input checks, the indexed copy:
 // copy, normalisation, Hilbert sort, faces across edges, patches, renumbering, faces around
 // vertices; the search's patch graph, the first geometry, the Poisson system's assembly and its
-// factorisation), then the whole call with 0 iterations, and its peak RSS.
+// factorisation), then the whole call with 0 iterations, and its peak RSS. Where METIS orders the
+// factorisation (CGAL_METIS_ENABLED), it also factors the same matrix with Eigen's minimum degree
+// ordering, for the ratio of the two in one run.
 //
 //   developable_approximation_setup [--subdivide N] [--threads T] [MESH...]
 // Without MESH: bunny_high from ../shared/data/meshes, then it Loop-subdivided once (228k
@@ -41,14 +43,21 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 // of Poisson_stitching::factor().
 struct Timed_solver : Ldlt
 {
-  double factor_seconds = 0;
-  std::size_t factor_nonzeros = 0;
+  double factor_seconds = 0, minimum_degree_seconds = 0;
+  std::size_t factor_nonzeros = 0, minimum_degree_nonzeros = 0;
   bool factor(const Matrix& a, double& d)
   {
-    const Clock::time_point start = Clock::now();
+    Clock::time_point start = Clock::now();
     const bool ok = Ldlt::factor(a, d);
     factor_seconds = seconds_since(start);
     factor_nonzeros = std::size_t(solver().matrixL().nestedExpression().nonZeros());
+#ifdef CGAL_METIS_ENABLED
+    // The same matrix with Eigen's own default ordering, for the ratio in one run.
+    start = Clock::now();
+    Eigen::SimplicialLDLT<Matrix::EigenType> minimum_degree(a.eigen_object());
+    minimum_degree_seconds = seconds_since(start);
+    minimum_degree_nonzeros = std::size_t(minimum_degree.matrixL().nestedExpression().nonZeros());
+#endif
     return ok;
   }
 };
@@ -60,7 +69,7 @@ struct Step
 };
 
 // The steps of make_indexed_mesh() and Developability_flow::set_up(), one at a time.
-std::vector<Step> profile(const Mesh& input, std::size_t& nonzeros_of_factor)
+std::vector<Step> profile(const Mesh& input, std::size_t& nonzeros_of_factor, Timed_solver& factored)
 {
   std::vector<Step> steps;
   Mesh mesh = input;
@@ -113,6 +122,7 @@ std::vector<Step> profile(const Mesh& input, std::size_t& nonzeros_of_factor)
   steps.back() = { "Poisson system: assembly", factor_total - used.factor_seconds };
   steps.push_back({ "Poisson system: ordering, LDLT", used.factor_seconds });
   nonzeros_of_factor = used.factor_nonzeros;
+  factored = used;
   return steps;
 }
 
@@ -174,7 +184,8 @@ int main(int argc, char* argv[])
                 times > 0 ? (", Loop-subdivided " + std::to_string(times) + "x").c_str() : "",
                 std::size_t(num_vertices(input)), std::size_t(num_faces(input)));
     std::size_t nonzeros = 0;
-    const std::vector<Step> steps = profile(input, nonzeros);
+    Timed_solver factored;
+    const std::vector<Step> steps = profile(input, nonzeros, factored);
     double total = 0;
     for(const Step& s : steps)
       total += s.seconds;
@@ -182,6 +193,13 @@ int main(int argc, char* argv[])
       std::printf("  %-36s %8.3f s  %5.1f %%\n", s.name.c_str(), s.seconds, 100 * s.seconds / total);
     std::printf("  %-36s %8.3f s\n", "sum of the steps", total);
     std::printf("  factor L: %zu non-zeros (%.1f per vertex)\n", nonzeros, double(nonzeros) / double(num_vertices(input)));
+#ifdef CGAL_METIS_ENABLED
+    std::printf("  the same with minimum degree (Eigen's default ordering, without METIS): %.3f s, %zu non-zeros;\n"
+                "    METIS: %.2fx faster, %.0f %% fewer non-zeros\n",
+                factored.minimum_degree_seconds, factored.minimum_degree_nonzeros,
+                factored.minimum_degree_seconds / factored.factor_seconds,
+                100 * (1 - double(nonzeros) / double(factored.minimum_degree_nonzeros)));
+#endif
 
     Mesh output = input;
     impl::Settings settings;

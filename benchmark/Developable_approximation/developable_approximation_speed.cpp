@@ -7,7 +7,11 @@
 //   bunny_high (57,154 v): 20 iterations (the reference has first-20 figures only there);
 //   CGAL's demo blade.off (8,231 v): 100 iterations, and sequentially at omega_min 2.5 (the
 //     reference took 53 s for 100 iterations on one core);
-//   bunny_high Loop-subdivided once (~228k v): 20 iterations at omega_min 2.5 only.
+//   bunny_high Loop-subdivided once (~228k v): 20 iterations at omega_min 2.5 only;
+//   CGAL's demo fandisk.off isotropically remeshed (sharp edges kept) to about 43k vertices, a CAD
+//     part with large flat regions: 100 iterations at omega_min 2.5;
+//   with --huge, bunny_high Loop-subdivided twice (~915k v, 1.83M faces): 20 iterations at
+//     omega_min 2.5 with neighborhood_radius_in_edge_lengths(11), its set-up and peak RSS.
 // It prints seconds per iteration (neighbourhood collection, normal fit, global step, as the
 // visitor reports them), the set-up (the call's time minus its iterations), the mean neighbourhood
 // size, the ratio reference / ours on the same basis (100 iterations, or the first 20), the peak
@@ -20,6 +24,9 @@
 // --help lists the options.
 #include "benchmark_support.h"
 
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/tags.h>
 #include <CGAL/version.h>
@@ -155,6 +162,22 @@ bool measure(const std::string& name, const Mesh& input, double omega, std::size
   return true;
 }
 
+// CGAL's fandisk.off (6,475 vertices) remeshed isotropically at 0.41 of its mean edge length, its
+// sharp edges (dihedral angle above 60 degrees) kept as constraints: a CAD part at the density
+// a user meshes it for analysis, with large flat regions.
+void remesh_to_about_43k_vertices(Mesh& mesh)
+{
+  double length = 0;
+  for(Mesh::Edge_index e : edges(mesh))
+    length += PMP::edge_length(halfedge(e, mesh), mesh);
+  length /= double(num_edges(mesh));
+  auto sharp = get(CGAL::edge_is_feature, mesh);
+  PMP::detect_sharp_edges(mesh, 60, sharp);
+  PMP::isotropic_remeshing(faces(mesh), 0.41 * length, mesh,
+                           CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(sharp));
+  mesh.collect_garbage();
+}
+
 // --- Printing ----------------------------------------------------------------------------------
 
 void cell(double x, const char* spec = "%.4g", int width = 9)
@@ -236,6 +259,7 @@ int main(int argc, char* argv[])
   std::string reference_file =
     first_existing_path({ "../shared/reference/timings.csv", "../../shared/reference/timings.csv" });
   double radius_edges = 0;
+  std::string only;
   po::options_description options("Options");
   options.add_options()
     ("help,h", "print this help and exit")
@@ -244,7 +268,10 @@ int main(int argc, char* argv[])
     ("meshes", po::value(&meshes),
      "folder of bunny_small.off, bunny.off, bunny_high.off (default ../shared/data/meshes)")
     ("reference", po::value(&reference_file), "the reference's timings.csv (default ../shared/reference/timings.csv)")
-    ("radius-edges", po::value(&radius_edges), "use neighborhood_radius_in_edge_lengths(K) instead of r = 0.1");
+    ("radius-edges", po::value(&radius_edges), "use neighborhood_radius_in_edge_lengths(K) instead of r = 0.1")
+    ("huge", "also bunny_high Loop-subdivided twice (1.83M faces, 20 iterations, radius 11 edge lengths)")
+    ("only", po::value(&only), "run only the meshes of this comma-separated list of names (bunny_small, bunny, "
+                               "bunny_high, blade, bunny_high_loop1, fandisk_remeshed, bunny_high_loop2)");
   po::variables_map vm;
   try
   {
@@ -269,7 +296,7 @@ int main(int argc, char* argv[])
       std::cerr << "developable_approximation_speed: --" << option << ": no " << vm[option].as<std::string>() << "\n";
       return 2;
     }
-  const bool quick = vm.count("quick") > 0, sequential = vm.count("sequential") > 0;
+  const bool quick = vm.count("quick") > 0, sequential = vm.count("sequential") > 0, huge = vm.count("huge") > 0;
 
   print_machine();
   std::vector<Reference> reference;
@@ -285,18 +312,31 @@ int main(int argc, char* argv[])
   struct Job
   {
     std::string name, file;
-    bool large; // 20 iterations instead of 100
-    bool subdivide;
+    bool large;        // 20 iterations instead of 100
+    int subdivisions;  // Loop subdivisions of the file's mesh
+    bool remesh;       // isotropic remeshing to about 43k vertices
+    double radius_edges; // > 0: neighborhood_radius_in_edge_lengths, whatever --radius-edges says
+    bool single() const { return subdivisions > 0 || remesh; } // omega_min 2.5 only
   };
   std::vector<Job> jobs;
   if(!meshes.empty())
     for(const char* name : { "bunny_small", "bunny", "bunny_high" })
-      jobs.push_back({ name, meshes + "/" + name + ".off", name == std::string("bunny_high"), false });
-  jobs.push_back({ "blade", CGAL::data_file_path("meshes/blade.off"), false, false });
+      jobs.push_back({ name, meshes + "/" + name + ".off", name == std::string("bunny_high"), 0, false, 0 });
+  jobs.push_back({ "blade", CGAL::data_file_path("meshes/blade.off"), false, 0, false, 0 });
   if(!meshes.empty())
-    jobs.push_back({ "bunny_high_loop1", meshes + "/bunny_high.off", true, true });
+    jobs.push_back({ "bunny_high_loop1", meshes + "/bunny_high.off", true, 1, false, 0 });
+  jobs.push_back({ "fandisk_remeshed", CGAL::data_file_path("meshes/fandisk.off"), false, 0, true, 0 });
+  if(huge && !meshes.empty())
+    jobs.push_back({ "bunny_high_loop2", meshes + "/bunny_high.off", true, 2, false, 11 });
   if(quick)
     jobs.resize(1);
+  if(!only.empty())
+  {
+    const std::string names = "," + only + ",";
+    jobs.erase(std::remove_if(jobs.begin(), jobs.end(),
+                              [&](const Job& j) { return names.find("," + j.name + ",") == std::string::npos; }),
+               jobs.end());
+  }
 
   Peak_rss_meter meter;
   meter.reset();
@@ -307,21 +347,24 @@ int main(int argc, char* argv[])
     Mesh input;
     if(!read(job.file, input))
       continue; // each mesh is loaded just before its runs, so that their peak RSS holds no other
-    if(job.subdivide)
-      CGAL::Subdivision_method_3::Loop_subdivision(input, CGAL::parameters::number_of_iterations(1));
+    if(job.subdivisions > 0)
+      CGAL::Subdivision_method_3::Loop_subdivision(input, CGAL::parameters::number_of_iterations(job.subdivisions));
+    if(job.remesh)
+      remesh_to_about_43k_vertices(input);
     const std::size_t iterations = quick || job.large ? first : 100;
-    for(double omega : job.subdivide ? std::vector<double>{ 2.5 } : std::vector<double>{ 2.5, 5, 10 })
+    const double job_radius_edges = job.radius_edges > 0 ? job.radius_edges : radius_edges;
+    for(double omega : job.single() ? std::vector<double>{ 2.5 } : std::vector<double>{ 2.5, 5, 10 })
     {
       Mesh output, sequential_output;
       Measured p, s;
-      if(!measure<CGAL::Parallel_if_available_tag>(job.name, input, omega, iterations, radius_edges, !job.subdivide,
-                                                   meter, output, p))
+      if(!measure<CGAL::Parallel_if_available_tag>(job.name, input, omega, iterations, job_radius_edges,
+                                                   job.subdivisions == 0, meter, output, p))
         continue;
       runs.push_back(p);
       // blade.off also on one core at omega_min 2.5, as the reference's 53 s were measured.
       const bool also_sequential = !job.large && (sequential || (job.name == "blade" && omega == 2.5));
-      if(!also_sequential || !measure<CGAL::Sequential_tag>(job.name, input, omega, iterations, radius_edges, false,
-                                                            meter, sequential_output, s))
+      if(!also_sequential || !measure<CGAL::Sequential_tag>(job.name, input, omega, iterations, job_radius_edges,
+                                                            false, meter, sequential_output, s))
         continue;
       s.parallel_total = p.run.average().total;
       s.identical = same_points(output, sequential_output) ? "yes" : "NO";
@@ -358,38 +401,30 @@ int main(int argc, char* argv[])
     std::printf(" %9s\n", m.identical.c_str());
   }
 
-  // Growth: the first 20 iterations of the bunnies at omega_min 2.5 (the same cone angles for all).
+  // Growth: the first 20 iterations of the bunnies at omega_min 2.5 (the same cone angles for all),
+  // at the fixed radius r = 0.1: the three bunnies of the reference, then with the 228k mesh.
   std::vector<std::pair<double, double>> ours, theirs;
-  const Measured* largest = nullptr;
   for(const Measured& m : runs)
-    if(m.parallel && m.omega == 2.5 && m.run.iterations.size() >= first)
+    if(m.parallel && m.omega == 2.5 && m.run.iterations.size() >= first && radius_edges == 0 &&
+       (m.mesh == "bunny_small" || m.mesh == "bunny" || m.mesh == "bunny_high" || m.mesh == "bunny_high_loop1"))
     {
-      if(m.mesh == "bunny_high_loop1")
-        largest = &m;
-      if(m.mesh != "bunny_small" && m.mesh != "bunny" && m.mesh != "bunny_high")
-        continue;
       ours.emplace_back(double(m.vertices), m.run.average_of_first(first).total);
       if(const Reference* r = find_reference(reference, m.mesh, m.vertices, m.omega, "openmp2", "first20"))
         theirs.emplace_back(double(m.vertices), r->total);
     }
-  if(ours.size() == 3)
+  if(ours.size() >= 3)
   {
-    double c = 0, c_reference = 0;
-    const double p = power_law(ours, c);
-    std::printf("\n## Growth with mesh size (omega_min 2.5, first %zu iterations, parallel)\n\n", first);
+    double c = 0;
+    std::printf("\n## Growth with mesh size (omega_min 2.5, first %zu iterations, parallel, r = 0.1)\n\n", first);
     for(const auto& [v, t] : ours)
       std::printf("  %6.0f vertices: %.4g s/it\n", v, t);
-    std::printf("  fit: s/it ~ %.3g * V^%.2f", c, p);
+    const std::vector<std::pair<double, double>> three(ours.begin(), ours.begin() + 3);
+    std::printf("  fit over the three bunnies: s/it ~ V^%.2f", power_law(three, c));
     if(theirs.size() == 3)
-      std::printf("; the reference (OpenMP-2): V^%.2f", power_law(theirs, c_reference));
+      std::printf(" (the reference, OpenMP-2: V^%.2f)", power_law(theirs, c));
+    if(ours.size() == 4)
+      std::printf("; over the four meshes: V^%.2f", power_law(ours, c));
     std::printf("\n");
-    if(largest)
-    {
-      const double t = largest->run.average_of_first(first).total;
-      const double predicted = c * std::pow(double(largest->vertices), p);
-      std::printf("  %s (%zu vertices): %.4g s/it, the fit predicts %.4g (measured / predicted %.2f)\n",
-                  largest->mesh.c_str(), largest->vertices, t, predicted, t / predicted);
-    }
   }
   return 0;
 }

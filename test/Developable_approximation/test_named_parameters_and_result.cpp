@@ -214,18 +214,84 @@ void cgal_parameters()
   DA_CHECK(bitwise_equal(own, points_of(mesh)));
   DA_CHECK(bitwise_equal(deformed, expected));
 
-  // The default solver, given explicitly: same points; another factorisation: nearly the same.
+  // The default solver, given explicitly: same points; another ordering (Eigen's minimum degree,
+  // the default's without METIS) or factorisation: nearly the same.
   typedef CGAL::Eigen_sparse_matrix<double>::EigenType Matrix;
   Mesh ldlt = input;
   PMP::developable_approximation(
-    ldlt, np.sparse_linear_solver(CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Matrix>>()));
+    ldlt, np.sparse_linear_solver(PMP::internal::Developable_approximation::Default_solver()));
   DA_CHECK(bitwise_equal(points_of(ldlt), expected));
+  Mesh amd = input;
+  const PMP::Developable_approximation_result r_amd = PMP::developable_approximation(
+    amd, np.sparse_linear_solver(CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Matrix>>()));
+  DA_CHECK_MSG(bool(r_amd), describe(r_amd));
+  const double d_amd = max_distance(points_of(amd), expected);
+  DA_CHECK_MSG(d_amd < 1e-9, "minimum degree ordering differs from the default by " << d_amd);
   Mesh llt = input;
   const PMP::Developable_approximation_result r2 = PMP::developable_approximation(
     llt, np.sparse_linear_solver(CGAL::Eigen_solver_traits<Eigen::SimplicialLLT<Matrix>>()));
   DA_CHECK_MSG(bool(r2), describe(r2));
   const double d = max_distance(points_of(llt), expected);
   DA_CHECK_MSG(d < 1e-9, "SimplicialLLT differs from SimplicialLDLT by " << d);
+}
+
+// The default solver's ordering: a valid permutation (the solution is that of minimum degree to
+// rounding), and, with METIS, less fill than minimum degree on the two-ring stencil of the
+// Poisson system (a grid's L + 1e-5 L^T L + 1e-3 I); tiny and diagonal systems (minimum degree).
+void fill_reducing_ordering()
+{
+  section("default solver: nested dissection (METIS) or minimum degree");
+  typedef Eigen::SparseMatrix<double> Sparse;
+  auto grid_system = [](int n) {
+    std::vector<Eigen::Triplet<double>> entries;
+    auto id = [n](int i, int j) { return i * n + j; };
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j)
+        for(auto [di, dj] : { std::pair<int, int>(0, 1), std::pair<int, int>(1, 0) })
+          if(i + di < n && j + dj < n)
+          {
+            const int a = id(i, j), b = id(i + di, j + dj);
+            entries.emplace_back(a, a, 1.);
+            entries.emplace_back(b, b, 1.);
+            entries.emplace_back(a, b, -1.);
+            entries.emplace_back(b, a, -1.);
+          }
+    Sparse l(n * n, n * n);
+    l.setFromTriplets(entries.begin(), entries.end());
+    Sparse identity(n * n, n * n);
+    identity.setIdentity();
+    return Sparse(l + Sparse(1e-5 * (l.transpose() * l)) + Sparse(1e-3 * identity));
+  };
+  typedef PMP::internal::Developable_approximation::Default_solver::Solver Default_ldlt;
+  for(int n : { 5, 60 })
+  {
+    const Sparse a = grid_system(n);
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(a.rows(), -1., 2.);
+    Default_ldlt ordered(a);
+    Eigen::SimplicialLDLT<Sparse> minimum_degree(a);
+    DA_CHECK(ordered.info() == Eigen::Success && minimum_degree.info() == Eigen::Success);
+    const Eigen::VectorXd x = ordered.solve(b), y = minimum_degree.solve(b);
+    DA_CHECK_MSG((x - y).norm() <= 1e-10 * y.norm(), "solutions differ by " << (x - y).norm() / y.norm());
+    DA_CHECK_MSG((a * x - b).norm() <= 1e-10 * b.norm(), "residual " << (a * x - b).norm() / b.norm());
+    const long filled = long(ordered.matrixL().nestedExpression().nonZeros());
+    const long filled_by_minimum_degree = long(minimum_degree.matrixL().nestedExpression().nonZeros());
+#ifdef CGAL_METIS_ENABLED
+    const bool nested_dissection = n * n >= 64;
+#else
+    const bool nested_dissection = false;
+#endif
+    if(nested_dissection)
+      DA_CHECK_MSG(filled < filled_by_minimum_degree,
+                   "METIS fill " << filled << ", minimum degree " << filled_by_minimum_degree);
+    else
+      DA_CHECK_MSG(filled == filled_by_minimum_degree,
+                   "fill " << filled << ", minimum degree " << filled_by_minimum_degree);
+  }
+  // No edge in the graph: minimum degree, which keeps the diagonal.
+  Sparse diagonal(100, 100);
+  diagonal.setIdentity();
+  Default_ldlt d(diagonal);
+  DA_CHECK(d.info() == Eigen::Success && d.matrixL().nestedExpression().nonZeros() == 0);
 }
 
 void result_fields()
@@ -322,6 +388,7 @@ int main()
   compile_time();
   chains_take_effect();
   cgal_parameters();
+  fill_reducing_ordering();
   result_fields();
   return exit_code();
 }
