@@ -119,7 +119,7 @@ std::vector<Step> profile(const Mesh& input, std::size_t& nonzeros_of_factor, Ti
   });
   // The solver was copied into the stitching; its own copy holds the time.
   const Timed_solver& used = stitching.solver();
-  steps.back() = { "Poisson system: assembly", factor_total - used.factor_seconds };
+  steps.back() = { "Poisson system: assembly", factor_total - used.factor_seconds - used.minimum_degree_seconds };
   steps.push_back({ "Poisson system: ordering, LDLT", used.factor_seconds });
   nonzeros_of_factor = used.factor_nonzeros;
   factored = used;
