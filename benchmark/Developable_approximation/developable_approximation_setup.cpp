@@ -69,7 +69,7 @@ struct Step
 };
 
 // The steps of make_indexed_mesh() and Developability_flow::set_up(), one at a time.
-std::vector<Step> profile(const Mesh& input, std::size_t& nonzeros_of_factor, Timed_solver& factored)
+std::vector<Step> profile(const Mesh& input, Timed_solver& factored)
 {
   std::vector<Step> steps;
   Mesh mesh = input;
@@ -121,7 +121,6 @@ std::vector<Step> profile(const Mesh& input, std::size_t& nonzeros_of_factor, Ti
   const Timed_solver& used = stitching.solver();
   steps.back() = { "Poisson system: assembly", factor_total - used.factor_seconds - used.minimum_degree_seconds };
   steps.push_back({ "Poisson system: ordering, LDLT", used.factor_seconds });
-  nonzeros_of_factor = used.factor_nonzeros;
   factored = used;
   return steps;
 }
@@ -183,9 +182,9 @@ int main(int argc, char* argv[])
     std::printf("\n## %s%s: %zu vertices, %zu faces\n\n", file.c_str(),
                 times > 0 ? (", Loop-subdivided " + std::to_string(times) + "x").c_str() : "",
                 std::size_t(num_vertices(input)), std::size_t(num_faces(input)));
-    std::size_t nonzeros = 0;
     Timed_solver factored;
-    const std::vector<Step> steps = profile(input, nonzeros, factored);
+    const std::vector<Step> steps = profile(input, factored);
+    const std::size_t nonzeros = factored.factor_nonzeros;
     double total = 0;
     for(const Step& s : steps)
       total += s.seconds;

@@ -221,18 +221,16 @@ void cgal_parameters()
   PMP::developable_approximation(
     ldlt, np.sparse_linear_solver(PMP::internal::Developable_approximation::Default_solver()));
   DA_CHECK(bitwise_equal(points_of(ldlt), expected));
-  Mesh amd = input;
-  const PMP::Developable_approximation_result r_amd = PMP::developable_approximation(
-    amd, np.sparse_linear_solver(CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Matrix>>()));
-  DA_CHECK_MSG(bool(r_amd), describe(r_amd));
-  const double d_amd = max_distance(points_of(amd), expected);
-  DA_CHECK_MSG(d_amd < 1e-9, "minimum degree ordering differs from the default by " << d_amd);
-  Mesh llt = input;
-  const PMP::Developable_approximation_result r2 = PMP::developable_approximation(
-    llt, np.sparse_linear_solver(CGAL::Eigen_solver_traits<Eigen::SimplicialLLT<Matrix>>()));
-  DA_CHECK_MSG(bool(r2), describe(r2));
-  const double d = max_distance(points_of(llt), expected);
-  DA_CHECK_MSG(d < 1e-9, "SimplicialLLT differs from SimplicialLDLT by " << d);
+  auto check_near_default = [&](const auto& solver, const char* name) {
+    Mesh other_solver = input;
+    const PMP::Developable_approximation_result r_other =
+      PMP::developable_approximation(other_solver, np.sparse_linear_solver(solver));
+    DA_CHECK_MSG(bool(r_other), describe(r_other));
+    const double d = max_distance(points_of(other_solver), expected);
+    DA_CHECK_MSG(d < 1e-9, name << " differs from the default solver by " << d);
+  };
+  check_near_default(CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Matrix>>(), "minimum degree ordering");
+  check_near_default(CGAL::Eigen_solver_traits<Eigen::SimplicialLLT<Matrix>>(), "SimplicialLLT");
 }
 
 // The default solver's ordering: a valid permutation (the solution is that of minimum degree to
