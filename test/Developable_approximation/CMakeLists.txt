@@ -13,7 +13,6 @@ set(DEVELOPABLE_TESTS
   test_named_parameters_and_result
   test_hostile_input
   test_fuzz_hostile_input
-  test_against_reference_implementation
   test_developability_measures
   test_fidelity_controls
   test_developable_patches)
@@ -25,14 +24,23 @@ foreach(name ${DEVELOPABLE_TESTS})
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 
-# The neighbourhood search picks AVX at run time where it can; this build of the oracle test
-# checks its SSE2 path too.
-add_executable(test_against_reference_implementation_sse2 test_against_reference_implementation.cpp)
-target_include_directories(test_against_reference_implementation_sse2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(test_against_reference_implementation_sse2 PRIVATE CGAL::Developable_approximation CGAL::Data)
+# The oracle test, built twice: the local step picks AVX at run time where it can, and the
+# second build checks its SSE2 path. Both paths add the same products in the same order: the two
+# builds write the points of their full runs, which must be the same to the last bit.
+foreach(path "" "_sse2")
+  set(name test_against_reference_implementation${path})
+  add_executable(${name} test_against_reference_implementation.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PRIVATE CGAL::Developable_approximation CGAL::Data)
+  add_test(NAME ${name} COMMAND ${name} ${CMAKE_CURRENT_BINARY_DIR}/full_run_points${path}.txt)
+  set_tests_properties(${name} PROPERTIES FIXTURES_SETUP oracle_full_run_points)
+  list(APPEND DEVELOPABLE_TESTS ${name})
+endforeach()
 target_compile_definitions(test_against_reference_implementation_sse2 PRIVATE CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX)
-add_test(NAME test_against_reference_implementation_sse2 COMMAND test_against_reference_implementation_sse2)
-list(APPEND DEVELOPABLE_TESTS test_against_reference_implementation_sse2)
+add_test(NAME oracle_full_runs_same_with_and_without_avx
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/full_run_points.txt
+                 ${CMAKE_CURRENT_BINARY_DIR}/full_run_points_sse2.txt)
+set_tests_properties(oracle_full_runs_same_with_and_without_avx PROPERTIES FIXTURES_REQUIRED oracle_full_run_points)
 
 # The cut patterns, read back by independent readers: ezdxf (python3-ezdxf) for DXF, Python's XML
 # parser and rsvg-convert (librsvg2-bin) for SVG.

@@ -11,7 +11,9 @@
 //   cone angles from 2.5 to 180 degrees and falloffs from 0.5 to 4;
 // - the target normals of the local step agree to 1e-9 radians;
 // - after full runs (100 iterations, the paper's defaults, with and without constrained vertices)
-//   the vertex positions agree to 1e-8 of the mesh size.
+//   the vertex positions agree to 1e-8 of the mesh size. Given a file name as its argument, the
+//   program writes the positions of these runs into it, to the last bit: CTest compares them
+//   between this build and the one without AVX, which must compute the same figures.
 
 #include "developable_test_meshes.h"
 #include "reference_developable_approximation.h"
@@ -26,6 +28,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -275,7 +278,7 @@ void neighborhoods_match(const std::string& name, const Mesh& m)
   }
 }
 
-void full_run_matches(const std::string& name, const Mesh& input, bool constrain_border)
+void full_run_matches(const std::string& name, const Mesh& input, bool constrain_border, std::ostream* points_out)
 {
   section("full run, " + name + (constrain_border ? ", border constrained" : ""));
   Mesh m = input;
@@ -303,12 +306,22 @@ void full_run_matches(const std::string& name, const Mesh& input, bool constrain
             << max_distance(after, expected) / size << "\n";
   DA_CHECK_GT(max_distance(before, after) / size, 1e-3); // the run did something
   DA_CHECK_LT(max_distance(after, expected) / size, 1e-8);
+  if(points_out)
+  {
+    *points_out << name << (constrain_border ? ", border constrained" : "") << "\n" << std::hexfloat;
+    for(const Vec& q : after)
+      *points_out << q.x() << " " << q.y() << " " << q.z() << "\n";
+  }
 }
 
 } // namespace
 
-int main()
+int main(int argc, char* argv[])
 {
+  std::ofstream points_file;
+  if(argc > 1)
+    points_file.open(argv[1]);
+  std::ostream* points_out = argc > 1 ? &points_file : nullptr;
   weights_match_the_formula();
   eigen_batch_matches_eigen();
   column_solve_matches_eigen();
@@ -319,8 +332,9 @@ int main()
   Mesh fandisk;
   DA_CHECK(CGAL::IO::read_polygon_mesh(demo_mesh_path("fandisk.off"), fandisk));
   neighborhoods_match("fandisk.off (CGAL demo data)", fandisk);
-  full_run_matches("noisy cylinder", cylinder, false);
-  full_run_matches("noisy cylinder", cylinder, true);
-  full_run_matches("blob", blob, false);
+  full_run_matches("noisy cylinder", cylinder, false, points_out);
+  full_run_matches("noisy cylinder", cylinder, true, points_out);
+  full_run_matches("blob", blob, false, points_out);
+  DA_CHECK(!points_out || points_file.good());
   return exit_code();
 }

@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/neighborhood_search.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/symmetric_eigen_batch.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/vector_instructions.h>
 
 #include <CGAL/tags.h>
 
@@ -148,18 +149,18 @@ private:
   };
 
   // The six distinct entries of A_f (xx, xy, xz, yy, yz, zz), each summed in `lanes` partial sums
-  // (vector registers), and combined in a fixed order: the result depends on N_f and the order
-  // of the search only.
+  // (one AVX register, two SSE2 registers), and combined in a fixed order: the result depends on
+  // N_f and the order of the search only, not on the instructions used.
   struct Weighted_sums
   {
-    static constexpr std::size_t lanes = 2;
+    static constexpr std::size_t lanes = 4;
     double entries[6][lanes] = {};
 
     Scatter total() const
     {
       Scatter a;
       for(int e = 0; e < 6; ++e)
-        a[e] = entries[e][0] + entries[e][1];
+        a[e] = (entries[e][0] + entries[e][1]) + (entries[e][2] + entries[e][3]);
       return a;
     }
   };
@@ -247,11 +248,39 @@ private:
   }
 
   // Adds w_g n_g n_g^T of n faces, given by the coordinates of their normals, to the sums: face i
-  // to lane i mod lanes. One pass, with the weight inlined, so the compiler keeps the lanes in
-  // vector registers.
+  // to lane i mod lanes. The loop is compiled twice, for AVX and for SSE2, and picked as the
+  // search's tests are (vector_instructions.h); both add the same products in the same order.
   template <bool area_weighted, typename Weight>
   static void add_faces(const Eigen::Vector3d& n_f, const Weight& weight, const double* x, const double* y,
                         const double* z, const double* area, std::size_t n, Weighted_sums& sums)
+  {
+#if defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME)
+    if(has_avx())
+      add_faces_avx<area_weighted>(n_f, weight, x, y, z, area, n, sums);
+    else
+      add_faces_in_lanes<area_weighted>(n_f, weight, x, y, z, area, n, sums);
+#elif defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET)
+    add_faces_avx<area_weighted>(n_f, weight, x, y, z, area, n, sums);
+#else
+    add_faces_in_lanes<area_weighted>(n_f, weight, x, y, z, area, n, sums);
+#endif
+  }
+
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
+  template <bool area_weighted, typename Weight>
+  CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET static void
+  add_faces_avx(const Eigen::Vector3d& n_f, const Weight& weight, const double* x, const double* y, const double* z,
+                const double* area, std::size_t n, Weighted_sums& sums)
+  {
+    add_faces_in_lanes<area_weighted>(n_f, weight, x, y, z, area, n, sums);
+  }
+#endif
+
+  // One pass, with the weight inlined, so the compiler keeps the lanes in vector registers.
+  template <bool area_weighted, typename Weight>
+  CGAL_DEVELOPABLE_APPROXIMATION_ALWAYS_INLINE static void
+  add_faces_in_lanes(const Eigen::Vector3d& n_f, const Weight& weight, const double* x, const double* y,
+                     const double* z, const double* area, std::size_t n, Weighted_sums& sums)
   {
     constexpr std::size_t lanes = Weighted_sums::lanes;
     double e[6][lanes];

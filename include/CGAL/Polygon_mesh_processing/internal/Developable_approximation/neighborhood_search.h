@@ -12,32 +12,11 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/patch_graph.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/vector_instructions.h>
 
 #include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
-
-#include <CGAL/FPU.h> // CGAL_HAS_SSE2
-
-// The face tests of the search, two faces per SSE2 instruction where CGAL finds SSE2, four per
-// AVX instruction where the processor has it: always when the build enables AVX, else chosen at
-// run time where the compiler can build one function for AVX (GCC and Clang on x86). Measured
-// against each other (bunny_small and bunny, sequential CPU time, 2026-12-16): SSE2 makes the
-// whole run 1.06-1.24x faster than the plain C++ loop (test_remaining_faces() for every face),
-// which GCC 12 does not vectorise, even rewritten as a loop of flags and a loop of bits; AVX
-// makes it 1.10-1.13x faster than SSE2. Defining CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX keeps
-// SSE2 (the tests build both).
-#ifdef CGAL_HAS_SSE2
-#include <emmintrin.h>
-#if !defined(CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX) && defined(__AVX__)
-#include <immintrin.h>
-#define CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
-#elif !defined(CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX) && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#include <immintrin.h>
-#define CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET __attribute__((target("avx")))
-#define CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME
-#endif
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -288,17 +267,20 @@ private:
     double outside_cosine; // < -1: never outside
   };
 
-  // eq. 1 for each face of a patch, branch-free (whether a face passes is hard to predict). A
-  // degenerate face (zero normal) fails the cone test for omega < 90 degrees and is excluded
-  // explicitly for wider cones. Every path computes the same sums in the same order, so the
-  // masks do not depend on the instructions used.
+  // eq. 1 for each face of a patch, branch-free (whether a face passes is hard to predict), two
+  // faces per SSE2 instruction, four per AVX instruction (vector_instructions.h). Measured
+  // against each other (bunny_small and bunny, sequential CPU time, 2026-12-16): SSE2 makes the
+  // whole run 1.06-1.24x faster than the plain C++ loop (test_remaining_faces() for every face),
+  // which GCC 12 does not vectorise, even rewritten as a loop of flags and a loop of bits; AVX
+  // makes it 1.10-1.13x faster than SSE2. A degenerate face (zero normal) fails the cone test for
+  // omega < 90 degrees and is excluded explicitly for wider cones. Every path computes the same
+  // sums in the same order, so the masks do not depend on the instructions used.
   Face_mask test_faces(Index first, Index size, const Eigen::Vector3d& n_f, const Eigen::Vector3d& b_f) const
   {
     const double* bx = m_coordinates.data() + 6 * first;
     Face_mask in;
 #if defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME)
-    static const bool has_avx = __builtin_cpu_supports("avx");
-    in = has_avx ? test_faces_avx(bx, size, n_f, b_f) : test_faces_sse2(bx, size, n_f, b_f);
+    in = has_avx() ? test_faces_avx(bx, size, n_f, b_f) : test_faces_sse2(bx, size, n_f, b_f);
 #elif defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET)
     in = test_faces_avx(bx, size, n_f, b_f);
 #else
@@ -396,8 +378,5 @@ private:
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
-
-#undef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
-#undef CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME
 
 #endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_NEIGHBORHOOD_SEARCH_H
