@@ -158,6 +158,7 @@ private:
 
     Scatter total() const
     {
+      static_assert(lanes == 4, "the sums below combine four lanes");
       Scatter a;
       for(int e = 0; e < 6; ++e)
         a[e] = (entries[e][0] + entries[e][1]) + (entries[e][2] + entries[e][3]);
@@ -254,16 +255,11 @@ private:
   static void add_faces(const Eigen::Vector3d& n_f, const Weight& weight, const double* x, const double* y,
                         const double* z, const double* area, std::size_t n, Weighted_sums& sums)
   {
-#if defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME)
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
     if(has_avx())
-      add_faces_avx<area_weighted>(n_f, weight, x, y, z, area, n, sums);
-    else
-      add_faces_in_lanes<area_weighted>(n_f, weight, x, y, z, area, n, sums);
-#elif defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET)
-    add_faces_avx<area_weighted>(n_f, weight, x, y, z, area, n, sums);
-#else
-    add_faces_in_lanes<area_weighted>(n_f, weight, x, y, z, area, n, sums);
+      return add_faces_avx<area_weighted>(n_f, weight, x, y, z, area, n, sums);
 #endif
+    add_faces_in_lanes<area_weighted>(n_f, weight, x, y, z, area, n, sums);
   }
 
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET

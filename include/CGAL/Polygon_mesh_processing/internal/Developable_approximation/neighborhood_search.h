@@ -278,13 +278,10 @@ private:
   Face_mask test_faces(Index first, Index size, const Eigen::Vector3d& n_f, const Eigen::Vector3d& b_f) const
   {
     const double* bx = m_coordinates.data() + 6 * first;
-    Face_mask in;
-#if defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME)
-    in = has_avx() ? test_faces_avx(bx, size, n_f, b_f) : test_faces_sse2(bx, size, n_f, b_f);
-#elif defined(CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET)
-    in = test_faces_avx(bx, size, n_f, b_f);
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
+    Face_mask in = has_avx() ? test_faces_avx(bx, size, n_f, b_f) : test_faces_sse2(bx, size, n_f, b_f);
 #else
-    in = test_faces_sse2(bx, size, n_f, b_f);
+    Face_mask in = test_faces_sse2(bx, size, n_f, b_f);
 #endif
     if(m_cos_cone_angle <= 0) // a zero normal passes the cone test only then
     {

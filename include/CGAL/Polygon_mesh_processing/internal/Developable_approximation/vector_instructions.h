@@ -4,7 +4,8 @@
 // Which vector instructions the per-face loops of the local step may use: SSE2 where CGAL finds
 // it, AVX where the processor has it. Always when the build enables AVX; else chosen at run time
 // where the compiler can build one function for AVX (GCC and Clang on x86), by
-// CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET on that function and has_avx() at the call.
+// CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET on that function and has_avx() at the call
+// (true where the build enables AVX).
 // Defining CGAL_DEVELOPABLE_APPROXIMATION_NO_AVX keeps SSE2 (the tests build both). No FMA: a
 // fused multiply-add rounds once where the other paths round twice, so the paths would differ.
 
@@ -39,11 +40,16 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
-#ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
+// Whether the functions marked CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET may run here.
 inline bool has_avx()
 {
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_AT_RUN_TIME
   static const bool avx = __builtin_cpu_supports("avx");
   return avx;
+#else
+  return true; // the whole build is for AVX
+#endif
 }
 #endif
 
