@@ -23,6 +23,10 @@ option(DEVELOPABLE_APPROXIMATION_WARNINGS_AS_ERRORS "With GCC or Clang, build th
 if(DEVELOPABLE_APPROXIMATION_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# The benchmark compile_cost.py reads the compile commands of a user's program from the build.
+if(DEVELOPABLE_APPROXIMATION_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
 
 # CGAL's demo meshes (Debian package libcgal-demo) are the examples' default inputs and the tests'
 # data. Unpacked once into the build tree; CGAL's configuration then makes CGAL::data_file_path()

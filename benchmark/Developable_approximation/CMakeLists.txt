@@ -2,10 +2,17 @@
 # tests. Run them from the repository root (or give mesh files as arguments) so that the shared
 # meshes of ../shared/data are found; CGAL's demo meshes come through CGAL::data_file_path().
 find_package(Boost REQUIRED COMPONENTS program_options)
-foreach(benchmark developable_approximation_benchmark developable_approximation_choices developable_approximation_quality
+foreach(benchmark developable_approximation_benchmark developable_approximation_quality
                   developable_approximation_speed developable_approximation_setup developable_patches cut_patterns)
   add_executable(${benchmark} ${benchmark}.cpp)
   target_link_libraries(${benchmark} PRIVATE CGAL::Developable_approximation CGAL::Data)
 endforeach()
 target_link_libraries(developable_approximation_speed PRIVATE Boost::program_options)
 target_link_libraries(developable_approximation_setup PRIVATE Boost::program_options)
+
+# The compile cost of a user's program (compile_cost/compile_cost.py reads the compile commands
+# of these targets; they are not built with the rest).
+add_executable(compile_cost_workshop_program EXCLUDE_FROM_ALL compile_cost/workshop_program.cpp)
+target_link_libraries(compile_cost_workshop_program PRIVATE CGAL::Developable_approximation)
+add_executable(compile_cost_smooth_shape_program EXCLUDE_FROM_ALL compile_cost/smooth_shape_program.cpp)
+target_link_libraries(compile_cost_smooth_shape_program PRIVATE CGAL::CGAL CGAL::Eigen3_support)

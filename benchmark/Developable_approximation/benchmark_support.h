@@ -124,6 +124,7 @@ struct Run
   Iteration_average average() const { return average_of_first(iterations.size()); }
 };
 
+// Runs the public function with every parameter of `settings` given as a named parameter.
 template <typename ConcurrencyTag>
 Run run(Mesh& mesh, const impl::Settings& settings)
 {
@@ -135,9 +136,23 @@ Run run(Mesh& mesh, const impl::Settings& settings)
     r.iterations.push_back(it);
     return true;
   };
+  const auto np = CGAL::parameters::developable_approximation_parameters()
+                    .number_of_iterations(settings.number_of_iterations)
+                    .minimum_cone_angle(settings.minimum_cone_angle)
+                    .initial_cone_angle(settings.initial_cone_angle)
+                    .cone_angle_decay(settings.cone_angle_decay)
+                    .weight_falloff(settings.weight_falloff)
+                    .position_weight(settings.position_weight)
+                    .fairing_weight(settings.fairing_weight)
+                    .convergence_threshold(settings.convergence_threshold)
+                    .input_position_weight(settings.input_position_weight)
+                    .maximum_deviation(settings.maximum_deviation)
+                    .visitor(visitor);
   const auto start = std::chrono::steady_clock::now();
-  r.result = impl::developable_approximation_with_settings<ConcurrencyTag>(
-    mesh, settings, CGAL::parameters::visitor(visitor));
+  r.result = settings.relative_radius_given
+               ? PMP::developable_approximation<ConcurrencyTag>(
+                   mesh, np.neighborhood_radius_in_edge_lengths(settings.neighborhood_radius_in_edge_lengths))
+               : PMP::developable_approximation<ConcurrencyTag>(mesh, np.neighborhood_radius(settings.neighborhood_radius));
   r.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if(r.result.number_of_iterations)
     r.mean_neighborhood /= double(r.result.number_of_iterations);
@@ -158,7 +173,7 @@ inline double bbox_diagonal(const Mesh& mesh)
 inline double hausdorff_percent(const Mesh& input, const Mesh& output)
 {
   const PMP::Surface_deviation d = PMP::surface_deviation(input, output);
-  return d.valid ? d.hausdorff_percent() : std::nan("");
+  return d ? d.hausdorff_percent() : std::nan("");
 }
 
 inline bool same_points(const Mesh& a, const Mesh& b)

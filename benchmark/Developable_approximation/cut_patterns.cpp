@@ -75,7 +75,7 @@ int main(int argc, char* argv[])
         PMP::parameters::sheet_width(c.width).sheet_height(c.height).seam_allowance(c.allowance).glue_tab_width(c.tabs)
           .edge_is_constrained_map(seam));
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
-      if(!r.ok())
+      if(!r)
       {
         std::printf("  %-28s refused: %s\n", c.name, r.message.c_str());
         continue;

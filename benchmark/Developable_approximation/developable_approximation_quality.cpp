@@ -8,9 +8,8 @@
 // Usage: developable_approximation_quality [--setting NAME=VALUE ...] [MESH ...]
 //   A --setting adds a run with the preset changed (e.g. --setting input_position_weight=1,iterations=50);
 //   names: iterations, minimum_cone_angle, input_position_weight, position_weight,
-//   maximum_deviation (% of the bounding-box diagonal; 0: none), convergence_threshold,
-//   wait_for_minimum (0 or 1: whether the convergence test waits for minimum_cone_angle). Meshes default to the shared meshes (when ../shared is there) and CGAL's elephant,
-//   cow and bull.
+//   maximum_deviation (% of the bounding-box diagonal; 0: none), convergence_threshold. Meshes
+//   default to the shared meshes (when ../shared is there) and CGAL's elephant, cow and bull.
 #include "benchmark_support.h"
 
 #include <cstdlib>
@@ -81,7 +80,6 @@ bool apply_one(const std::string& assignment, Configuration& c)
   else if(key == "input_position_weight") s.input_position_weight = value;
   else if(key == "position_weight") s.position_weight = value;
   else if(key == "convergence_threshold") s.convergence_threshold = value;
-  else if(key == "wait_for_minimum") s.converge_only_at_minimum_cone_angle = value != 0;
   else if(key == "maximum_deviation") c.maximum_deviation_percent = value;
   else return false;
   c.name += (c.name.empty() ? "" : " ") + assignment;

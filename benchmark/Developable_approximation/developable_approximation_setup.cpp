@@ -1,8 +1,8 @@
 // Where the set-up of developable_approximation() spends its time: each step it takes before the
-// first iteration, timed on its own, in the order of the call (input checks, the indexed copy:
-// copy, normalisation, Hilbert sort, faces across edges, patches, renumbering, faces around
-// vertices; the search's patch graph, the first geometry, the Poisson system's assembly and its
-// factorisation), then the whole call with 0 iterations, and its peak RSS. Where METIS orders the
+// first iteration, timed on its own, in the order of the call (input checks; the indexed copy:
+// points, faces and faces across edges, normalisation, Hilbert sort, face blocks, renumbering,
+// faces around vertices; the search's block graph, the first geometry, the Poisson system's
+// assembly and its factorisation), then the whole call with 0 iterations, and its peak RSS. Where METIS orders the
 // factorisation (CGAL_METIS_ENABLED), it also factors the same matrix with Eigen's minimum degree
 // ordering, for the ratio of the two in one run.
 //
@@ -82,31 +82,39 @@ std::vector<Step> profile(const Mesh& input, Timed_solver& factored)
   const K gt;
   PMP::Developable_approximation_result result;
   impl::Settings settings;
-  time("input checks", [&] { impl::check_input_mesh(mesh, vpm, gt, result); });
+  time("input checks", [&] {
+    PMP::internal::Developable_common::check_mesh<PMP::internal::Developable_common::Faces_accepted::TRIANGLES>(
+      mesh, vpm, gt, "mesh", result);
+  });
 
-  auto vertex_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
-  auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
   impl::Indexed_mesh m;
   std::vector<impl::Triangle> triangles;
+  std::vector<std::array<impl::Index, 3> > user_across;
   std::vector<impl::Index> internal_face, new_vertex_index;
-  time("copy vertices and faces", [&] {
-    impl::copy_vertices(mesh, vpm, CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>(), vertex_index, gt, m);
-    triangles = impl::user_triangles(mesh, vertex_index, face_index);
+  time("copy of the mesh: points, faces, faces across edges (BGL)", [&] {
+    std::vector<Mesh::Face_index> faces_in_order(faces(mesh).begin(), faces(mesh).end());
+    PMP::internal::Developable_common::Indexed_triangle_mesh copy;
+    PMP::internal::Developable_common::Mesh_descriptors<Mesh> descriptors;
+    PMP::internal::Developable_common::index_triangle_mesh(mesh, vpm, gt, faces_in_order, copy, descriptors);
+    impl::take_copy(copy, descriptors, CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>(), m, triangles,
+                    user_across);
   });
   time("normalisation", [&] { impl::normalize(triangles, m); });
-  time("Hilbert sort of the faces", [&] { internal_face = impl::order_faces_along_hilbert_curve(triangles, m); });
-  time("faces across edges (BGL)", [&] { impl::find_faces_across_edges(mesh, vertex_index, face_index, internal_face, m); });
-  time("patches of 64 faces", [&] { impl::group_into_patches(m, impl::max_patch_size); });
-  time("vertex renumbering", [&] {
-    new_vertex_index = impl::renumber_vertices(m);
-    for(Mesh::Vertex_index v : vertices(mesh))
-      put(vertex_index, v, new_vertex_index[get(vertex_index, v)]);
+  time("Hilbert sort of the faces", [&] {
+    internal_face = impl::order_faces_along_hilbert_curve(triangles, m);
+    m.across.assign(m.faces.size(), { impl::no_face, impl::no_face, impl::no_face });
+    for(std::size_t f = 0; f < triangles.size(); ++f)
+      for(int k = 0; k < 3; ++k)
+        if(user_across[f][k] != impl::no_face)
+          m.across[internal_face[f]][k] = internal_face[user_across[f][k]];
   });
+  time("blocks of 64 faces", [&] { impl::group_into_blocks(m, impl::max_block_size); });
+  time("vertex renumbering", [&] { new_vertex_index = impl::renumber_vertices(m); });
   time("faces around vertices", [&] { impl::list_faces_around_vertices(m); });
   impl::Settings resolved;
   time("settings (mean edge length)", [&] { impl::resolve_settings(settings, m, resolved, result); });
   std::unique_ptr<impl::Gauss_image_thinning> thinning;
-  time("search: patch graph, scratch", [&] { thinning.reset(new impl::Gauss_image_thinning(m, resolved)); });
+  time("search: block graph, scratch", [&] { thinning.reset(new impl::Gauss_image_thinning(m, resolved)); });
   impl::Face_geometry geometry;
   time("first geometry", [&] { geometry.compute<CGAL::Parallel_if_available_tag>(m.points, m.faces); });
   Timed_solver solver;

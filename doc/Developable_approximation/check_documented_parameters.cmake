@@ -10,9 +10,9 @@
 # whose reference documentation has a \cgalNamedParamsBegin list, three sets must be equal:
 #   (a) the named parameters the function reads: every get_parameter(np, TAG) in its own definition
 #       and in the files listed in READ_SOURCES_<function> below. A tag of this package is mapped
-#       to its parameter through the X-macro list CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS of
-#       Developable_approximation_named_parameters.h, a CGAL tag through CGAL_TAG_<tag> below (or
-#       CGAL's parameters_interface.h), e.g. vertex_point -> vertex_point_map;
+#       to its parameter through the X-macro list CGAL_DEVELOPABLE_PARAMETERS of
+#       internal/Developable_common/named_parameter_tags.h, a CGAL tag through CGAL_TAG_<tag> below
+#       (or CGAL's parameters_interface.h), e.g. vertex_point -> vertex_point_map;
 #   (b) the parameters of its \cgalParamNBegin{...} entries in the header;
 #   (c) the rows of the manual's table(s) of named parameters for that function: a Markdown table
 #       right after a line `<!-- named parameters of: f() [g() ...] -->` in
@@ -35,17 +35,23 @@ endif()
 get_filename_component(SOURCE_DIR "${SOURCE_DIR}" ABSOLUTE)
 
 set(PMP_DIR "include/CGAL/Polygon_mesh_processing")
-set(NAMED_PARAMETERS_HEADER "${PMP_DIR}/Developable_approximation_named_parameters.h")
+set(NAMED_PARAMETERS_HEADER "${PMP_DIR}/internal/Developable_common/named_parameter_tags.h")
 set(MANUAL "doc/Developable_approximation/Developable_approximation.txt")
 set(PACKAGE_DESCRIPTION "doc/Developable_approximation/PackageDescription.txt")
 set(CLI_SOURCE "examples/Developable_approximation/developable_approximation_cli.cpp")
 
 # Where a function reads its named parameters besides its own definition (paths relative to
-# SOURCE_DIR). developable_approximation() hands them to helpers: the internal code of its header
-# and settings_from_named_parameters() in settings.h.
+# SOURCE_DIR): developable_approximation() in settings_from_named_parameters() (settings.h); the
+# pieces read face_index_map in faces_in_index_order() (indexed_triangle_mesh.h);
+# write_cut_pattern() reads the pattern's sizes in pattern_parameters() (pattern_options.h).
 set(READ_SOURCES_developable_approximation
-  "${PMP_DIR}/developable_approximation.h"
   "${PMP_DIR}/internal/Developable_approximation/settings.h")
+set(READ_SOURCES_segment_developable_patches
+  "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h")
+set(READ_SOURCES_unfold_developable_patches
+  "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h")
+set(READ_SOURCES_write_cut_pattern
+  "${PMP_DIR}/internal/Cut_pattern/pattern_options.h")
 
 # CGAL's tags and the names of their parameters (the member functions of CGAL's parameter packs).
 set(CGAL_TAG_vertex_point vertex_point_map)
@@ -54,6 +60,8 @@ set(CGAL_TAG_vertex_is_constrained vertex_is_constrained_map)
 set(CGAL_TAG_sparse_linear_solver sparse_linear_solver)
 set(CGAL_TAG_visitor visitor)
 set(CGAL_TAG_number_of_iterations number_of_iterations)
+set(CGAL_TAG_face_index face_index_map)
+set(CGAL_TAG_edge_is_constrained edge_is_constrained_map)
 
 set(SCRIPT_FILE "${CMAKE_CURRENT_LIST_FILE}")
 set(ERRORS "")
@@ -92,7 +100,7 @@ endfunction()
 # ------------------------------------------------------------------------------------------------
 # This package's parameters: the X-macro list X(tag_t, tag, name).
 read_source("${NAMED_PARAMETERS_HEADER}" np_header)
-string(REGEX MATCH "#define CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS\\(X\\)([^\n]*\\\\\n)*[^\n]*"
+string(REGEX MATCH "#define CGAL_DEVELOPABLE_PARAMETERS\\(X\\)([^\n]*\\\\\n)*[^\n]*"
        xmacro "${np_header}")
 string(REGEX MATCHALL "X\\([ \t]*[A-Za-z0-9_]+[ \t]*,[ \t]*[A-Za-z0-9_]+[ \t]*,[ \t]*[A-Za-z0-9_]+[ \t]*\\)"
        entries "${xmacro}")
@@ -104,7 +112,7 @@ foreach(entry IN LISTS entries)
 endforeach()
 if(NOT PACKAGE_PARAMETERS)
   message(FATAL_ERROR "check_documented_parameters: found no X(tag_t, tag, name) entry in the list "
-                      "CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS of ${NAMED_PARAMETERS_HEADER}; "
+                      "CGAL_DEVELOPABLE_PARAMETERS of ${NAMED_PARAMETERS_HEADER}; "
                       "update this script if the list has moved or changed form.")
 endif()
 
@@ -144,7 +152,7 @@ function(parameters_read text where out)
                            "script does not know: add set(CGAL_TAG_${tag} <parameter name>) to ${SCRIPT_FILE}\n")
     else()
       string(APPEND errors "  - ${where} reads the tag ${qualifier}${tag}, which is not in the list "
-                           "CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS of ${NAMED_PARAMETERS_HEADER}\n")
+                           "CGAL_DEVELOPABLE_PARAMETERS of ${NAMED_PARAMETERS_HEADER}\n")
     endif()
     if(NOT name STREQUAL "")
       list(APPEND names "${name}")
@@ -377,7 +385,7 @@ endforeach()
 read_source("${PACKAGE_DESCRIPTION}" package_description)
 foreach(parameter IN LISTS PACKAGE_PARAMETERS)
   if(NOT parameter IN_LIST ALL_READ)
-    report("`${parameter}` is in the list CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS of "
+    report("`${parameter}` is in the list CGAL_DEVELOPABLE_PARAMETERS of "
            "${NAMED_PARAMETERS_HEADER}, but no documented function reads it")
   endif()
   if(NOT package_description MATCHES "`${parameter}`")

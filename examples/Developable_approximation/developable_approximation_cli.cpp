@@ -390,7 +390,7 @@ void print_summary(const PMP::Developable_approximation_result& result, double s
   print_defects("input ", input);
   print_defects("output", output);
   const PMP::Surface_deviation deviation = PMP::surface_deviation(input, output);
-  if(deviation.valid)
+  if(deviation)
     std::fprintf(stderr, "  Hausdorff distance to the input %.4g (%.3f%% of the bounding-box diagonal)\n",
                  deviation.hausdorff_distance, deviation.hausdorff_percent());
 }
@@ -408,7 +408,7 @@ std::string cut_into_pieces(const Mesh& result_mesh, const Options& o)
   const auto start = std::chrono::steady_clock::now();
   const PMP::Developable_patches_result cut =
     PMP::segment_developable_patches(mesh, patch, seam, PMP::parameters::maximum_edge_strain(o.max_strain));
-  if(!cut.ok())
+  if(!cut)
     return "cannot cut the result into pieces: " + cut.message;
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   const PMP::Developable_patches_result flat =
@@ -490,7 +490,7 @@ std::string cut_into_pieces(const Mesh& result_mesh, const Options& o)
     const auto pattern_start = std::chrono::steady_clock::now();
     const PMP::Cut_pattern_result written = o.spacing >= 0 ? PMP::write_cut_pattern(o.pattern, mesh, patch, uv, np.piece_spacing(o.spacing))
                                                            : PMP::write_cut_pattern(o.pattern, mesh, patch, uv, np);
-    if(!written.ok())
+    if(!written)
       return "cannot write the cut pattern " + o.pattern + ": " + written.message;
     std::fprintf(stderr, "Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s, material used %.1f%%, %zu seam marks, %zu tabs, "
                          "in %.2f s\n",

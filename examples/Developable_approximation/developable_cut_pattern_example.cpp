@@ -51,7 +51,7 @@ int main(int argc, char* argv[])
   const PMP::Developable_patches_result cut = PMP::segment_developable_patches(mesh, patch, seam);
   const PMP::Developable_patches_result flat =
     PMP::unfold_developable_patches(mesh, patch, uv, CGAL::parameters::edge_is_constrained_map(seam));
-  if(!cut.ok() || !flat.ok())
+  if(!cut || !flat)
   {
     std::cerr << "Cutting failed: " << cut.message << flat.message << "\n";
     return EXIT_FAILURE;
@@ -68,7 +68,7 @@ int main(int argc, char* argv[])
     PMP::parameters::sheet_width(600).sheet_height(400).seam_allowance(3).piece_spacing(2).edge_is_constrained_map(seam));
   for(const PMP::Cut_pattern_result* r : { &card, &cutter })
   {
-    if(!r->ok())
+    if(!*r)
     {
       std::cerr << "Writing a pattern failed: " << r->message << "\n";
       return EXIT_FAILURE;

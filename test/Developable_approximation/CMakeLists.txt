@@ -15,7 +15,8 @@ set(DEVELOPABLE_TESTS
   test_fuzz_hostile_input
   test_developability_measures
   test_fidelity_controls
-  test_developable_patches)
+  test_developable_patches
+  test_sheet_nesting)
 
 foreach(name ${DEVELOPABLE_TESTS})
   add_executable(${name} ${name}.cpp)

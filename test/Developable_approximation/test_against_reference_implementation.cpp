@@ -1,7 +1,7 @@
 // The optimised package against the test-only oracle of include/reference_developable_approximation.h
 // (the paper's formulas written out plainly):
 // - the neighbourhoods N_f that the search finds are the oracle's, for every face, several cone
-//   angles, both adjacencies, on generated meshes and on a CAD mesh with sharp edges (where the
+//   angles, on generated meshes and on a CAD mesh with sharp edges (where the
 //   search must step across vertices); a face may differ only if it lies within rounding distance
 //   of the radius or of the cone angle;
 // - the batched Jacobi eigen-solver of the fit finds the smallest eigenvector of each matrix,
@@ -60,17 +60,15 @@ struct Package_local_step
   DA::Settings settings;
   std::vector<Vec> user_points; // the normalised points, in the order of vertices(m)
 
-  Package_local_step(const Mesh& m, DA::Face_adjacency adjacency)
+  explicit Package_local_step(const Mesh& m)
   {
-    auto vertex_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m);
-    auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), m);
+    std::vector<Mesh::Vertex_index> vertex_of;
     mesh = DA::make_indexed_mesh(m, get(CGAL::vertex_point, m),
-                                 CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>(),
-                                 vertex_index, face_index, K());
+                                 CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>(), K(), vertex_of);
     geometry.compute<CGAL::Sequential_tag>(mesh.points, mesh.faces);
-    for(auto v : vertices(m))
-      user_points.push_back(mesh.points[get(vertex_index, v)]);
-    settings.adjacency = adjacency;
+    user_points.resize(vertex_of.size());
+    for(std::size_t i = 0; i < vertex_of.size(); ++i)
+      user_points[vertex_of[i].idx()] = mesh.points[i];
   }
 };
 
@@ -221,60 +219,75 @@ void column_solve_matches_eigen()
   DA_CHECK_LT((system * x3 - b).norm() / b.norm(), 1e-10); // and it is a solution
 }
 
+// The faces of N_f (internal indices) as the package's search finds them.
+std::vector<DA::Index> package_neighborhood(const DA::Indexed_mesh& mesh, const DA::Neighborhood_search& search,
+                                            std::size_t f, const DA::Face_geometry& geometry,
+                                            DA::Neighborhood_search::Scratch& scratch)
+{
+  std::vector<DA::Index> found;
+  if(geometry.normal(f).squaredNorm() == 0)
+    return found;
+  search.search(f, geometry, scratch);
+  scratch.for_each_block([&](DA::Index p, DA::Face_mask in) {
+    for(; in; in &= in - 1)
+      found.push_back(mesh.block_offsets[p] + DA::lowest_face(in));
+  });
+  return found;
+}
+
 void neighborhoods_match(const std::string& name, const Mesh& m)
 {
-  for(bool shared_vertex : { true, false })
+  Package_local_step package(m);
+  DA::Gauss_image_thinning thinning(package.mesh, package.settings);
+  DA::Neighborhood_search search(package.mesh, package.settings.neighborhood_radius);
+  DA::Neighborhood_search::Scratch scratch(package.mesh);
+
+  // The oracle on the same normalised points (in the user's order), with faces adjacent through a
+  // shared vertex, as the package's search steps.
+  const std::vector<ref::Tri> tris = triangles_of(m);
+  const ref::Faces_geometry g = ref::geometry(package.user_points, tris);
+  const std::vector<std::vector<int>> adjacency = ref::face_adjacency(tris, package.mesh.points.size(), true);
+  const double r = package.settings.neighborhood_radius;
+
+  for(double degrees : { 25., 10., 2.5 })
   {
-    Package_local_step package(m, shared_vertex ? DA::Face_adjacency::SHARED_VERTEX : DA::Face_adjacency::SHARED_EDGE);
-    DA::Gauss_image_thinning thinning(package.mesh, package.settings);
-
-    // The oracle on the same normalised points (in the user's order).
-    const std::vector<ref::Tri> tris = triangles_of(m);
-    const ref::Faces_geometry g = ref::geometry(package.user_points, tris);
-    const std::vector<std::vector<int>> adjacency = ref::face_adjacency(tris, package.mesh.points.size(), shared_vertex);
-    const double r = package.settings.neighborhood_radius;
-
-    for(double degrees : { 25., 10., 2.5 })
+    section(name + ", omega " + std::to_string(degrees));
+    const double omega = degrees * pi / 180;
+    std::size_t faces_compared = 0, total = 0, unexplained = 0, near_threshold = 0;
+    std::vector<Vec> targets;
+    thinning.collect_neighborhoods<CGAL::Parallel_if_available_tag>(package.geometry, omega);
+    thinning.fit_normals<CGAL::Parallel_if_available_tag>(package.geometry, targets);
+    search.prepare<CGAL::Sequential_tag>(package.geometry, omega);
+    double max_angle = 0;
+    for(std::size_t f = 0; f < package.mesh.faces.size(); ++f)
     {
-      section(name + (shared_vertex ? ", faces sharing a vertex" : ", faces sharing an edge") +
-              ", omega " + std::to_string(degrees));
-      const double omega = degrees * pi / 180;
-      std::size_t faces_compared = 0, total = 0, unexplained = 0, near_threshold = 0;
-      std::vector<Vec> targets;
-      thinning.collect_neighborhoods<CGAL::Parallel_if_available_tag>(package.geometry, omega);
-      thinning.fit_normals<CGAL::Parallel_if_available_tag>(package.geometry, targets);
-      double max_angle = 0;
-      for(std::size_t f = 0; f < package.mesh.faces.size(); ++f)
+      const int user_f = int(package.mesh.user_face[f]);
+      std::vector<int> ours;
+      for(DA::Index h : package_neighborhood(package.mesh, search, f, package.geometry, scratch))
+        ours.push_back(int(package.mesh.user_face[h]));
+      std::sort(ours.begin(), ours.end());
+      const std::vector<int> oracle = ref::neighborhood(user_f, g, adjacency, r, omega);
+      std::vector<int> differ;
+      std::set_symmetric_difference(ours.begin(), ours.end(), oracle.begin(), oracle.end(), std::back_inserter(differ));
+      for(int h : differ)
       {
-        const int user_f = int(package.mesh.user_face[f]);
-        std::vector<int> ours;
-        for(DA::Index h : thinning.neighborhood(f, package.geometry))
-          ours.push_back(int(package.mesh.user_face[h]));
-        std::sort(ours.begin(), ours.end());
-        const std::vector<int> oracle = ref::neighborhood(user_f, g, adjacency, r, omega);
-        std::vector<int> differ;
-        std::set_symmetric_difference(ours.begin(), ours.end(), oracle.begin(), oracle.end(),
-                                      std::back_inserter(differ));
-        for(int h : differ)
-        {
-          const double d2 = (g.barycenters[h] - g.barycenters[user_f]).squaredNorm() - r * r;
-          const double dc = g.normals[user_f].dot(g.normals[h]) - std::cos(omega);
-          if(std::abs(d2) < 1e-12 || std::abs(dc) < 1e-12)
-            ++near_threshold;
-          else
-            ++unexplained;
-        }
-        ++faces_compared;
-        total += oracle.size();
-        const Vec expected = ref::target_normal(user_f, oracle, g, omega, package.settings.weight_falloff);
-        max_angle = (std::max)(max_angle, std::atan2(targets[f].cross(expected).norm(), targets[f].dot(expected)));
+        const double d2 = (g.barycenters[h] - g.barycenters[user_f]).squaredNorm() - r * r;
+        const double dc = g.normals[user_f].dot(g.normals[h]) - std::cos(omega);
+        if(std::abs(d2) < 1e-12 || std::abs(dc) < 1e-12)
+          ++near_threshold;
+        else
+          ++unexplained;
       }
-      std::cout << "  " << faces_compared << " faces, mean |N_f| " << double(total) / double(faces_compared)
-                << ", faces near a threshold that differ: " << near_threshold << "\n";
-      DA_CHECK_EQ(unexplained, std::size_t(0));
-      DA_CHECK_GT(double(total) / double(faces_compared), 1.5); // the comparison is not vacuous
-      DA_CHECK_LT(max_angle, 1e-9);
+      ++faces_compared;
+      total += oracle.size();
+      const Vec expected = ref::target_normal(user_f, oracle, g, omega, package.settings.weight_falloff);
+      max_angle = (std::max)(max_angle, std::atan2(targets[f].cross(expected).norm(), targets[f].dot(expected)));
     }
+    std::cout << "  " << faces_compared << " faces, mean |N_f| " << double(total) / double(faces_compared)
+              << ", faces near a threshold that differ: " << near_threshold << "\n";
+    DA_CHECK_EQ(unexplained, std::size_t(0));
+    DA_CHECK_GT(double(total) / double(faces_compared), 1.5); // the comparison is not vacuous
+    DA_CHECK_LT(max_angle, 1e-9);
   }
 }
 

@@ -6,8 +6,10 @@
 // Checked: one closed outline per piece; each outline's area is its 3D piece's area within the
 // piece's strain bound; the SVG renders to a non-blank image; every piece number is written and
 // every seam code twice; the allowance and the tabs grow each cut line and keep it simple; nested
-// pieces do not overlap (CGAL's exact predicates on their edges) and lie inside their sheets; bad input is
-// refused with a status and no file.
+// pieces do not overlap (CGAL's exact predicates on their edges) and lie inside their sheets; an
+// existing file is replaced; bad input (parameters out of range, in mesh units or once converted to
+// the file's unit, invalid meshes, patch ids out of range, pieces that are not disks, a sheet
+// smaller than a piece) is refused with its status and no file.
 //
 // Usage: test_cut_pattern PYTHON READ_DXF_SCRIPT READ_SVG_SCRIPT (PYTHON: Debian's, with ezdxf)
 
@@ -156,7 +158,7 @@ void test_svg_at_true_scale()
   const PMP::Cut_pattern_result r =
     PMP::write_cut_pattern("pattern_sphere.svg", p.mesh, p.patch, p.uv,
                            PMP::parameters::length_unit_in_millimeters(10).edge_is_constrained_map(p.seam));
-  DA_CHECK_MSG(r.ok(), "written: " + r.message);
+  DA_CHECK_MSG(bool(r), "written: " + r.message);
   DA_CHECK_MSG(r.number_of_pieces == p.flat.number_of_patches && r.number_of_pieces > 20,
         std::to_string(r.number_of_pieces) + " pieces");
   DA_CHECK_MSG(r.unit == "cm" && r.number_of_sheets == 1, "unit " + r.unit + ", one sheet sized to the pieces");
@@ -181,7 +183,7 @@ void test_dxf_with_allowance_on_sheets()
   const PMP::Cut_pattern_result r =
     PMP::write_cut_pattern("pattern_sphere.dxf", p.mesh, p.patch, p.uv,
                            PMP::parameters::sheet_width(2000).sheet_height(1500).seam_allowance(15).edge_is_constrained_map(p.seam));
-  DA_CHECK_MSG(r.ok(), "written: " + r.message);
+  DA_CHECK_MSG(bool(r), "written: " + r.message);
   DA_CHECK_MSG(r.number_of_sheets >= 2, std::to_string(r.number_of_sheets) + " sheets of 2000 x 1500 mm");
   const std::string json = run_reader(dxf_script, "pattern_sphere.dxf");
   DA_CHECK_MSG(!json.empty(), "read_dxf_pattern.py (ezdxf, with its auditor) read the file");
@@ -230,14 +232,9 @@ void test_nesting_has_no_overlap()
   section("nesting: no overlap, inside the sheets (exact predicates)");
   typedef Kernel EK;
   Pieces p = cut(to_surface_mesh<Point>(make_icosphere(3)), 0.005);
-  std::map<Mesh::Edge_index, std::size_t> edge_index;
-  for(auto e : edges(p.mesh))
-    edge_index.emplace(e, edge_index.size());
   std::vector<CP::Flat_piece> pieces;
-  std::string error;
-  CP::extract_flat_pieces(p.mesh, [&](Mesh::Face_index f) { return std::size_t(p.patch[f]); }, p.uv, p.seam,
-                          p.mesh.points(), boost::make_assoc_property_map(edge_index), p.flat.number_of_patches, 100.,
-                          pieces, error);
+  PMP::Cut_pattern_result extracted;
+  DA_CHECK(CP::extract_flat_pieces(p.mesh, p.patch, p.uv, p.seam, p.mesh.points(), Kernel(), 100., pieces, extracted));
   for(double tab : { 0., 4. })
   {
     CP::Pattern_options options;
@@ -286,6 +283,28 @@ void test_nesting_has_no_overlap()
   }
 }
 
+// Both writers replace an existing file, and leave no temporary file behind.
+void test_existing_file_is_replaced()
+{
+  section("an existing file is replaced, on every platform");
+  Pieces p = cut(to_surface_mesh<Point>(make_icosphere(2)), 0.01);
+  for(const std::string file : { "replaced.svg", "replaced.dxf" })
+  {
+    {
+      std::ofstream old(file);
+      old << "an older file, not a pattern\n";
+    }
+    const PMP::Cut_pattern_result r = PMP::write_cut_pattern(file, p.mesh, p.patch, p.uv,
+                                                             PMP::parameters::edge_is_constrained_map(p.seam));
+    std::ifstream in(file);
+    std::string first_line;
+    std::getline(in, first_line);
+    DA_CHECK_MSG(bool(r) && first_line.find("older") == std::string::npos && !file_exists(file + ".part"),
+                 file + ": " + r.message + " (first line: " + first_line + ")");
+    std::remove(file.c_str());
+  }
+}
+
 void test_refusals()
 {
   section("refusals: a status, and no file");
@@ -315,10 +334,46 @@ void test_refusals()
           PMP::Cut_pattern_status::WRITE_FAILED, "an unwritable path (SVG)");
   refused("no_such_folder/refused.dxf", PMP::write_cut_pattern("no_such_folder/refused.dxf", p.mesh, p.patch, p.uv),
           PMP::Cut_pattern_status::WRITE_FAILED, "an unwritable path (DXF)");
+  // A finite sheet that the unit makes infinite: refused before anything is scaled or nested.
+  refused("refused.svg",
+          PMP::write_cut_pattern("refused.svg", p.mesh, p.patch, p.uv,
+                                 PMP::parameters::length_unit_in_millimeters(1e300).sheet_width(1e10).sheet_height(1e10)),
+          PMP::Cut_pattern_status::INVALID_PARAMETER, "a sheet that is infinite in the file's unit");
+  refused("refused.svg",
+          PMP::write_cut_pattern("refused.svg", p.mesh, p.patch, p.uv,
+                                 PMP::parameters::length_unit_in_millimeters(1e300).piece_spacing(1e10)),
+          PMP::Cut_pattern_status::INVALID_PARAMETER, "a spacing that is infinite in the file's unit");
+  {
+    Mesh wrong_ids = p.mesh;
+    auto ids = wrong_ids.property_map<Mesh::Face_index, int>("f:patch").first;
+    ids[*faces(wrong_ids).begin()] = int(num_faces(wrong_ids));
+    auto flat = wrong_ids.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+    refused("refused.svg", PMP::write_cut_pattern("refused.svg", wrong_ids, ids, flat),
+            PMP::Cut_pattern_status::INVALID_PARAMETER, "a patch id out of range");
+    Mesh with_nan = p.mesh;
+    with_nan.point(*vertices(with_nan).begin()) = Point(std::nan(""), 0, 0);
+    refused("refused.svg",
+            PMP::write_cut_pattern("refused.svg", with_nan, with_nan.property_map<Mesh::Face_index, int>("f:patch").first,
+                                   with_nan.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first),
+            PMP::Cut_pattern_status::NON_FINITE_COORDINATES, "a NaN coordinate");
+    Mesh broken = p.mesh;
+    broken.set_next(*halfedges(broken).begin(), *halfedges(broken).begin());
+    refused("refused.svg",
+            PMP::write_cut_pattern("refused.svg", broken, broken.property_map<Mesh::Face_index, int>("f:patch").first,
+                                   broken.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first),
+            PMP::Cut_pattern_status::INVALID_MESH, "a broken halfedge structure");
+  }
+  {
+    Mesh quads = developable_test::make_quad_mesh<Point>();
+    auto ids = quads.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
+    auto flat = quads.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+    refused("refused.svg", PMP::write_cut_pattern("refused.svg", quads, ids, flat),
+            PMP::Cut_pattern_status::NOT_TRIANGLE_MESH, "quads");
+  }
   Mesh empty;
   auto patch = empty.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
   auto uv = empty.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
-  refused("refused.svg", PMP::write_cut_pattern("refused.svg", empty, patch, uv), PMP::Cut_pattern_status::EMPTY_PATTERN,
+  refused("refused.svg", PMP::write_cut_pattern("refused.svg", empty, patch, uv), PMP::Cut_pattern_status::EMPTY_MESH,
           "no piece");
   // A closed sphere as one patch has no outline: not a piece that can be cut.
   for(auto f : faces(p.mesh))
@@ -342,6 +397,7 @@ int main(int argc, char* argv[])
   test_svg_at_true_scale();
   test_dxf_with_allowance_on_sheets();
   test_nesting_has_no_overlap();
+  test_existing_file_is_replaced();
   test_refusals();
   return exit_code();
 }

@@ -9,9 +9,11 @@
 //   sphere scaled by 1.1 to the sphere, and the reference-to-mesh side between exact bounds; the
 //   two one-sided distances not swapped (a small patch of a large plane); the diagonal of a unit
 //   cube; the error bound followed; each mesh's vertex_point_map honoured; every bad input
-//   refused with a message and zero figures; Polyhedron_3 and exact constructions give the same;
-//   an internal assertion of CGAL's Hausdorff code failing on valid input (with CGAL's assertions
-//   on) comes back as a refusal, not as an exception.
+//   refused with its own status, a message and zero figures; Polyhedron_3 and exact constructions
+//   give the same; a pair on which an internal assertion of CGAL's Hausdorff code fails (with
+//   CGAL's assertions on) is measured without assertions;
+// - both: bad input (no face, a broken halfedge structure, a NaN coordinate, an invalid
+//   threshold) refused with its status, the output map untouched.
 
 // GCC 12 at -O2 warns that a default Sphere_3 "may be used uninitialized" in CGAL 5.5.1's
 // Epic_converter, inlined into the distance queries of any AABB tree over Epeck points (CGAL's
@@ -69,7 +71,7 @@ Soup scaled(Soup s, double factor)
 Mesh::Property_map<Vertex, double> defect_map(Mesh& m, std::size_t& count)
 {
   auto map = m.add_property_map<Vertex, double>("v:test_defect", sentinel).first;
-  count = PMP::angle_defects(m, map);
+  count = PMP::angle_defects(m, map).number_of_interior_vertices;
   return map;
 }
 
@@ -220,9 +222,34 @@ void cone_apex_has_the_discrete_defect()
 void non_manifold_and_isolated_vertices_are_left_out()
 {
   section("angle defects: non-manifold and isolated vertices are left out");
-  // Two tetrahedra (corner at the origin, legs 1 along the axes, the second mirrored) glued at
-  // the origin: the origin has two closed umbrellas, a non-manifold vertex. At each other corner
-  // the angles are 45 + 45 + 60 degrees: defect 7 pi / 6.
+  // Two fans sharing only their centre (a bowtie): the halfedge structure holds the non-manifold
+  // centre (through the border), which is no interior vertex; neither are the rims. A closed
+  // icosphere beside it has only interior vertices, and an isolated vertex is left out too.
+  Mesh m = mesh_of(translated(make_icosphere(1), Vec(0, 0, 10)));
+  const std::size_t sphere_vertices = num_vertices(m);
+  const Vertex centre = m.add_vertex(K::Point_3(0, 0, 0));
+  for(double side : { -1., 1. })
+  {
+    std::vector<Vertex> rim;
+    for(int k = 0; k < 4; ++k)
+      rim.push_back(m.add_vertex(K::Point_3(side * (1 + 0.3 * k), 0.6 * (k - 1.5), 0.2 * side * k)));
+    for(int k = 0; k + 1 < 4; ++k)
+      side > 0 ? m.add_face(centre, rim[k], rim[k + 1]) : m.add_face(centre, rim[k + 1], rim[k]);
+  }
+  const Vertex isolated = m.add_vertex(K::Point_3(5, 5, 5));
+  std::size_t count = 0;
+  const auto defects = defect_map(m, count);
+  DA_CHECK_EQ(count, sphere_vertices);
+  bool bowtie_untouched = true;
+  for(Vertex v : vertices(m))
+    if(std::size_t(v) >= sphere_vertices)
+      bowtie_untouched = bowtie_untouched && defects[v] == sentinel;
+  DA_CHECK_MSG(bowtie_untouched && defects[centre] == sentinel && defects[isolated] == sentinel,
+               "no value written for the bowtie: its centre and rims are on the border; nor for the isolated vertex");
+
+  // Two tetrahedra (corner at the origin, legs 1 along the axes, the second mirrored) glued at the
+  // origin: the origin would have two closed umbrellas, which CGAL::is_valid_polygon_mesh() does
+  // not accept; the measures refuse that structure with INVALID_MESH, the map untouched.
   Mesh glued;
   std::vector<Vertex> v;
   for(double side : { 1., -1. })
@@ -239,17 +266,54 @@ void non_manifold_and_isolated_vertices_are_left_out()
     if(target(h, glued) == v[4])
       glued.set_target(h, v[0]);
   glued.remove_vertex(v[4]);
-  const Vertex isolated = glued.add_vertex(K::Point_3(5, 5, 5));
+  auto glued_defects = glued.add_property_map<Vertex, double>("v:test_defect", sentinel).first;
+  const PMP::Angle_defect_statistics refused = PMP::angle_defects(glued, glued_defects);
+  bool glued_untouched = true;
+  for(Vertex w : vertices(glued))
+    glued_untouched = glued_untouched && glued_defects[w] == sentinel;
+  DA_CHECK_MSG(refused.status == PMP::Angle_defect_status::INVALID_MESH && glued_untouched,
+               PMP::to_string(refused.status) << ": " << refused.message);
+}
 
-  std::size_t count = 0;
-  const auto defects = defect_map(glued, count);
-  DA_CHECK_EQ(count, std::size_t(6));
-  DA_CHECK(defects[v[0]] == sentinel && defects[isolated] == sentinel);
-  double worst = 0;
-  for(int i : { 1, 2, 3, 5, 6, 7 })
-    worst = (std::max)(worst, std::abs(defects[v[std::size_t(i)]] - 7 * pi / 6));
-  DA_CHECK_MSG(worst < 1e-12, "max |defect - 7 pi / 6| = " << worst);
-  DA_CHECK_EQ(PMP::angle_defect_statistics(glued).number_of_interior_vertices, std::size_t(6));
+void angle_defects_refuse_bad_input()
+{
+  section("angle defects: bad input refused with its status, the map untouched");
+  typedef PMP::Angle_defect_status Status;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Mesh good = mesh_of(make_plane(6));
+  Mesh with_nan = good, broken = good, empty;
+  with_nan.point(Vertex(7)) = K::Point_3(nan, 0, 0);
+  broken.set_next(*halfedges(broken).begin(), *halfedges(broken).begin());
+  struct Case
+  {
+    std::string name;
+    Mesh* mesh;
+    double threshold;
+    Status expected;
+  };
+  const std::vector<Case> cases = { { "no face", &empty, 1e-3, Status::EMPTY_MESH },
+                                    { "broken halfedge structure", &broken, 1e-3, Status::INVALID_MESH },
+                                    { "NaN coordinate", &with_nan, 1e-3, Status::NON_FINITE_COORDINATES },
+                                    { "NaN threshold", &good, nan, Status::INVALID_PARAMETER },
+                                    { "negative threshold", &good, -1, Status::INVALID_PARAMETER } };
+  for(const Case& c : cases)
+  {
+    auto map = c.mesh->add_property_map<Vertex, double>("v:refused_defect", sentinel).first;
+    const PMP::Angle_defect_statistics a =
+      PMP::angle_defects(*c.mesh, map, CGAL::parameters::angle_defect_threshold(c.threshold));
+    const PMP::Angle_defect_statistics s =
+      PMP::angle_defect_statistics(*c.mesh, CGAL::parameters::angle_defect_threshold(c.threshold));
+    bool untouched = true;
+    for(Vertex v : vertices(*c.mesh))
+      untouched = untouched && map[v] == sentinel;
+    DA_CHECK_MSG(!a && !s && a.status == c.expected && s.status == c.expected && !a.message.empty() &&
+                   a.message == s.message && untouched && a.number_of_interior_vertices == 0 && a.total == 0,
+                 c.name << ": " << PMP::to_string(a.status) << ": " << a.message);
+    c.mesh->remove_property_map(map);
+  }
+  const PMP::Angle_defect_statistics accepted = PMP::angle_defect_statistics(good, CGAL::parameters::angle_defect_threshold(0));
+  DA_CHECK_MSG(bool(accepted) && accepted.message.empty() && accepted.number_of_developable_vertices == 0,
+               "threshold 0 is valid: no vertex below it");
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -266,7 +330,7 @@ bool all_zero(const PMP::Surface_deviation& d)
 std::ostream& operator<<(std::ostream& out, const PMP::Surface_deviation& d)
 {
   out.precision(12);
-  return out << (d.valid ? "valid" : "invalid: " + d.message) << "; hausdorff " << d.hausdorff_distance
+  return out << (d ? std::string("measured") : std::string(PMP::to_string(d.status)) + ": " + d.message) << "; hausdorff " << d.hausdorff_distance
              << ", reference->mesh " << d.reference_to_mesh << ", mesh->reference " << d.mesh_to_reference
              << ", max vertex " << d.max_vertex_distance << ", diagonal " << d.reference_diagonal << ", bound "
              << d.error_bound;
@@ -279,19 +343,19 @@ void identical_meshes_and_cube_diagonal()
   section("surface deviation: identical meshes give 0; unit cube diagonal sqrt(3)");
   const Mesh sphere = mesh_of(make_icosphere(2));
   const PMP::Surface_deviation d = PMP::surface_deviation(sphere, sphere);
-  DA_CHECK_MSG(d.valid && d.message.empty() && d.hausdorff_distance == 0 && d.reference_to_mesh == 0 &&
+  DA_CHECK_MSG(bool(d) && d.message.empty() && d.hausdorff_distance == 0 && d.reference_to_mesh == 0 &&
                  d.mesh_to_reference == 0 && d.max_vertex_distance == 0,
                d);
 
   const Mesh cube = make_cube<K::Point_3>(1);
   const PMP::Surface_deviation c = PMP::surface_deviation(cube, cube);
-  DA_CHECK_MSG(c.valid && within(c.reference_diagonal, std::sqrt(3.), 1e-15) && c.hausdorff_distance == 0, c);
+  DA_CHECK_MSG(bool(c) && within(c.reference_diagonal, std::sqrt(3.), 1e-15) && c.hausdorff_distance == 0, c);
   DA_CHECK_MSG(within(c.error_bound, 1e-4 * std::sqrt(3.), 1e-18), "default relative bound 1e-4: " << c.error_bound);
   // The diagonal is the reference's: a cube of side 2 compared with it does not change it.
   const PMP::Surface_deviation c2 = PMP::surface_deviation(cube, make_cube<K::Point_3>(2));
-  DA_CHECK_MSG(c2.valid && within(c2.reference_diagonal, std::sqrt(3.), 1e-15), c2);
+  DA_CHECK_MSG(bool(c2) && within(c2.reference_diagonal, std::sqrt(3.), 1e-15), c2);
   const PMP::Surface_deviation c3 = PMP::surface_deviation(make_cube<K::Point_3>(2), cube);
-  DA_CHECK_MSG(c3.valid && within(c3.reference_diagonal, 2 * std::sqrt(3.), 1e-15), c3);
+  DA_CHECK_MSG(bool(c3) && within(c3.reference_diagonal, 2 * std::sqrt(3.), 1e-15), c3);
 }
 
 void translated_plane_is_at_the_offset()
@@ -302,7 +366,7 @@ void translated_plane_is_at_the_offset()
   const Mesh reference = mesh_of(plane);
   const Mesh moved = mesh_of(translated(plane, Vec(0, 0, delta)));
   const PMP::Surface_deviation d = PMP::surface_deviation(reference, moved);
-  DA_CHECK_MSG(d.valid && within(d.reference_diagonal, 2 * std::sqrt(2.), 1e-15), d);
+  DA_CHECK_MSG(bool(d) && within(d.reference_diagonal, 2 * std::sqrt(2.), 1e-15), d);
   DA_CHECK_MSG(within(d.reference_to_mesh, delta, d.error_bound) && within(d.mesh_to_reference, delta, d.error_bound) &&
                  within(d.hausdorff_distance, delta, d.error_bound),
                d);
@@ -363,7 +427,7 @@ void scaled_sphere_bounds()
   {
     const PMP::Surface_deviation d = PMP::surface_deviation(
       reference, bigger, CGAL::parameters::relative_hausdorff_error_bound(relative));
-    DA_CHECK_MSG(d.valid && within(d.error_bound, relative * d.reference_diagonal, 1e-18), d);
+    DA_CHECK_MSG(bool(d) && within(d.error_bound, relative * d.reference_diagonal, 1e-18), d);
     DA_CHECK_MSG(within(d.mesh_to_reference, 0.1, d.error_bound), "relative bound " << relative << ": " << d);
     DA_CHECK_MSG(within(d.max_vertex_distance, 0.1, 1e-14), "max vertex distance " << d.max_vertex_distance);
     DA_CHECK_MSG(d.reference_to_mesh >= lower - d.error_bound && d.reference_to_mesh <= upper + d.error_bound,
@@ -381,12 +445,12 @@ void directions_are_not_swapped()
   const Mesh patch = mesh_of(scaled(make_plane(4), 0.1)); // [-0.1, 0.1]^2, in the same plane
   const double corner_gap = 0.9 * std::sqrt(2.);          // (1, 1) to (0.1, 0.1)
   const PMP::Surface_deviation d = PMP::surface_deviation(large, patch);
-  DA_CHECK_MSG(d.valid && within(d.reference_to_mesh, corner_gap, d.error_bound) &&
+  DA_CHECK_MSG(bool(d) && within(d.reference_to_mesh, corner_gap, d.error_bound) &&
                  d.mesh_to_reference <= d.error_bound && d.max_vertex_distance < 1e-15 &&
                  within(d.hausdorff_distance, corner_gap, d.error_bound),
                "large reference, small mesh: " << d);
   const PMP::Surface_deviation e = PMP::surface_deviation(patch, large);
-  DA_CHECK_MSG(e.valid && e.reference_to_mesh <= e.error_bound &&
+  DA_CHECK_MSG(bool(e) && e.reference_to_mesh <= e.error_bound &&
                  within(e.mesh_to_reference, corner_gap, e.error_bound) &&
                  within(e.max_vertex_distance, corner_gap, 1e-14) &&
                  within(e.reference_diagonal, 0.2 * std::sqrt(2.), 1e-15),
@@ -408,19 +472,19 @@ void vertex_point_maps_are_honoured()
 
   const PMP::Surface_deviation m = PMP::surface_deviation(reference, mesh, CGAL::parameters::default_values(),
                                                           CGAL::parameters::vertex_point_map(shifted));
-  DA_CHECK_MSG(m.valid && within(m.hausdorff_distance, delta, m.error_bound) &&
+  DA_CHECK_MSG(bool(m) && within(m.hausdorff_distance, delta, m.error_bound) &&
                  within(m.max_vertex_distance, delta, 1e-15),
                "mesh's map: " << m);
   const PMP::Surface_deviation r =
     PMP::surface_deviation(reference, mesh, CGAL::parameters::vertex_point_map(reference_shifted));
-  DA_CHECK_MSG(r.valid && within(r.hausdorff_distance, delta, r.error_bound) &&
+  DA_CHECK_MSG(bool(r) && within(r.hausdorff_distance, delta, r.error_bound) &&
                  within(r.max_vertex_distance, delta, 1e-15),
                "reference's map: " << r);
   const PMP::Surface_deviation both = PMP::surface_deviation(
     reference, mesh,
     CGAL::parameters::relative_hausdorff_error_bound(1e-3).vertex_point_map(reference_shifted).geom_traits(K()),
     CGAL::parameters::vertex_point_map(shifted).geom_traits(K()));
-  DA_CHECK_MSG(both.valid && within(both.hausdorff_distance, 2 * delta, both.error_bound) &&
+  DA_CHECK_MSG(bool(both) && within(both.hausdorff_distance, 2 * delta, both.error_bound) &&
                  within(both.max_vertex_distance, 2 * delta, 1e-15) &&
                  within(both.error_bound, 1e-3 * both.reference_diagonal, 1e-18),
                "both maps, relative bound 1e-3, geom_traits: " << both);
@@ -428,7 +492,7 @@ void vertex_point_maps_are_honoured()
   const PMP::Surface_deviation ignored =
     PMP::surface_deviation(reference, mesh, CGAL::parameters::default_values(),
                            CGAL::parameters::relative_hausdorff_error_bound(-1));
-  DA_CHECK_MSG(ignored.valid && within(ignored.error_bound, 1e-4 * ignored.reference_diagonal, 1e-18), ignored);
+  DA_CHECK_MSG(bool(ignored) && within(ignored.error_bound, 1e-4 * ignored.reference_diagonal, 1e-18), ignored);
 }
 
 void bad_input_is_refused()
@@ -449,31 +513,41 @@ void bad_input_is_refused()
   Mesh broken = good; // a halfedge whose next is itself: walks around its face would not end
   broken.set_next(*halfedges(broken).begin(), *halfedges(broken).begin());
 
+  typedef PMP::Surface_deviation_status Status;
   struct Case
   {
     std::string name;
     const Mesh* reference;
     const Mesh* mesh;
+    Status expected;
   };
   const std::vector<Case> cases = {
-    { "empty reference", &empty, &good },          { "empty mesh", &good, &empty },
-    { "quad reference", &quads, &good },           { "quad mesh", &good, &quads },
-    { "NaN in the reference", &with_nan, &good },  { "NaN in the mesh", &good, &with_nan },
-    { "infinity in the mesh", &good, &with_infinity }, { "NaN at an isolated vertex", &good, &with_isolated_nan },
-    { "coordinates of 1e160", &huge, &good },      { "reference collapsed to a point", &point, &good },
-    { "broken halfedge structure", &broken, &good }, { "broken mesh", &good, &broken },
+    { "empty reference", &empty, &good, Status::EMPTY_MESH },
+    { "empty mesh", &good, &empty, Status::EMPTY_MESH },
+    { "quad reference", &quads, &good, Status::NOT_TRIANGLE_MESH },
+    { "quad mesh", &good, &quads, Status::NOT_TRIANGLE_MESH },
+    { "NaN in the reference", &with_nan, &good, Status::NON_FINITE_COORDINATES },
+    { "NaN in the mesh", &good, &with_nan, Status::NON_FINITE_COORDINATES },
+    { "infinity in the mesh", &good, &with_infinity, Status::NON_FINITE_COORDINATES },
+    { "NaN at an isolated vertex", &good, &with_isolated_nan, Status::NON_FINITE_COORDINATES },
+    { "coordinates of 1e160", &huge, &good, Status::COORDINATES_TOO_LARGE },
+    { "reference collapsed to a point", &point, &good, Status::DEGENERATE_REFERENCE },
+    { "broken halfedge structure", &broken, &good, Status::INVALID_MESH },
+    { "broken mesh", &good, &broken, Status::INVALID_MESH },
   };
   for(const Case& c : cases)
   {
     const PMP::Surface_deviation d = PMP::surface_deviation(*c.reference, *c.mesh);
-    DA_CHECK_MSG(!d.valid && !d.message.empty() && all_zero(d), c.name << ": " << d.message);
+    DA_CHECK_MSG(!d && d.status == c.expected && !d.message.empty() && all_zero(d),
+                 c.name << ": " << PMP::to_string(d.status) << ": " << d.message);
   }
   // 1e308 is finite, but not once multiplied by the diagonal.
   for(double relative : { 0., -1., nan, infinity, 1e308 })
   {
     const PMP::Surface_deviation d =
       PMP::surface_deviation(good, good, CGAL::parameters::relative_hausdorff_error_bound(relative));
-    DA_CHECK_MSG(!d.valid && d.message.find("relative_hausdorff_error_bound") != std::string::npos && all_zero(d),
+    DA_CHECK_MSG(!d && d.status == PMP::Surface_deviation_status::INVALID_PARAMETER &&
+                   d.message.find("relative_hausdorff_error_bound") != std::string::npos && all_zero(d),
                  "relative_hausdorff_error_bound " << relative << ": " << d.message);
   }
 
@@ -482,15 +556,15 @@ void bad_input_is_refused()
   with_isolated.add_vertex(K::Point_3(50, 50, 50));
   const PMP::Surface_deviation i = PMP::surface_deviation(with_isolated, with_isolated);
   const PMP::Surface_deviation j = PMP::surface_deviation(good, with_isolated);
-  DA_CHECK_MSG(i.valid && i.hausdorff_distance == 0 && within(i.reference_diagonal, 2 * std::sqrt(2.), 1e-15) &&
-                 j.valid && j.max_vertex_distance == 0,
+  DA_CHECK_MSG(bool(i) && i.hausdorff_distance == 0 && within(i.reference_diagonal, 2 * std::sqrt(2.), 1e-15) &&
+                 bool(j) && j.max_vertex_distance == 0,
                "isolated vertex ignored: " << i << " / " << j);
   Mesh collapsed = good; // a vertex moved onto its neighbour: degenerate faces around it
   const Vertex moved(8);
   collapsed.point(moved) = collapsed.point(source(halfedge(moved, collapsed), collapsed));
   const PMP::Surface_deviation k = PMP::surface_deviation(good, collapsed);
   const PMP::Surface_deviation l = PMP::surface_deviation(collapsed, good);
-  DA_CHECK_MSG(k.valid && l.valid && std::isfinite(k.hausdorff_distance) && std::isfinite(l.hausdorff_distance) &&
+  DA_CHECK_MSG(bool(k) && bool(l) && std::isfinite(k.hausdorff_distance) && std::isfinite(l.hausdorff_distance) &&
                  k.hausdorff_distance <= 2. / 6 + k.error_bound &&
                  within(k.hausdorff_distance, l.hausdorff_distance, 2 * k.error_bound),
                "degenerate faces: " << k << " / " << l);
@@ -515,45 +589,43 @@ void other_mesh_types_and_kernels()
   const PMP::Surface_deviation x = PMP::surface_deviation(exact_reference, exact_mesh);
 
   for(const PMP::Surface_deviation* other : { &p, &mixed, &x })
-    DA_CHECK_MSG(e.valid && other->valid && within(other->reference_to_mesh, e.reference_to_mesh, 2 * e.error_bound) &&
+    DA_CHECK_MSG(bool(e) && bool(*other) && within(other->reference_to_mesh, e.reference_to_mesh, 2 * e.error_bound) &&
                    within(other->mesh_to_reference, e.mesh_to_reference, 2 * e.error_bound) &&
                    within(other->max_vertex_distance, e.max_vertex_distance, 1e-14) &&
                    within(other->reference_diagonal, e.reference_diagonal, 1e-15),
                  "Epick Surface_mesh: " << e << "\n            other: " << *other);
   const PMP::Surface_deviation refused = PMP::surface_deviation(Exact_mesh(), exact_mesh);
-  DA_CHECK_MSG(!refused.valid && all_zero(refused), refused.message);
+  DA_CHECK_MSG(!refused && all_zero(refused), refused.message);
 }
 
 // With this pair, CGAL 5.5's and 6.0's bounded_error_Hausdorff_distance() fail an internal
-// assertion (a face recorded for a bound that a tie left unchanged) when their assertions are on.
-// surface_deviation() must then refuse the pair instead of throwing; without assertions it is
-// measured (within the bound of the exact-constructions result).
-void cgal_assertion_does_not_escape()
+// assertion when their assertions are on; surface_deviation() lets CGAL's failure be CGAL's (it
+// throws CGAL::Assertion_exception then). Without assertions, as here in Release, the pair is
+// measured within the bound of the exact-constructions result.
+void cgal_assertion_is_cgals()
 {
-  section("surface deviation: CGAL's debug assertion on valid input does not escape");
+  section("surface deviation: a pair on which CGAL's debug assertion fails, measured without assertions");
   const Soup unit = make_icosphere(1);
   const Soup moved = translated(scaled(unit, 1.05), Vec(0.01, -0.02, 0.03));
-  PMP::Surface_deviation d;
-  bool thrown = false;
-  try
-  {
-    d = PMP::surface_deviation(mesh_of(unit), mesh_of(moved));
-  }
-  catch(...)
-  {
-    thrown = true;
-  }
-  DA_CHECK(!thrown);
   const PMP::Surface_deviation x =
     PMP::surface_deviation(to_surface_mesh<EK::Point_3>(unit), to_surface_mesh<EK::Point_3>(moved));
-  DA_CHECK_MSG(x.valid, x);
+  DA_CHECK_MSG(bool(x), x);
 #ifdef CGAL_NO_ASSERTIONS
-  DA_CHECK_MSG(d.valid && within(d.reference_to_mesh, x.reference_to_mesh, 2 * x.error_bound) &&
+  const PMP::Surface_deviation d = PMP::surface_deviation(mesh_of(unit), mesh_of(moved));
+  DA_CHECK_MSG(bool(d) && within(d.reference_to_mesh, x.reference_to_mesh, 2 * x.error_bound) &&
                  within(d.mesh_to_reference, x.mesh_to_reference, 2 * x.error_bound),
                "no assertions: measured " << d);
 #else
-  DA_CHECK_MSG(d.valid || (d.message.find("CGAL failed a check") == 0 && all_zero(d)),
-               "assertions on: " << d);
+  bool measured_or_cgal_failure = false;
+  try
+  {
+    measured_or_cgal_failure = bool(PMP::surface_deviation(mesh_of(unit), mesh_of(moved)));
+  }
+  catch(const CGAL::Assertion_exception&)
+  {
+    measured_or_cgal_failure = true;
+  }
+  DA_CHECK(measured_or_cgal_failure);
 #endif
 }
 
@@ -567,6 +639,7 @@ int main()
   flat_interiors_and_excluded_borders();
   cone_apex_has_the_discrete_defect();
   non_manifold_and_isolated_vertices_are_left_out();
+  angle_defects_refuse_bad_input();
 
   identical_meshes_and_cube_diagonal();
   translated_plane_is_at_the_offset();
@@ -575,6 +648,6 @@ int main()
   vertex_point_maps_are_honoured();
   bad_input_is_refused();
   other_mesh_types_and_kernels();
-  cgal_assertion_does_not_escape();
+  cgal_assertion_is_cgals();
   return exit_code();
 }

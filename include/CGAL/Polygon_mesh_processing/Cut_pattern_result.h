@@ -15,18 +15,43 @@ namespace Polygon_mesh_processing {
 
 /*!
  * \ingroup PkgDevelopableApproximationRef
- * The outcome of `write_cut_pattern()`.
+ * Outcome of `write_cut_pattern()`. Every value but `SUCCESS` means that no file was written.
  */
 enum class Cut_pattern_status
 {
-  SUCCESS = 0,        ///< the file was written
-  EMPTY_PATTERN,      ///< the mesh has no face, hence no piece
-  INVALID_PARAMETER,  ///< a named parameter is out of its range, or the file name has no known extension
-  INVALID_PIECE,      ///< a patch id is out of range, a patch is not a disk, or a flat piece is not a simple polygon
-  PIECE_TOO_LARGE,    ///< a piece does not fit on a sheet in any orientation
-  FORMAT_UNAVAILABLE, ///< DXF was asked for but the package was built without dxflib
-  WRITE_FAILED        ///< the file could not be written (no partial file is left)
+  SUCCESS = 0,            ///< the file was written
+  EMPTY_MESH,             ///< the mesh has no face, hence no piece
+  NOT_TRIANGLE_MESH,      ///< a face is not a triangle
+  INVALID_MESH,           ///< the halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`; isolated vertices are allowed)
+  NON_FINITE_COORDINATES, ///< a vertex has a NaN or infinite coordinate
+  INVALID_PARAMETER,      ///< a named parameter is out of its range (in mesh units or once converted to the pattern's unit), a patch id of `face_patch_map` is not in [0, number of faces), or the file name has no known extension
+  INVALID_PIECE,          ///< a patch is not a topological disk, or its flat outline is not finite or not a simple polygon
+  PIECE_TOO_LARGE,        ///< a piece does not fit on a sheet in any orientation
+  FORMAT_UNAVAILABLE,     ///< DXF was asked for but the package was built without dxflib
+  WRITE_FAILED            ///< the file could not be written (no partial file is left)
 };
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * Returns a short English name of `status`, such as `"piece too large"`.
+ */
+inline const char* to_string(Cut_pattern_status status)
+{
+  switch(status)
+  {
+    case Cut_pattern_status::SUCCESS: return "success";
+    case Cut_pattern_status::EMPTY_MESH: return "empty mesh";
+    case Cut_pattern_status::NOT_TRIANGLE_MESH: return "not a triangle mesh";
+    case Cut_pattern_status::INVALID_MESH: return "invalid mesh";
+    case Cut_pattern_status::NON_FINITE_COORDINATES: return "non-finite coordinates";
+    case Cut_pattern_status::INVALID_PARAMETER: return "invalid parameter";
+    case Cut_pattern_status::INVALID_PIECE: return "invalid piece";
+    case Cut_pattern_status::PIECE_TOO_LARGE: return "piece too large";
+    case Cut_pattern_status::FORMAT_UNAVAILABLE: return "format unavailable";
+    case Cut_pattern_status::WRITE_FAILED: return "write failed";
+  }
+  return "unknown status";
+}
 
 /*!
  * \ingroup PkgDevelopableApproximationRef
@@ -51,13 +76,14 @@ struct Cut_pattern_piece_report
 
 /*!
  * \ingroup PkgDevelopableApproximationRef
- * What `write_cut_pattern()` did.
+ * What `write_cut_pattern()` did. It converts to `true` exactly when the file was written;
+ * otherwise `status` and `message` say why.
  */
 struct Cut_pattern_result
 {
   /// `SUCCESS`, or why nothing was written
   Cut_pattern_status status = Cut_pattern_status::SUCCESS;
-  /// a sentence saying what went wrong (empty on success)
+  /// a sentence saying what went wrong, empty on success
   std::string message;
   /// the number of pieces (patches with faces)
   std::size_t number_of_pieces = 0;
@@ -75,8 +101,8 @@ struct Cut_pattern_result
   double material_utilisation = 0;
   /// one report per piece, in patch order
   std::vector<Cut_pattern_piece_report> pieces;
-  /// whether the file was written
-  bool ok() const { return status == Cut_pattern_status::SUCCESS; }
+  /// `true` if `status` is `SUCCESS`
+  explicit operator bool() const { return status == Cut_pattern_status::SUCCESS; }
 };
 
 } // namespace Polygon_mesh_processing

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The named parameters of `developable_approximation()` and of the developability measures: the
-// pack type that carries them through chains mixed with CGAL's own parameters.
+// The named parameters of the package's functions: the pack type that carries them through chains
+// mixed with CGAL's own parameters.
 //
 // CGAL 5.5 and 6.0 have no public hook for a third-party package to add named parameters. This
 // header adds them the way CGAL itself builds its list: a class template that derives from
@@ -14,48 +14,14 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H
 #define CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/named_parameter_tags.h>
+
 #include <CGAL/Named_function_parameters.h>
 
 #include <functional>
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
-namespace internal {
-namespace Developable_approximation {
-namespace internal_np {
-
-// The tags of this package, in its own namespace so that they cannot clash with CGAL's (nor
-// hide `CGAL::internal_np` from the code of CGAL's Polygon_mesh_processing). The list is
-// #undef'd at the end of this header.
-#define CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(X)                 \
-  X(minimum_cone_angle_t, minimum_cone_angle, minimum_cone_angle)     \
-  X(initial_cone_angle_t, initial_cone_angle, initial_cone_angle)     \
-  X(cone_angle_decay_t, cone_angle_decay, cone_angle_decay)           \
-  X(neighborhood_radius_t, neighborhood_radius, neighborhood_radius)  \
-  X(neighborhood_radius_in_edge_lengths_t, neighborhood_radius_in_edge_lengths, neighborhood_radius_in_edge_lengths) \
-  X(weight_falloff_t, weight_falloff, weight_falloff)                 \
-  X(position_weight_t, position_weight, position_weight)              \
-  X(fairing_weight_t, fairing_weight, fairing_weight)                 \
-  X(convergence_threshold_t, convergence_threshold, convergence_threshold)  \
-  X(input_position_weight_t, input_position_weight, input_position_weight)  \
-  X(maximum_deviation_t, maximum_deviation, maximum_deviation)        \
-  X(angle_defect_threshold_t, angle_defect_threshold, angle_defect_threshold)  \
-  X(relative_hausdorff_error_bound_t, relative_hausdorff_error_bound, relative_hausdorff_error_bound) \
-  X(maximum_edge_strain_t, maximum_edge_strain, maximum_edge_strain)  \
-  X(length_unit_in_millimeters_t, length_unit_in_millimeters, length_unit_in_millimeters) \
-  X(sheet_width_t, sheet_width, sheet_width)                          \
-  X(sheet_height_t, sheet_height, sheet_height)                       \
-  X(seam_allowance_t, seam_allowance, seam_allowance)                 \
-  X(glue_tab_width_t, glue_tab_width, glue_tab_width)                 \
-  X(piece_spacing_t, piece_spacing, piece_spacing)
-
-#define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG(X, Y, Z) enum X { Y };
-CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG)
-#undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_TAG
-
-} // namespace internal_np
-} // namespace Developable_approximation
-} // namespace internal
 
 /*!
  * \ingroup PkgDevelopableApproximationRef
@@ -128,12 +94,12 @@ struct Developable_approximation_named_parameters
   // This package's members. The values are stored as given; they are validated by the functions
   // that read them, which refuse out-of-range values with a status.
 #define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER(X, Y, Z)                             \
-  Developable_approximation_named_parameters<double, internal::Developable_approximation::internal_np::X, self>                 \
+  Developable_approximation_named_parameters<double, internal::Developable_common::internal_np::X, self>                 \
   Z(double value) const                                                                    \
   {                                                                                        \
-    return Developable_approximation_named_parameters<double, internal::Developable_approximation::internal_np::X, self>(value, *this); \
+    return Developable_approximation_named_parameters<double, internal::Developable_common::internal_np::X, self>(value, *this); \
   }
-  CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER)
+  CGAL_DEVELOPABLE_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER)
 #undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER
   /// \endcond
 };
@@ -147,13 +113,13 @@ namespace parameters {
 // `CGAL::Polygon_mesh_processing::parameters::`).
 #define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_FREE_FUNCTION(X, Y, Z)                               \
   inline Polygon_mesh_processing::Developable_approximation_named_parameters<                       \
-    double, Polygon_mesh_processing::internal::Developable_approximation::internal_np::X>                                                \
+    double, Polygon_mesh_processing::internal::Developable_common::internal_np::X>                                                \
   Z(double value)                                                                                   \
   {                                                                                                 \
     return Polygon_mesh_processing::Developable_approximation_named_parameters<                     \
-      double, Polygon_mesh_processing::internal::Developable_approximation::internal_np::X>(value);                                      \
+      double, Polygon_mesh_processing::internal::Developable_common::internal_np::X>(value);                                      \
   }
-CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_FREE_FUNCTION)
+CGAL_DEVELOPABLE_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_FREE_FUNCTION)
 #undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_FREE_FUNCTION
 /// \endcond
 
@@ -203,6 +169,6 @@ inline auto developable_approximation_quality_parameters(double maximum_deviatio
 } // namespace parameters
 } // namespace CGAL
 
-#undef CGAL_DEVELOPABLE_APPROXIMATION_PARAMETERS
+#undef CGAL_DEVELOPABLE_PARAMETERS
 
 #endif // CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H

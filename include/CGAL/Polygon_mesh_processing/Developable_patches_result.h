@@ -7,14 +7,45 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_PATCHES_RESULT_H
 #define CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_PATCHES_RESULT_H
 
-#include <CGAL/Polygon_mesh_processing/Developable_approximation_result.h>
-
 #include <cstddef>
 #include <string>
 #include <vector>
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * Outcome of `segment_developable_patches()` and `unfold_developable_patches()`. Every value but
+ * `SUCCESS` means that no output map was written.
+ */
+enum class Developable_patches_status
+{
+  SUCCESS = 0,            ///< the patches were computed (or laid flat) and the output maps written
+  EMPTY_MESH,             ///< the mesh has no face
+  NOT_TRIANGLE_MESH,      ///< a face is not a triangle
+  INVALID_MESH,           ///< the halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`; isolated vertices are allowed)
+  NON_FINITE_COORDINATES, ///< a vertex has a NaN or infinite coordinate
+  INVALID_PARAMETER       ///< a named parameter is out of its range, or a patch id of `face_patch_map` is not in [0, number of faces)
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * Returns a short English name of `status`, such as `"invalid mesh"`.
+ */
+inline const char* to_string(Developable_patches_status status)
+{
+  switch(status)
+  {
+    case Developable_patches_status::SUCCESS: return "success";
+    case Developable_patches_status::EMPTY_MESH: return "empty mesh";
+    case Developable_patches_status::NOT_TRIANGLE_MESH: return "not a triangle mesh";
+    case Developable_patches_status::INVALID_MESH: return "invalid mesh";
+    case Developable_patches_status::NON_FINITE_COORDINATES: return "non-finite coordinates";
+    case Developable_patches_status::INVALID_PARAMETER: return "invalid parameter";
+  }
+  return "unknown status";
+}
 
 /*!
  * \ingroup PkgDevelopableApproximationRef
@@ -71,8 +102,8 @@ struct Developable_patch_report
 struct Developable_patches_result
 {
   /// `SUCCESS`, or why the input was refused (then no output map was written)
-  Developable_approximation_status status = Developable_approximation_status::SUCCESS;
-  /// an English explanation when the input was refused
+  Developable_patches_status status = Developable_patches_status::SUCCESS;
+  /// a sentence saying why the input was refused, empty on success
   std::string message;
   /// the number of patches; the patch ids are `0` to `number_of_patches - 1`
   std::size_t number_of_patches = 0;
@@ -89,15 +120,15 @@ struct Developable_patches_result
   /// one report per patch, in the order of the patch ids
   std::vector<Developable_patch_report> patches;
 
-  /// whether the input was accepted
-  bool ok() const { return status == Developable_approximation_status::SUCCESS; }
-  /// whether every piece is within the strain bound
+  /// `true` if `status` is `SUCCESS`
+  explicit operator bool() const { return status == Developable_patches_status::SUCCESS; }
+  /// whether the input was accepted and every piece is within the strain bound
   bool all_within_strain_bound() const
   {
     for(const Developable_patch_report& p : patches)
       if(!p.within_strain_bound)
         return false;
-    return ok();
+    return bool(*this);
   }
 };
 

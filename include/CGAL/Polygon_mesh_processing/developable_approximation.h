@@ -12,9 +12,10 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/default_solver.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/developability_flow.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/input_checks.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/user_coordinates.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parameter_checks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/user_coordinates.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
@@ -26,76 +27,10 @@
 #include <Eigen/SparseCholesky>
 
 #include <type_traits>
+#include <vector>
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-namespace Developable_approximation {
-
-struct Continue_always
-{
-  bool operator()(const Developable_approximation_iteration&) const { return true; }
-};
-
-// The whole run with `settings` given explicitly (the named parameters give the rest), so that
-// the benchmark can measure the choices of `Settings` that are not named parameters.
-template <typename ConcurrencyTag, typename TriangleMesh, typename NamedParameters>
-Developable_approximation_result
-developable_approximation_with_settings(TriangleMesh& tmesh, const Settings& settings,
-                                        const NamedParameters& np)
-{
-#ifndef CGAL_LINKED_WITH_TBB
-  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                "Parallel_tag is enabled but TBB is unavailable.");
-#endif
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
-  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::type Vertex_point_map;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-    CGAL::internal_np::vertex_is_constrained_t, NamedParameters,
-    Static_boolean_property_map<vertex_descriptor, false> >::type Vertex_is_constrained_map;
-  typedef typename GetSolver<NamedParameters, Default_solver>::type Sparse_solver;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-    CGAL::internal_np::visitor_t, NamedParameters, Continue_always>::type Visitor;
-
-  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                                get_property_map(CGAL::vertex_point, tmesh));
-  const Vertex_is_constrained_map is_constrained =
-    choose_parameter<Vertex_is_constrained_map>(get_parameter(np, CGAL::internal_np::vertex_is_constrained));
-
-  Developable_approximation_result result;
-  if(!check_settings(settings, result) || !check_input_mesh(tmesh, vpm, gt, result))
-    return result;
-
-  // Dense indices in the order of vertices(tmesh) and faces(tmesh): they serve any mesh type,
-  // and are gone (with the temporary properties) when the function returns.
-  auto vertex_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh);
-  auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), tmesh);
-  const Indexed_mesh mesh = make_indexed_mesh(tmesh, vpm, is_constrained, vertex_index, face_index, gt);
-  report_normalization(mesh.normalization, result);
-  Settings resolved;
-  if(!resolve_settings(settings, mesh, resolved, result))
-    return result;
-
-  const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
-  Visitor visitor = choose_parameter<Visitor>(get_parameter(np, CGAL::internal_np::visitor));
-  Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, resolved, solver);
-  if(flow.set_up(result))
-    flow.run(visitor, result);
-  if(result)
-    write_points_back(flow.points(), mesh, tmesh, vpm, vertex_index, result);
-  return result;
-}
-
-} // namespace Developable_approximation
-} // namespace internal
-/// \endcond
 
 /*!
  * \ingroup PkgDevelopableApproximationRef
@@ -318,8 +253,52 @@ Developable_approximation_result
 developable_approximation(TriangleMesh& tmesh,
                           const NamedParameters& np = parameters::default_values())
 {
-  return internal::Developable_approximation::developable_approximation_with_settings<ConcurrencyTag>(
-    tmesh, internal::Developable_approximation::settings_from_named_parameters(np), np);
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag is enabled but TBB is unavailable.");
+#endif
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace impl = internal::Developable_approximation;
+  namespace common = internal::Developable_common;
+
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::type Vertex_point_map;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::vertex_is_constrained_t, NamedParameters,
+    Static_boolean_property_map<vertex_descriptor, false> >::type Vertex_is_constrained_map;
+  typedef typename GetSolver<NamedParameters, impl::Default_solver>::type Sparse_solver;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::visitor_t, NamedParameters, impl::Continue_always>::type Visitor;
+
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_property_map(CGAL::vertex_point, tmesh));
+  const Vertex_is_constrained_map is_constrained =
+    choose_parameter<Vertex_is_constrained_map>(get_parameter(np, CGAL::internal_np::vertex_is_constrained));
+
+  Developable_approximation_result result;
+  const impl::Settings settings = impl::settings_from_named_parameters(np);
+  if(!impl::check_settings(settings, result) ||
+     !common::check_mesh<common::Faces_accepted::TRIANGLES>(tmesh, vpm, gt, "mesh", result))
+    return result;
+
+  std::vector<vertex_descriptor> vertex_of; // of each internal vertex index
+  const impl::Indexed_mesh mesh = impl::make_indexed_mesh(tmesh, vpm, is_constrained, gt, vertex_of);
+  impl::report_normalization(mesh.normalization, result);
+  impl::Settings resolved;
+  if(!impl::resolve_settings(settings, mesh, resolved, result))
+    return result;
+
+  const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
+  Visitor visitor = choose_parameter<Visitor>(get_parameter(np, CGAL::internal_np::visitor));
+  impl::Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, resolved, solver);
+  if(flow.set_up(result))
+    flow.run(visitor, result);
+  if(result)
+    impl::write_points_back(flow.points(), mesh, vertex_of, vpm, result);
+  return result;
 }
 
 } // namespace Polygon_mesh_processing

@@ -100,17 +100,19 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  *   \cgalParamNBegin{face_index_map}
  *     \cgalParamDescription{a property map associating to each face of `tmesh` a unique index
- *       between `0` and `num_faces(tmesh) - 1`; patches grow in the same way whatever the numbering}
+ *       between `0` and `num_faces(tmesh) - 1`, the order in which the faces are taken (where
+ *       faces tie, the one of smaller index comes first); a map that is not such a numbering is
+ *       refused with `INVALID_PARAMETER`}
  *     \cgalParamType{a class model of `ReadablePropertyMap` with
- *       `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and `std::size_t` as value type}
- *     \cgalParamDefault{an automatically indexed internal map}
+ *       `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and an integer type as value type}
+ *     \cgalParamDefault{the order of `faces(tmesh)`}
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
  * \returns the number of patches, the seam length, the strains and one report per patch; a status
  * other than `SUCCESS` if the input is refused (no face, a face that is not a triangle, an invalid
- * halfedge structure, a non-finite coordinate, a strain bound out of range), in which case the
- * output maps are not written.
+ * halfedge structure, a non-finite coordinate, a strain bound out of range, a face index map that
+ * is not a numbering of the faces), in which case the output maps are not written.
  *
  * \sa `unfold_developable_patches()`
  */
@@ -128,7 +130,7 @@ Developable_patches_result segment_developable_patches(const TriangleMesh& tmesh
     CGAL::internal_np::edge_is_constrained_t, NamedParameters,
     Static_boolean_property_map<typename Graph_traits::edge_descriptor, false> >::type User_seam_map;
   typedef typename boost::property_traits<FacePatchMap>::value_type Patch_id;
-  namespace np_tags = internal::Developable_approximation::internal_np;
+  namespace np_tags = internal::Developable_common::internal_np;
   namespace impl = internal::Developable_patches;
 
   const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
@@ -138,25 +140,22 @@ Developable_patches_result segment_developable_patches(const TriangleMesh& tmesh
   const double maximum_edge_strain = choose_parameter(get_parameter(np, np_tags::maximum_edge_strain), 0.005);
 
   Developable_patches_result result;
-  if(!impl::check_patch_input(tmesh, vpm, gt, maximum_edge_strain, result))
+  std::vector<typename Graph_traits::face_descriptor> faces_in_order;
+  if(!impl::check_patch_input(tmesh, vpm, gt, maximum_edge_strain, np, faces_in_order, result))
     return result;
-  const auto face_index = CGAL::get_initialized_face_index_map(tmesh, np);
 
   impl::Patch_input input;
-  std::vector<typename Graph_traits::face_descriptor> faces_in_order;
-  std::vector<std::array<typename Graph_traits::halfedge_descriptor, 3> > halfedges_of_face;
-  std::vector<typename Graph_traits::edge_descriptor> edges_in_order;
-  impl::make_patch_input(tmesh, vpm, gt, face_index, user_seams, input, faces_in_order, halfedges_of_face,
-                         edges_in_order);
+  internal::Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
+  impl::make_patch_input(tmesh, vpm, gt, faces_in_order, user_seams, input, descriptors);
 
   impl::Patch_growing growing(input, maximum_edge_strain);
   std::vector<impl::Patch_layout> layouts;
   growing.segment(layouts);
   impl::summarize(input, layouts, growing.patch_of(), result);
 
-  for(std::size_t f = 0; f < faces_in_order.size(); ++f)
-    put(face_patch_map, faces_in_order[f], static_cast<Patch_id>(growing.patch_of()[f]));
-  std::vector<char> is_seam(edges_in_order.size(), 0);
+  for(std::size_t f = 0; f < descriptors.faces.size(); ++f)
+    put(face_patch_map, descriptors.faces[f], static_cast<Patch_id>(growing.patch_of()[f]));
+  std::vector<char> is_seam(descriptors.edges.size(), 0);
   for(std::size_t f = 0; f < input.number_of_faces(); ++f)
     for(int k = 0; k < 3; ++k)
     {
@@ -164,8 +163,8 @@ Developable_patches_result segment_developable_patches(const TriangleMesh& tmesh
       if(g != impl::no_index && (growing.patch_of()[g] != growing.patch_of()[f] || input.side_is_cut(impl::Index(f), k)))
         is_seam[input.edge_of[f][k]] = 1;
     }
-  for(std::size_t e = 0; e < edges_in_order.size(); ++e)
-    put(edge_is_seam_map, edges_in_order[e], is_seam[e] != 0);
+  for(std::size_t e = 0; e < descriptors.edges.size(); ++e)
+    put(edge_is_seam_map, descriptors.edges[e], is_seam[e] != 0);
   return result;
 }
 

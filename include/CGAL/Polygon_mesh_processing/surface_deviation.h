@@ -9,8 +9,11 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_SURFACE_DEVIATION_H
 #define CGAL_POLYGON_MESH_PROCESSING_SURFACE_DEVIATION_H
 
+#include <CGAL/Polygon_mesh_processing/Developability_measures_result.h>
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developability_measures/deviation_input.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developability_measures/mesh_extent.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developability_measures/vertex_to_surface_distance.h>
 
 // CGAL 5.5's distance.h calls CGAL::midpoint() on Point_3 by its qualified name, so the 3D global
@@ -19,7 +22,6 @@
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/exceptions.h>
 #include <CGAL/tags.h>
 
 #include <algorithm>
@@ -30,52 +32,6 @@
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
-
-/*!
- * \ingroup PkgDevelopableApproximationRef
- * How far a mesh is from a reference surface, as `surface_deviation()` measures it. Distances are
- * in the units of the meshes' coordinates. When `valid` is `false`, `message` tells why and every
- * figure is 0.
- */
-struct Surface_deviation
-{
-  /// `true` if the figures were measured; `false` if the input was refused (see `message`)
-  bool valid = false;
-  /// why the input was refused; empty when `valid`
-  std::string message;
-  /// the symmetric Hausdorff distance: the larger of `reference_to_mesh` and `mesh_to_reference`
-  double hausdorff_distance = 0;
-  /// the one-sided Hausdorff distance from the reference to the mesh: the largest distance from a
-  /// point of the reference surface to the mesh surface (large where the mesh misses part of the
-  /// reference)
-  double reference_to_mesh = 0;
-  /// the one-sided Hausdorff distance from the mesh to the reference: the largest distance from a
-  /// point of the mesh surface to the reference surface (large where the mesh moved away from the
-  /// reference)
-  double mesh_to_reference = 0;
-  /// the largest distance from a vertex of the mesh to the reference surface, computed for every
-  /// vertex (no sampling, no error bound; exact up to the kernel's arithmetic). It is at most
-  /// `mesh_to_reference + error_bound`.
-  double max_vertex_distance = 0;
-  /// the length of the diagonal of the axis-aligned bounding box of the vertices of the
-  /// reference's faces
-  double reference_diagonal = 0;
-  /// the bound on the error of the three Hausdorff distances: each is within `error_bound` of the
-  /// true distance. It is the named parameter `relative_hausdorff_error_bound` times
-  /// `reference_diagonal`.
-  double error_bound = 0;
-
-  /// `hausdorff_distance` in percent of `reference_diagonal` (0 if the diagonal is 0)
-  double hausdorff_percent() const
-  {
-    return reference_diagonal > 0 ? 100 * hausdorff_distance / reference_diagonal : 0;
-  }
-  /// `max_vertex_distance` in percent of `reference_diagonal` (0 if the diagonal is 0)
-  double max_vertex_distance_percent() const
-  {
-    return reference_diagonal > 0 ? 100 * max_vertex_distance / reference_diagonal : 0;
-  }
-};
 
 /*!
  * \ingroup PkgDevelopableApproximationRef
@@ -99,18 +55,18 @@ struct Surface_deviation
  * with one closest-point query per vertex of `mesh`. Vertices of no face (isolated vertices) are
  * no part of the surfaces and are ignored, but their coordinates must be finite.
  *
- * The function does not throw and does not rely on preconditions: an input it cannot measure is
- * refused, with `valid == false`, a sentence in `message` and every figure 0. It refuses a mesh
+ * The function does not rely on preconditions: an input it cannot measure is refused, with a
+ * `Surface_deviation_status`, a sentence in `message` and every figure 0. It refuses a mesh
  * without face, a mesh whose halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`;
  * isolated vertices are allowed), a face that is not a triangle, a NaN or infinite coordinate,
  * coordinates so large that squared distances overflow `double`, a reference whose vertices are
  * all at one point, and a `relative_hausdorff_error_bound` that is not a positive finite number
  * (or whose product with the diagonal is not).
- * In a build with \cgal's assertions on (without `NDEBUG`), `bounded_error_Hausdorff_distance()`
- * of \cgal 5.5 and 6.0 may fail one of its internal assertions on valid meshes (it checks that a
- * face was recorded for a bound that a tie left unchanged); the function then returns
- * `valid == false` with \cgal's message instead of letting \cgal's exception out. Release builds
- * do not check these assertions.
+ *
+ * In a build with \cgal's assertions on (without `NDEBUG` or `CGAL_NDEBUG`),
+ * `bounded_error_Hausdorff_distance()` of \cgal 5.5 and 6.0 can fail one of its internal
+ * assertions on valid meshes and throw `CGAL::Assertion_exception`; the function lets it pass, as
+ * any \cgal failure. Release builds do not check these assertions.
  *
  * \tparam TriangleMesh1 a model of `FaceListGraph`
  * \tparam TriangleMesh2 a model of `FaceListGraph`; its points must have the same type as those of
@@ -148,7 +104,7 @@ struct Surface_deviation
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
- * \returns the distances, or `valid == false` and the reason
+ * \returns the distances, or a status other than `SUCCESS` and the reason
  *
  * \sa `angle_defect_statistics()`
  */
@@ -166,8 +122,9 @@ Surface_deviation surface_deviation(const TriangleMesh1& reference, const Triang
   // CGAL's distance code measures both meshes with the first one's kernel.
   static_assert(std::is_same<typename Reference_traits::Point_3, typename Mesh_traits::Point_3>::value,
                 "surface_deviation(): the points of the two meshes must have the same type");
-  namespace np_tags = internal::Developable_approximation::internal_np;
+  namespace np_tags = internal::Developable_common::internal_np;
   namespace measures = internal::Developability_measures;
+  namespace common = internal::Developable_common;
 
   const Reference_traits gt_reference =
     choose_parameter<Reference_traits>(get_parameter(np_reference, CGAL::internal_np::geom_traits));
@@ -180,61 +137,52 @@ Surface_deviation surface_deviation(const TriangleMesh1& reference, const Triang
     choose_parameter(get_parameter(np_reference, np_tags::relative_hausdorff_error_bound), 1e-4);
 
   Surface_deviation result;
-  const auto refuse = [&result](const std::string& why) {
+  const auto refuse = [&result](Surface_deviation_status status, const std::string& why) {
     result = Surface_deviation();
-    result.message = why;
+    common::refuse(result, status, why);
     return result;
   };
   if(!(relative_bound > 0) || !std::isfinite(relative_bound))
   {
     std::ostringstream why;
     why << "named parameter relative_hausdorff_error_bound must be positive and finite (got " << relative_bound << ")";
-    return refuse(why.str());
+    return refuse(Surface_deviation_status::INVALID_PARAMETER, why.str());
   }
-  std::string why = measures::why_not_measurable(reference, vpm_reference, gt_reference, "reference");
-  if(why.empty())
-    why = measures::why_not_measurable(mesh, vpm_mesh, gt_mesh, "mesh");
-  if(!why.empty())
-    return refuse(why);
+  if(!common::check_mesh<common::Faces_accepted::TRIANGLES>(reference, vpm_reference, gt_reference, "reference", result) ||
+     !common::check_mesh<common::Faces_accepted::TRIANGLES>(mesh, vpm_mesh, gt_mesh, "mesh", result))
+    return result;
 
   measures::Box all_vertices;
   const measures::Box reference_box = measures::bounding_box(reference, vpm_reference, gt_reference, all_vertices);
   measures::bounding_box(mesh, vpm_mesh, gt_mesh, all_vertices);
   // CGAL's distance code squares lengths up to twice the diagonal of all the vertices.
   if(!std::isfinite(4 * all_vertices.squared_diagonal()))
-    return refuse("the coordinates are too large: squared distances between the meshes overflow double precision");
+    return refuse(Surface_deviation_status::COORDINATES_TOO_LARGE,
+                  "the coordinates are too large: squared distances between the meshes overflow double precision");
   const double diagonal = std::sqrt(reference_box.squared_diagonal());
   if(!(diagonal > 0))
-    return refuse("the vertices of the reference are all at one point (its bounding box has a zero diagonal)");
+    return refuse(Surface_deviation_status::DEGENERATE_REFERENCE,
+                  "the vertices of the reference are all at one point (its bounding box has a zero diagonal)");
   const double error_bound = relative_bound * diagonal;
   if(!(error_bound > 0) || !std::isfinite(error_bound))
-    return refuse("named parameter relative_hausdorff_error_bound gives an error bound of 0 or infinity "
+    return refuse(Surface_deviation_status::INVALID_PARAMETER,
+                  "named parameter relative_hausdorff_error_bound gives an error bound of 0 or infinity "
                   "in double precision");
 
   // Fresh packs: the user's may hold this package's tags, which are not CGAL's business.
   const auto np_1 = parameters::vertex_point_map(vpm_reference).geom_traits(gt_reference);
   const auto np_2 = parameters::vertex_point_map(vpm_mesh).geom_traits(gt_mesh);
-  try
-  {
-    result.reference_to_mesh =
-      bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(reference, mesh, error_bound, np_1, np_2);
-    result.mesh_to_reference =
-      bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(mesh, reference, error_bound, np_2, np_1);
-    result.max_vertex_distance =
-      measures::max_vertex_to_surface_distance<Reference_traits>(mesh, vpm_mesh, reference, vpm_reference);
-  }
-  catch(const CGAL::Failure_exception& failure) // only with CGAL's assertions on (see the documentation)
-  {
-    return refuse("CGAL failed a check while measuring the distances: " +
-                  (failure.expression().empty() ? failure.message() : failure.expression()) + " (" +
-                  failure.filename() + ", line " + std::to_string(failure.line_number()) + ")");
-  }
+  result.reference_to_mesh =
+    bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(reference, mesh, error_bound, np_1, np_2);
+  result.mesh_to_reference =
+    bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(mesh, reference, error_bound, np_2, np_1);
+  result.max_vertex_distance =
+    measures::max_vertex_to_surface_distance<Reference_traits>(mesh, vpm_mesh, reference, vpm_reference);
   result.hausdorff_distance = (std::max)(result.reference_to_mesh, result.mesh_to_reference);
   result.reference_diagonal = diagonal;
   result.error_bound = error_bound;
-  if(!std::isfinite(result.hausdorff_distance) || !std::isfinite(result.max_vertex_distance))
-    return refuse("a distance could not be computed in double precision");
-  result.valid = true;
+  // The check above keeps every squared distance finite; a distance that is not would be a bug.
+  CGAL_postcondition(std::isfinite(result.hausdorff_distance) && std::isfinite(result.max_vertex_distance));
   return result;
 }
 

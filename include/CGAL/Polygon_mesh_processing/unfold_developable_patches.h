@@ -9,6 +9,8 @@
 
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
@@ -92,10 +94,12 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  *   \cgalParamNBegin{face_index_map}
  *     \cgalParamDescription{a property map associating to each face of `tmesh` a unique index
- *       between `0` and `num_faces(tmesh) - 1`}
+ *       between `0` and `num_faces(tmesh) - 1`, the order in which the faces are taken (where
+ *       faces tie, the one of smaller index comes first); a map that is not such a numbering is
+ *       refused with `INVALID_PARAMETER`}
  *     \cgalParamType{a class model of `ReadablePropertyMap` with
- *       `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and `std::size_t` as value type}
- *     \cgalParamDefault{an automatically indexed internal map}
+ *       `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and an integer type as value type}
+ *     \cgalParamDefault{the order of `faces(tmesh)`}
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
@@ -120,7 +124,7 @@ Developable_patches_result unfold_developable_patches(const TriangleMesh& tmesh,
   typedef typename CGAL::internal_np::Lookup_named_param_def<
     CGAL::internal_np::edge_is_constrained_t, NamedParameters,
     Static_boolean_property_map<typename Graph_traits::edge_descriptor, false> >::type Seam_map;
-  namespace np_tags = internal::Developable_approximation::internal_np;
+  namespace np_tags = internal::Developable_common::internal_np;
   namespace impl = internal::Developable_patches;
 
   const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
@@ -130,42 +134,29 @@ Developable_patches_result unfold_developable_patches(const TriangleMesh& tmesh,
   const Seam_map seams = choose_parameter<Seam_map>(get_parameter(np, CGAL::internal_np::edge_is_constrained));
 
   Developable_patches_result result;
-  if(!impl::check_patch_input(tmesh, vpm, gt, maximum_edge_strain, result))
+  std::vector<typename Graph_traits::face_descriptor> faces_in_order;
+  if(!impl::check_patch_input(tmesh, vpm, gt, maximum_edge_strain, np, faces_in_order, result))
     return result;
-  const auto face_index = CGAL::get_initialized_face_index_map(tmesh, np);
 
   impl::Patch_input input;
-  std::vector<typename Graph_traits::face_descriptor> faces_in_order;
-  std::vector<std::array<typename Graph_traits::halfedge_descriptor, 3> > halfedges_of_face;
-  std::vector<typename Graph_traits::edge_descriptor> edges_in_order;
-  impl::make_patch_input(tmesh, vpm, gt, face_index, seams, input, faces_in_order, halfedges_of_face, edges_in_order);
-
-  const std::size_t nf = faces_in_order.size();
-  std::vector<impl::Index> patch_of(nf);
-  std::size_t number_of_patches = 0;
-  for(std::size_t f = 0; f < nf; ++f)
+  internal::Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
+  impl::make_patch_input(tmesh, vpm, gt, faces_in_order, seams, input, descriptors);
+  impl::Patches_of_faces patches;
+  std::string error;
+  if(!impl::read_patch_ids(descriptors.faces, face_patch_map, patches, error))
   {
-    const long long id = static_cast<long long>(get(face_patch_map, faces_in_order[f]));
-    if(id < 0 || std::size_t(id) >= nf)
-    {
-      impl::refuse(result, Developable_approximation_status::INVALID_PARAMETER,
-                   "the patch id of the face at index " + std::to_string(f) + " is not in [0, number of faces)");
-      return result;
-    }
-    patch_of[f] = impl::Index(id);
-    number_of_patches = (std::max)(number_of_patches, std::size_t(id) + 1);
+    internal::Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
+    return result;
   }
-  std::vector<std::vector<impl::Index> > patch_faces(number_of_patches);
-  for(std::size_t f = 0; f < nf; ++f)
-    patch_faces[patch_of[f]].push_back(impl::Index(f));
+  const std::size_t number_of_patches = patches.faces.size();
 
   const impl::Patch_layout_builder builder(input, maximum_edge_strain);
   std::vector<impl::Patch_layout> layouts(number_of_patches);
   for(std::size_t p = 0; p < number_of_patches; ++p)
-    if(!patch_faces[p].empty())
-      builder.lay_out(patch_faces[p], layouts[p]);
-  impl::summarize(input, layouts, patch_of, result);
-  impl::write_layouts<HalfedgeUVMap, Point_2>(layouts, halfedges_of_face, halfedge_uv_map);
+    if(!patches.faces[p].empty())
+      builder.lay_out(patches.faces[p], layouts[p]);
+  impl::summarize(input, layouts, patches.patch_of, result);
+  impl::write_layouts<HalfedgeUVMap, Point_2>(layouts, descriptors.corner_halfedges, halfedge_uv_map);
   return result;
 }
 

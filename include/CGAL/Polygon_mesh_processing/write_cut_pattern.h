@@ -12,7 +12,10 @@
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_assembly.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_options.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/svg_writer.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/dxf_writer.h>
 #endif
@@ -23,9 +26,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
-#include <cmath>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -66,7 +67,8 @@ namespace Polygon_mesh_processing {
  *
  * \param filename the file to write, ending in `.svg` or `.dxf`
  * \param tmesh a triangle mesh; it is not modified
- * \param face_patch_map the patch id of every face, from `0` to `num_faces(tmesh) - 1`
+ * \param face_patch_map the patch id of every face, from `0` to `num_faces(tmesh) - 1` (the patch
+ *        ids of the pattern's pieces)
  * \param halfedge_uv_map for every halfedge `h` of a face, the flat position of `target(h, tmesh)`
  *        in the piece of `face(h, tmesh)`, in mesh units
  * \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones
@@ -122,13 +124,22 @@ namespace Polygon_mesh_processing {
  *       `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and `%Point_3` as value type}
  *     \cgalParamDefault{`boost::get(CGAL::vertex_point, tmesh)`}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class; its `FT` must convert to
+ *       `double` with `CGAL::to_double()`}
+ *     \cgalParamType{a class model of `Kernel`}
+ *     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+ *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
  * \returns the number of pieces and sheets, the material utilisation and a report per piece; a
- * status other than `SUCCESS` and a message if nothing was written: no piece, a parameter out of
- * range, a piece that is not a disk or not simple, a piece larger than the sheet (the message
- * names it and gives its size), DXF without dxflib, or a file that cannot be written. The file is
- * written under a temporary name and renamed when complete, so that no partial file is left.
+ * status other than `SUCCESS` and a message if nothing was written: a parameter out of range (in
+ * mesh units, or once converted to the pattern's unit), a mesh that is empty, invalid, not made of
+ * triangles or with a non-finite coordinate (checked as `segment_developable_patches()` does), a
+ * patch id out of range, a piece that is not a disk or not simple, a piece larger than the sheet
+ * (the message names it and gives its size), DXF without dxflib, or a file that cannot be written.
+ * The file is written under a temporary name and renamed over `filename` when complete (an existing
+ * file is replaced), so that no partial file is left.
  *
  * \sa `segment_developable_patches()`, `unfold_developable_patches()`
  */
@@ -141,123 +152,42 @@ Cut_pattern_result write_cut_pattern(const std::string& filename, const Triangle
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Geom_traits;
   typedef typename CGAL::internal_np::Lookup_named_param_def<
     CGAL::internal_np::edge_is_constrained_t, NamedParameters,
     Static_boolean_property_map<typename Graph_traits::edge_descriptor, false> >::type Seam_map;
-  namespace np_tags = internal::Developable_approximation::internal_np;
   namespace impl = internal::Cut_pattern;
+  namespace common = internal::Developable_common;
 
-  Cut_pattern_result result;
-  const double unit_in_mm = choose_parameter(get_parameter(np, np_tags::length_unit_in_millimeters), 1.);
-  const double sheet_width = choose_parameter(get_parameter(np, np_tags::sheet_width), 0.);
-  const double sheet_height = choose_parameter(get_parameter(np, np_tags::sheet_height), 0.);
-  const double allowance = choose_parameter(get_parameter(np, np_tags::seam_allowance), 0.);
-  const double tab_width = choose_parameter(get_parameter(np, np_tags::glue_tab_width), 0.);
-  const double spacing = choose_parameter(get_parameter(np, np_tags::piece_spacing), -1.);
+  const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tmesh));
   const Seam_map seams = choose_parameter<Seam_map>(get_parameter(np, CGAL::internal_np::edge_is_constrained));
 
-  auto invalid = [&](const std::string& message) {
-    impl::refuse(result, Cut_pattern_status::INVALID_PARAMETER, message);
-    return result;
-  };
-  const std::string extension = filename.size() >= 4 ? filename.substr(filename.size() - 4) : std::string();
-  const bool svg = extension == ".svg" || extension == ".SVG", dxf = extension == ".dxf" || extension == ".DXF";
-  if(!svg && !dxf)
-    return invalid("the cut pattern's file name must end in .svg or .dxf, got \"" + filename + "\"");
-  if(!(unit_in_mm > 0) || !std::isfinite(unit_in_mm))
-    return invalid("named parameter length_unit_in_millimeters must be > 0");
-  if(!(sheet_width >= 0) || !(sheet_height >= 0) || !std::isfinite(sheet_width) || !std::isfinite(sheet_height) ||
-     (sheet_width > 0) != (sheet_height > 0))
-    return invalid("named parameters sheet_width and sheet_height must be both > 0 (or both 0: one sheet that holds all)");
-  if(!(allowance >= 0) || !std::isfinite(allowance))
-    return invalid("named parameter seam_allowance must be >= 0");
-  if(!(tab_width >= 0) || !std::isfinite(tab_width))
-    return invalid("named parameter glue_tab_width must be >= 0");
-  if(allowance > 0 && tab_width > 0)
-    return invalid("a seam allowance and glue tabs exclude each other: give one of seam_allowance, glue_tab_width");
-  if(!(spacing >= 0) && spacing != -1.)
-    return invalid("named parameter piece_spacing must be >= 0");
-#ifndef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
-  if(dxf)
-  {
-    impl::refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
-                 "DXF output needs dxflib (Debian: libdxflib-dev): link CGAL::Developable_approximation found with it, "
-                 "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB and link -ldxflib");
-    return result;
-  }
-#endif
-  if(faces(tmesh).empty())
-  {
-    impl::refuse(result, Cut_pattern_status::EMPTY_PATTERN, "the mesh has no face: there is no piece to write");
-    return result;
-  }
-
-  // The unit of the file, and the factor from mesh units to it.
+  Cut_pattern_result result;
+  const impl::Pattern_parameters given = impl::pattern_parameters(np);
+  impl::Pattern_format format;
   impl::Pattern_options options;
-  double scale = unit_in_mm;
-  options.unit = "mm";
-  for(const auto& named : { std::make_pair(1., "mm"), std::make_pair(10., "cm"), std::make_pair(1000., "m"),
-                            std::make_pair(25.4, "in") })
-    if(unit_in_mm == named.first)
-    {
-      options.unit = named.second;
-      scale = 1;
-    }
-  options.sheet_width = scale * sheet_width;
-  options.sheet_height = scale * sheet_height;
-  options.seam_allowance = scale * allowance;
-  options.glue_tab_width = scale * tab_width;
-  options.piece_spacing = spacing >= 0 ? scale * spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
-
-  // Patch ids, checked like unfold_developable_patches() does.
-  const std::size_t nf = std::size_t(num_faces(tmesh));
-  std::size_t number_of_patches = 0;
-  std::unordered_map<typename Graph_traits::face_descriptor, std::size_t> patch_of;
-  for(auto f : faces(tmesh))
-  {
-    const long long id = static_cast<long long>(get(face_patch_map, f));
-    if(id < 0 || std::size_t(id) >= nf)
-    {
-      impl::refuse(result, Cut_pattern_status::INVALID_PIECE, "a face has patch id " + std::to_string(id) +
-                   ", not in [0, number of faces)");
-      return result;
-    }
-    patch_of[f] = std::size_t(id);
-    number_of_patches = (std::max)(number_of_patches, std::size_t(id) + 1);
-  }
-  std::unordered_map<typename Graph_traits::edge_descriptor, std::size_t> edge_index;
-  for(auto e : edges(tmesh))
-    edge_index.emplace(e, edge_index.size());
-  std::vector<impl::Flat_piece> pieces;
-  std::string error;
-  if(!impl::extract_flat_pieces(tmesh, [&](typename Graph_traits::face_descriptor f) { return patch_of.at(f); },
-                                halfedge_uv_map, seams, vpm, boost::make_assoc_property_map(edge_index),
-                                number_of_patches, scale, pieces, error))
-  {
-    impl::refuse(result, Cut_pattern_status::INVALID_PIECE, error);
+  double scale = 1;
+  if(!impl::make_pattern_options(filename, given, format, options, scale, result) ||
+     !common::check_mesh<common::Faces_accepted::TRIANGLES>(tmesh, vpm, gt, "mesh", result))
     return result;
-  }
-  if(spacing < 0 && !(options.sheet_width > 0))
-  {
-    double area = 0;
-    for(const impl::Flat_piece& piece : pieces)
-      area += std::abs(impl::signed_area(piece.outline));
-    options.piece_spacing = 0.005 * std::sqrt(area);
-  }
-
+  std::vector<impl::Flat_piece> pieces;
+  if(!impl::extract_flat_pieces(tmesh, face_patch_map, halfedge_uv_map, seams, vpm, gt, scale, pieces, result))
+    return result;
+  impl::default_spacing_without_sheet(given, pieces, options);
   impl::Pattern pattern;
   if(!impl::assemble_pattern(pieces, options, pattern, result))
     return result;
-  const bool written = svg ? impl::write_pattern_svg(pattern, filename, error)
+  std::string error;
+  const bool written = format == impl::Pattern_format::SVG ? impl::write_pattern_svg(pattern, filename, error)
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
-                           : impl::write_pattern_dxf(pattern, filename, error);
+                                                           : impl::write_pattern_dxf(pattern, filename, error);
 #else
-                           : false;
+                                                           : false; // refused above
 #endif
   if(!written)
-    impl::refuse(result, Cut_pattern_status::WRITE_FAILED, error);
+    common::refuse(result, Cut_pattern_status::WRITE_FAILED, error);
   return result;
 }
 

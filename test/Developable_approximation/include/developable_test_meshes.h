@@ -1,12 +1,14 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Shared by the tests of developable_approximation(): meshes generated in code (open cylinder,
-// truncated cone, flat grid, icosphere, bumpy blob), deterministic noise, point comparisons and
-// check macros that report what failed (assert() is compiled out in Release).
+// Shared by the tests of the package: meshes generated in code (open cylinder, truncated cone,
+// flat grid, icosphere, bumpy blob), deterministic noise and point comparisons; the check macros
+// are in developable_test_checks.h.
 
 #ifndef DEVELOPABLE_TEST_MESHES_H
 #define DEVELOPABLE_TEST_MESHES_H
+
+#include "developable_test_checks.h"
 
 #include <CGAL/Polygon_mesh_processing/developable_approximation.h>
 #include <CGAL/Polygon_mesh_processing/angle_defects.h>
@@ -32,75 +34,6 @@
 #include <utility>
 #include <vector>
 
-namespace developable_test {
-
-// ------------------------------------------------------------------------------------------------
-// Checks. Every check prints one line; a test returns developable_test::exit_code().
-
-inline int& failure_count()
-{
-  static int failures = 0;
-  return failures;
-}
-
-inline bool report(bool ok, const char* file, int line, const std::string& what)
-{
-  if(ok)
-    std::cout << "  ok      " << what << "\n";
-  else
-  {
-    ++failure_count();
-    std::cout << "  FAILED  " << what << "  (" << file << ":" << line << ")\n";
-  }
-  std::cout.flush();
-  return ok;
-}
-
-inline int exit_code()
-{
-  if(failure_count() == 0)
-  {
-    std::cout << "All checks passed.\n";
-    return EXIT_SUCCESS;
-  }
-  std::cout << failure_count() << " check(s) FAILED.\n";
-  return EXIT_FAILURE;
-}
-
-inline void section(const std::string& name) { std::cout << "[" << name << "]\n"; }
-
-} // namespace developable_test
-
-#define DA_CHECK(condition) \
-  developable_test::report(bool(condition), __FILE__, __LINE__, #condition)
-
-// DA_CHECK_MSG(cond, a << b << ...): the streamed message (typically the measured values) is
-// printed with the condition.
-#define DA_CHECK_MSG(condition, message)                                                         \
-  do {                                                                                           \
-    std::ostringstream da_message_;                                                              \
-    da_message_.precision(6);                                                                    \
-    da_message_ << message;                                                                      \
-    developable_test::report(bool(condition), __FILE__, __LINE__,                                \
-                             std::string(#condition) + "  [" + da_message_.str() + "]");         \
-  } while(false)
-
-// A binary comparison that prints both sides.
-#define DA_CHECK_CMP(a, op, b)                                                                   \
-  do {                                                                                           \
-    const auto da_a_ = (a);                                                                      \
-    const auto da_b_ = (b);                                                                      \
-    std::ostringstream da_message_;                                                              \
-    da_message_.precision(6);                                                                    \
-    da_message_ << #a " " #op " " #b "  [" << da_a_ << " " #op " " << da_b_ << "]";              \
-    developable_test::report(bool(da_a_ op da_b_), __FILE__, __LINE__, da_message_.str());       \
-  } while(false)
-
-#define DA_CHECK_LT(a, b) DA_CHECK_CMP(a, <, b)
-#define DA_CHECK_LE(a, b) DA_CHECK_CMP(a, <=, b)
-#define DA_CHECK_GT(a, b) DA_CHECK_CMP(a, >, b)
-#define DA_CHECK_GE(a, b) DA_CHECK_CMP(a, >=, b)
-#define DA_CHECK_EQ(a, b) DA_CHECK_CMP(a, ==, b)
 
 namespace developable_test {
 

@@ -9,7 +9,8 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_CUT_PATTERN_DATA_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_CUT_PATTERN_DATA_H
 
-#include <array>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/flat_polygon.h>
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -19,10 +20,9 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Cut_pattern {
 
-typedef std::array<double, 2> Point_2d;
-// A closed polygon lists each vertex once (the last joins the first); an open polyline lists its
-// ends.
-typedef std::vector<Point_2d> Polyline_2d;
+using Developable_common::Point_2d;
+using Developable_common::Polyline_2d;
+using Developable_common::signed_area;
 
 struct Pattern_text
 {
@@ -51,19 +51,6 @@ struct Pattern
   double sheet_gap = 0; // sheet k is drawn at x = k (sheet_width + sheet_gap)
   std::string unit;     // "mm", "cm", "m" or "in"
 };
-
-// Positive for a counterclockwise polygon.
-inline double signed_area(const Polyline_2d& polygon)
-{
-  double twice = 0;
-  for(std::size_t i = 0, n = polygon.size(); i < n; ++i)
-  {
-    const Point_2d& a = polygon[i];
-    const Point_2d& b = polygon[(i + 1) % n];
-    twice += a[0] * b[1] - a[1] * b[0];
-  }
-  return twice / 2;
-}
 
 } // namespace Cut_pattern
 } // namespace internal

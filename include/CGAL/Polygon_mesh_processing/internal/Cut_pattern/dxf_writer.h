@@ -20,14 +20,15 @@
 //   integers through the program's C++ locale, reals with 16 fixed decimals into a 256-byte buffer
 //   (a value above 1e238 overflows it) and flushes the file after every number. Ours prints in
 //   the classic locale the shortest decimals that read back as the same double, into memory.
-// - The whole file is built in memory, written to FILENAME.part next to the target and renamed
-//   over it: a reader never sees half a file, and a failure leaves none behind. Everything is
-//   validated before the file is created, so invalid input creates no file either.
+// - The whole file is built in memory and committed at once (Developable_common/file_commit.h):
+//   a reader never sees half a file, and a failure leaves none behind. Everything is validated
+//   before the file is created, so invalid input creates no file either.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_DXF_WRITER_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_DXF_WRITER_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/file_commit.h>
 
 // dxflib's constructors name their parameters after the members they set.
 #if defined(__GNUC__)
@@ -41,13 +42,11 @@
 #endif
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <locale>
@@ -209,164 +208,156 @@ inline bool dxf_text_string(const std::string& utf8, std::string& out)
   return true;
 }
 
-// " (reason)" from errno, which the C library sets when a file operation fails.
-inline std::string system_reason(int code)
+// The drawing in file coordinates, checked before anything is written: each piece moved onto its
+// sheet, and the extent of everything.
+struct Dxf_drawing
 {
-  return code == 0 ? std::string() : " (" + std::string(std::strerror(code)) + ")";
-}
-
-// Removes the temporary file unless the rename has consumed it, also when an exception passes.
-struct Remove_unless_kept
-{
-  std::string path;
-  bool keep = false;
-  ~Remove_unless_kept()
-  {
-    if(!keep)
-      std::remove(path.c_str());
-  }
-};
-
-} // namespace dxf_writer_impl
-
-// Writes `pattern` as a DXF file (AutoCAD 2000 / AC1015, see above) to `filename`.
-// Returns false and sets `error` (a sentence naming the file) when the file cannot be written; then
-// no file is left behind.
-inline bool write_pattern_dxf(const Pattern& pattern, const std::string& filename,
-                              std::string& error)
-{
-  using namespace dxf_writer_impl;
-  const std::string failure = "Cannot write the DXF file '" + filename + "': ";
-  auto fail = [&](const std::string& reason) {
-    error = failure + reason + ".";
-    return false;
-  };
-
-  // The unit: $INSUNITS code, $MEASUREMENT (0 imperial, 1 metric) and the size of a millimetre,
-  // to draw the fold dashes a few millimetres long whatever the unit.
-  int insunits = 0, measurement = 1;
-  double millimetre = 1;
-  if(pattern.unit == "mm")
-    insunits = 4, millimetre = 1;
-  else if(pattern.unit == "cm")
-    insunits = 5, millimetre = 0.1;
-  else if(pattern.unit == "m")
-    insunits = 6, millimetre = 0.001;
-  else if(pattern.unit == "in")
-    insunits = 1, measurement = 0, millimetre = 1 / 25.4;
-  else
-    return fail("the unit '" + pattern.unit + "' is none of mm, cm, m, in");
-
-  // Validate everything and compute the file coordinates before creating any file.
-  const double w = pattern.sheet_width, h = pattern.sheet_height, gap = pattern.sheet_gap;
-  if(pattern.number_of_sheets > 0 || !pattern.pieces.empty())
-  {
-    if(!(std::isfinite(w) && w > 0 && std::isfinite(h) && h > 0))
-      return fail("the sheet size is not finite and positive");
-    if(!(std::isfinite(gap) && gap >= 0))
-      return fail("the sheet gap is not finite and nonnegative");
-  }
-  auto sheet_x = [&](std::size_t k) { return static_cast<double>(k) * (w + gap); };
-  if(pattern.number_of_sheets > 0 && !std::isfinite(sheet_x(pattern.number_of_sheets - 1) + w))
-    return fail("the sheets reach beyond the largest coordinate");
-
+  int insunits = 0, measurement = 1; // $INSUNITS code, $MEASUREMENT (0 imperial, 1 metric)
+  double millimetre = 1;             // in the file's unit: the fold dashes are a few mm long
   std::vector<Polyline_2d> cut_lines, fold_lines;
   std::vector<Dxf_text> texts;
   double x_min = 0, y_min = 0, x_max = 0, y_max = 0;
   bool has_extent = false;
-  auto extend = [&](double x, double y) {
+
+  void extend(double x, double y)
+  {
     x_min = has_extent ? (std::min)(x_min, x) : x;
     x_max = has_extent ? (std::max)(x_max, x) : x;
     y_min = has_extent ? (std::min)(y_min, y) : y;
     y_max = has_extent ? (std::max)(y_max, y) : y;
     has_extent = true;
-  };
-  if(pattern.number_of_sheets > 0)
-  {
-    extend(0, 0);
-    extend(sheet_x(pattern.number_of_sheets - 1) + w, h);
   }
-  // Moves a polyline onto its sheet; false if a shifted coordinate is not finite (then either the
+  // Appends `line` moved by dx; false if a moved coordinate is not finite (then either the
   // coordinate was not, or the shift overflowed).
-  auto place = [&](const Polyline_2d& line, double dx, Polyline_2d& placed) {
-    placed.clear();
+  bool add(const Polyline_2d& line, double dx, std::vector<Polyline_2d>& lines)
+  {
+    lines.emplace_back();
     for(const Point_2d& p : line)
     {
-      const Point_2d q = {{p[0] + dx, p[1]}};
+      const Point_2d q = { { p[0] + dx, p[1] } };
       if(!is_finite_point(q))
         return false;
-      placed.push_back(q);
+      lines.back().push_back(q);
       extend(q[0], q[1]);
     }
     return true;
-  };
+  }
+};
+
+inline double sheet_x(const Pattern& pattern, std::size_t k)
+{
+  return static_cast<double>(k) * (pattern.sheet_width + pattern.sheet_gap);
+}
+
+// The unit's codes; false if the unit is none of mm, cm, m, in.
+inline bool set_unit(const std::string& unit, Dxf_drawing& drawing)
+{
+  if(unit == "mm")
+    drawing.insunits = 4, drawing.millimetre = 1;
+  else if(unit == "cm")
+    drawing.insunits = 5, drawing.millimetre = 0.1;
+  else if(unit == "m")
+    drawing.insunits = 6, drawing.millimetre = 0.001;
+  else if(unit == "in")
+    drawing.insunits = 1, drawing.measurement = 0, drawing.millimetre = 1 / 25.4;
+  else
+    return false;
+  return true;
+}
+
+// One piece on its sheet; returns "" or what is wrong with it.
+inline std::string add_piece(const Pattern& pattern, std::size_t i, Dxf_drawing& drawing)
+{
+  const Pattern_piece& piece = pattern.pieces[i];
+  const std::string name = "piece " + std::to_string(i) + " (patch " + std::to_string(piece.patch) + ")";
+  if(piece.sheet >= pattern.number_of_sheets)
+    return name + " is on sheet " + std::to_string(piece.sheet) + " of " + std::to_string(pattern.number_of_sheets);
+  const double dx = sheet_x(pattern, piece.sheet);
+  if(piece.cut_line.size() < 3)
+    return name + " has a cut line of fewer than 3 vertices";
+  if(!drawing.add(piece.cut_line, dx, drawing.cut_lines))
+    return name + " has a cut line coordinate that is not finite";
+  for(const Polyline_2d& fold : piece.fold_lines)
+  {
+    if(fold.size() < 2)
+      return name + " has a fold line of fewer than 2 vertices";
+    if(!drawing.add(fold, dx, drawing.fold_lines))
+      return name + " has a fold line coordinate that is not finite";
+  }
+  for(const Pattern_text& label : piece.labels)
+  {
+    if(label.text.empty())
+      continue; // nothing to draw
+    Dxf_text text;
+    text.x = label.position[0] + dx;
+    text.y = label.position[1];
+    text.height = label.height;
+    text.angle = label.angle;
+    if(!(std::isfinite(text.x) && std::isfinite(text.y) && std::isfinite(text.angle) && std::isfinite(text.height) &&
+         text.height > 0))
+      return name + " has a label '" + label.text +
+             "' whose position, angle or height is not finite (or the height not positive)";
+    if(!dxf_text_string(label.text, text.text))
+      return name + " has a label that is not one line of UTF-8 text in the Basic Multilingual Plane";
+    drawing.extend(text.x, text.y);
+    drawing.texts.push_back(text);
+  }
+  return "";
+}
+
+// Validates the pattern and computes the file coordinates; returns "" or what is wrong.
+inline std::string prepare_drawing(const Pattern& pattern, Dxf_drawing& drawing)
+{
+  if(!set_unit(pattern.unit, drawing))
+    return "the unit '" + pattern.unit + "' is none of mm, cm, m, in";
+  const double w = pattern.sheet_width, h = pattern.sheet_height, gap = pattern.sheet_gap;
+  if(pattern.number_of_sheets > 0 || !pattern.pieces.empty())
+  {
+    if(!(std::isfinite(w) && w > 0 && std::isfinite(h) && h > 0))
+      return "the sheet size is not finite and positive";
+    if(!(std::isfinite(gap) && gap >= 0))
+      return "the sheet gap is not finite and nonnegative";
+  }
+  if(pattern.number_of_sheets > 0)
+  {
+    if(!std::isfinite(sheet_x(pattern, pattern.number_of_sheets - 1) + w))
+      return "the sheets reach beyond the largest coordinate";
+    drawing.extend(0, 0);
+    drawing.extend(sheet_x(pattern, pattern.number_of_sheets - 1) + w, h);
+  }
   for(std::size_t i = 0; i < pattern.pieces.size(); ++i)
   {
-    const Pattern_piece& piece = pattern.pieces[i];
-    const std::string name =
-      "piece " + std::to_string(i) + " (patch " + std::to_string(piece.patch) + ")";
-    if(piece.sheet >= pattern.number_of_sheets)
-      return fail(name + " is on sheet " + std::to_string(piece.sheet) + " of " +
-                  std::to_string(pattern.number_of_sheets));
-    const double dx = sheet_x(piece.sheet);
-    if(piece.cut_line.size() < 3)
-      return fail(name + " has a cut line of fewer than 3 vertices");
-    cut_lines.emplace_back();
-    if(!place(piece.cut_line, dx, cut_lines.back()))
-      return fail(name + " has a cut line coordinate that is not finite");
-    for(const Polyline_2d& fold : piece.fold_lines)
-    {
-      if(fold.size() < 2)
-        return fail(name + " has a fold line of fewer than 2 vertices");
-      fold_lines.emplace_back();
-      if(!place(fold, dx, fold_lines.back()))
-        return fail(name + " has a fold line coordinate that is not finite");
-    }
-    for(const Pattern_text& label : piece.labels)
-    {
-      if(label.text.empty())
-        continue; // nothing to draw
-      Dxf_text text;
-      text.x = label.position[0] + dx;
-      text.y = label.position[1];
-      text.height = label.height;
-      text.angle = label.angle;
-      if(!(std::isfinite(text.x) && std::isfinite(text.y) && std::isfinite(text.angle) &&
-           std::isfinite(text.height) && text.height > 0))
-        return fail(name + " has a label '" + label.text +
-                    "' whose position, angle or height is not finite (or the height not positive)");
-      if(!dxf_text_string(label.text, text.text))
-        return fail(name + " has a label that is not one line of UTF-8 text in the Basic"
-                           " Multilingual Plane");
-      extend(text.x, text.y);
-      texts.push_back(text);
-    }
+    const std::string problem = add_piece(pattern, i, drawing);
+    if(!problem.empty())
+      return problem;
   }
+  return "";
+}
 
-  DL_Dxf dxf;
-  if(dxf.getVersion() != DL_Codes::AC1015) // DL_Dxf writes the entities of its own version
-    return fail("dxflib does not default to DXF R2000");
-  Dxf_text_writer dw;
-
-  // HEADER
+// HEADER: the version's variables, the unit, and the extent (a viewer opens zoomed on it).
+inline void write_header(DL_Dxf& dxf, Dxf_text_writer& dw, const Dxf_drawing& drawing)
+{
   dxf.writeHeader(dw);
   dw.dxfString(9, "$INSUNITS");
-  dw.dxfInt(70, insunits);
+  dw.dxfInt(70, drawing.insunits);
   dw.dxfString(9, "$MEASUREMENT");
-  dw.dxfInt(70, measurement);
-  if(has_extent) // lets a viewer open the file zoomed on the drawing
+  dw.dxfInt(70, drawing.measurement);
+  if(drawing.has_extent)
   {
     dw.dxfString(9, "$EXTMIN");
-    dw.coord(10, x_min, y_min);
+    dw.coord(10, drawing.x_min, drawing.y_min);
     dw.dxfString(9, "$EXTMAX");
-    dw.coord(10, x_max, y_max);
+    dw.coord(10, drawing.x_max, drawing.y_max);
   }
   dw.sectionEnd();
+}
 
-  // TABLES, in the order and with the entries DXF R2000 requires.
+// TABLES, in the order and with the entries DXF R2000 requires.
+inline void write_tables(DL_Dxf& dxf, Dxf_text_writer& dw, double millimetre)
+{
   dw.sectionTables();
   dxf.writeVPort(dw);
-  double dashes[2] = {4 * millimetre, -2 * millimetre}; // a dash, then a gap
+  double dashes[2] = { 4 * millimetre, -2 * millimetre }; // a dash, then a gap
   dw.tableLinetypes(4);
   dxf.writeLinetype(dw, DL_LinetypeData("BYBLOCK", "BYBLOCK", 0, 0, 0.0));
   dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
@@ -374,16 +365,20 @@ inline bool write_pattern_dxf(const Pattern& pattern, const std::string& filenam
   dxf.writeLinetype(dw, DL_LinetypeData("DASHED", "Dashed __ __ __", 0, 2, 6 * millimetre, dashes));
   dw.tableEnd();
 
-  struct Layer { const char* name; int colour; const char* linetype; };
-  const Layer layers[] = {{"0", DL_Codes::white, "CONTINUOUS"},
-                          {"CUT", DL_Codes::red, "CONTINUOUS"},
-                          {"FOLD", DL_Codes::blue, "DASHED"},
-                          {"LABEL", DL_Codes::green, "CONTINUOUS"},
-                          {"SHEET", DL_Codes::gray, "CONTINUOUS"}};
+  struct Layer
+  {
+    const char* name;
+    int colour;
+    const char* linetype;
+  };
+  const Layer layers[] = { { "0", DL_Codes::white, "CONTINUOUS" },
+                           { "CUT", DL_Codes::red, "CONTINUOUS" },
+                           { "FOLD", DL_Codes::blue, "DASHED" },
+                           { "LABEL", DL_Codes::green, "CONTINUOUS" },
+                           { "SHEET", DL_Codes::gray, "CONTINUOUS" } };
   dw.tableLayers(static_cast<int>(sizeof(layers) / sizeof(layers[0])));
   for(const Layer& layer : layers)
-    dxf.writeLayer(dw, DL_LayerData(layer.name, 0),
-                   DL_Attributes("", layer.colour, -3, layer.linetype, 1.0));
+    dxf.writeLayer(dw, DL_LayerData(layer.name, 0), DL_Attributes("", layer.colour, -3, layer.linetype, 1.0));
   dw.tableEnd();
 
   // Fixed height 0: each TEXT's own height applies.
@@ -399,17 +394,23 @@ inline bool write_pattern_dxf(const Pattern& pattern, const std::string& filenam
   dxf.writeBlockRecord(dw);
   dw.tableEnd();
   dw.sectionEnd();
+}
 
-  // BLOCKS: the model and paper spaces every R2000 file has.
+// BLOCKS: the model and paper spaces every R2000 file has.
+inline void write_blocks(DL_Dxf& dxf, Dxf_text_writer& dw)
+{
   dw.sectionBlocks();
-  for(const char* block : {"*Model_Space", "*Paper_Space", "*Paper_Space0"})
+  for(const char* block : { "*Model_Space", "*Paper_Space", "*Paper_Space0" })
   {
     dxf.writeBlock(dw, DL_BlockData(block, 0, 0.0, 0.0, 0.0));
     dxf.writeEndBlock(dw, block);
   }
   dw.sectionEnd();
+}
 
-  // ENTITIES: colour, line type and line weight follow the layer.
+// ENTITIES: colour, line type and line weight follow the layer.
+inline void write_entities(DL_Dxf& dxf, Dxf_text_writer& dw, const Pattern& pattern, const Dxf_drawing& drawing)
+{
   dw.sectionEntities();
   auto polyline = [&](const Polyline_2d& line, const char* layer, int flags) {
     dxf.writePolyline(dw, DL_PolylineData(static_cast<int>(line.size()), 0, 0, flags),
@@ -419,66 +420,57 @@ inline bool write_pattern_dxf(const Pattern& pattern, const std::string& filenam
     dxf.writePolylineEnd(dw);
   };
   const int closed = 1, continuous_linetype = 128; // LWPOLYLINE flags
+  const double w = pattern.sheet_width, h = pattern.sheet_height;
   for(std::size_t k = 0; k < pattern.number_of_sheets; ++k)
   {
-    const double x0 = sheet_x(k);
-    polyline({{{x0, 0}}, {{x0 + w, 0}}, {{x0 + w, h}}, {{x0, h}}}, "SHEET", closed);
+    const double x0 = sheet_x(pattern, k);
+    polyline({ { { x0, 0 } }, { { x0 + w, 0 } }, { { x0 + w, h } }, { { x0, h } } }, "SHEET", closed);
   }
-  for(const Polyline_2d& line : cut_lines)
+  for(const Polyline_2d& line : drawing.cut_lines)
     polyline(line, "CUT", closed);
   // The dash pattern runs on across the vertices of a fold line drawn in many short segments.
-  for(const Polyline_2d& line : fold_lines)
+  for(const Polyline_2d& line : drawing.fold_lines)
     polyline(line, "FOLD", continuous_linetype);
   // Horizontal alignment 1 (centre) and vertical 2 (middle): the alignment point, which then
   // places the text, is the centre of the text. dxflib takes the angle in radians.
-  for(const Dxf_text& text : texts)
-    dxf.writeText(dw, DL_TextData(text.x, text.y, 0, text.x, text.y, 0, text.height, 1.0, 0, 1, 2,
-                                  text.text, "Standard", text.angle),
+  for(const Dxf_text& text : drawing.texts)
+    dxf.writeText(dw,
+                  DL_TextData(text.x, text.y, 0, text.x, text.y, 0, text.height, 1.0, 0, 1, 2, text.text, "Standard",
+                              text.angle),
                   DL_Attributes("LABEL", DL_Codes::bylayer, -1, "BYLAYER", 1.0));
   dw.sectionEnd();
+}
 
+} // namespace dxf_writer_impl
+
+// Writes `pattern` as a DXF file (AutoCAD 2000 / AC1015, see above) to `filename`.
+// Returns false and sets `error` (a sentence naming the file) when the file cannot be written; then
+// no file is left behind.
+inline bool write_pattern_dxf(const Pattern& pattern, const std::string& filename, std::string& error)
+{
+  using namespace dxf_writer_impl;
+  Dxf_drawing drawing;
+  const std::string problem = prepare_drawing(pattern, drawing);
+  if(!problem.empty())
+  {
+    error = "cannot write the DXF file '" + filename + "': " + problem;
+    return false;
+  }
+  DL_Dxf dxf;
+  if(dxf.getVersion() != DL_Codes::AC1015) // DL_Dxf writes the entities of its own version
+  {
+    error = "cannot write the DXF file '" + filename + "': dxflib does not default to DXF R2000";
+    return false;
+  }
+  Dxf_text_writer dw;
+  write_header(dxf, dw, drawing);
+  write_tables(dxf, dw, drawing.millimetre);
+  write_blocks(dxf, dw);
+  write_entities(dxf, dw, pattern, drawing);
   dxf.writeObjects(dw);
   dxf.writeObjectsEnd(dw);
   dw.dxfEOF();
-  const std::string text = dw.finished_text();
-
-  // Write FILENAME.part, then rename it over FILENAME.
-  Remove_unless_kept part;
-  part.path = filename + ".part";
-  {
-    errno = 0; // so that a stale errno is not reported as the reason
-    std::ofstream out(part.path.c_str(), std::ios::out | std::ios::binary | std::ios::trunc);
-    if(!out)
-    {
-      const int code = errno;
-      part.keep = true; // it was not created, and must not remove someone else's file
-      return fail("cannot create the temporary file '" + part.path + "'" + system_reason(code));
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if(!out)
-    {
-      const int code = errno;
-      return fail("writing '" + part.path + "' failed" + system_reason(code));
-    }
-  }
-  errno = 0;
-  if(std::rename(part.path.c_str(), filename.c_str()) != 0)
-  {
-#ifdef _WIN32
-    // Windows' rename does not replace an existing file.
-    std::remove(filename.c_str());
-    if(std::rename(part.path.c_str(), filename.c_str()) == 0)
-    {
-      part.keep = true;
-      return true;
-    }
-#endif
-    const int code = errno;
-    return fail("cannot rename '" + part.path + "' to it" + system_reason(code));
-  }
-  part.keep = true;
-  return true;
+  return Developable_common::commit_file(filename, dw.finished_text(), error);
 }
 
 } // namespace Cut_pattern

@@ -1,25 +1,23 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Reads the flat pieces back from the mesh: per patch, its outline as one closed polygon of the
-// per-corner flat positions (the halfedge map filled by unfold_developable_patches()), and for each
-// side of the outline the edge of the mesh it comes from and the patch on the other side. That
-// edge is what pairs the two sides of a seam, so that both get the same mark.
-//
-// The outline is walked on the mesh, not rebuilt from the flat triangles: a halfedge is on the
-// outline of its face's patch where the other side is the mesh border, another patch, or a seam
-// cut inside the patch; the next one turns around the target vertex through the patch's own faces.
-// For a disk this gives its one border loop, counterclockwise like the faces.
+// Reads the flat pieces back from the mesh, through the pieces' own types: the patches of the
+// user's face patch map (Developable_patches/patch_ids.h), the outline of each
+// (Developable_patches/patch_outline.h, as unfold_developable_patches() traces it), and along the
+// outline the user's flat position of each corner (the halfedge map filled by
+// unfold_developable_patches()), with, for each side, the mesh edge it comes from and the patch
+// on the other side. That edge is what pairs the two sides of a seam, so that both get the same
+// mark.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_FLAT_PIECES_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_FLAT_PIECES_H
 
+#include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
-
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/iterator.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_outline.h>
 
 #include <boost/graph/graph_traits.hpp>
 
@@ -45,107 +43,60 @@ struct Flat_piece
   double area_3d = 0;
 };
 
-inline bool is_simple_polygon(const Polyline_2d& polygon)
+// Fills one Flat_piece per patch id that has faces, in patch order, from a valid triangle mesh.
+// `scale` converts mesh units to pattern units. Returns false, with the status and message of
+// `result` set, if a patch id is out of range (INVALID_PARAMETER), or a patch is not a
+// topological disk or has a flat position that is not finite (INVALID_PIECE).
+template <typename TriangleMesh, typename FacePatchMap, typename HalfedgeUVMap, typename SeamMap,
+          typename VertexPointMap, typename GeomTraits>
+bool extract_flat_pieces(const TriangleMesh& tmesh, const FacePatchMap& face_patch_map, const HalfedgeUVMap& uv,
+                         const SeamMap& seams, const VertexPointMap& vpm, const GeomTraits& gt, double scale,
+                         std::vector<Flat_piece>& pieces, Cut_pattern_result& result)
 {
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-  std::vector<K::Point_2> points;
-  points.reserve(polygon.size());
-  for(const Point_2d& p : polygon)
-    points.emplace_back(p[0], p[1]);
-  return points.size() >= 3 && CGAL::is_simple_2(points.begin(), points.end(), K());
-}
+  namespace patches_impl = Developable_patches;
+  using Developable_common::refuse;
 
-// Fills one Flat_piece per patch id in [0, number_of_patches) that has faces, in patch order.
-// `scale` converts mesh units to pattern units. Returns false with `error` naming the patch when a
-// patch's outline is not one closed loop, or a flat position is not finite.
-template <typename TriangleMesh, typename FacePatch, typename HalfedgeUVMap, typename SeamMap,
-          typename VertexPointMap, typename EdgeIndex>
-bool extract_flat_pieces(const TriangleMesh& tmesh, const FacePatch& patch_of_face,
-                         const HalfedgeUVMap& uv, const SeamMap& seams, const VertexPointMap& vpm,
-                         const EdgeIndex& edge_index, std::size_t number_of_patches, double scale,
-                         std::vector<Flat_piece>& pieces, std::string& error)
-{
-  typedef boost::graph_traits<TriangleMesh> GT;
-  typedef typename GT::halfedge_descriptor halfedge_descriptor;
-
-  auto patch_across = [&](halfedge_descriptor h) -> std::size_t {
-    const halfedge_descriptor o = opposite(h, tmesh);
-    return is_border(o, tmesh) ? no_patch : patch_of_face(face(o, tmesh));
-  };
-  auto on_outline = [&](halfedge_descriptor h) {
-    const std::size_t p = patch_of_face(face(h, tmesh));
-    return patch_across(h) != p || get(seams, edge(h, tmesh));
-  };
-  auto flat = [&](halfedge_descriptor h) -> Point_2d {
-    const auto q = get(uv, h);
-    return { scale * CGAL::to_double(q.x()), scale * CGAL::to_double(q.y()) };
-  };
-
-  std::vector<std::vector<halfedge_descriptor> > outline_halfedges(number_of_patches);
-  std::vector<double> area_3d(number_of_patches, 0.);
-  std::vector<char> has_faces(number_of_patches, 0);
+  std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> faces_in_order;
   for(auto f : faces(tmesh))
-  {
-    const std::size_t p = patch_of_face(f);
-    has_faces[p] = 1;
-    const halfedge_descriptor h = halfedge(f, tmesh);
-    const auto a = get(vpm, source(h, tmesh)), b = get(vpm, target(h, tmesh)),
-               c = get(vpm, target(next(h, tmesh), tmesh));
-    const double ux = CGAL::to_double(b.x()) - CGAL::to_double(a.x()), uy = CGAL::to_double(b.y()) - CGAL::to_double(a.y()),
-                 uz = CGAL::to_double(b.z()) - CGAL::to_double(a.z()), vx = CGAL::to_double(c.x()) - CGAL::to_double(a.x()),
-                 vy = CGAL::to_double(c.y()) - CGAL::to_double(a.y()), vz = CGAL::to_double(c.z()) - CGAL::to_double(a.z());
-    const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-    area_3d[p] += scale * scale * 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
-    for(halfedge_descriptor g : CGAL::halfedges_around_face(h, tmesh))
-      if(on_outline(g))
-        outline_halfedges[p].push_back(g);
-  }
+    faces_in_order.push_back(f);
+  patches_impl::Patch_input input;
+  Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
+  patches_impl::make_patch_input(tmesh, vpm, gt, faces_in_order, seams, input, descriptors);
+  patches_impl::Patches_of_faces patches;
+  std::string error;
+  if(!patches_impl::read_patch_ids(descriptors.faces, face_patch_map, patches, error))
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER, error);
 
   pieces.clear();
-  for(std::size_t p = 0; p < number_of_patches; ++p)
+  patches_impl::Local_patch local;
+  patches_impl::Patch_outline outline;
+  for(std::size_t p = 0; p < patches.faces.size(); ++p)
   {
-    if(!has_faces[p])
+    if(patches.faces[p].empty())
       continue;
-    const std::vector<halfedge_descriptor>& border = outline_halfedges[p];
-    if(border.empty())
-    {
-      error = "patch " + std::to_string(p) + " has no outline (a closed surface must be cut by seams)";
-      return false;
-    }
+    patches_impl::number_locally(input, patches.faces[p], local);
+    patches_impl::trace_outline(input, local, outline);
+    if(!outline.is_disk)
+      return refuse(result, Cut_pattern_status::INVALID_PIECE,
+                    "patch " + std::to_string(p) +
+                      " is not a topological disk, so it has no outline to cut (unfold_developable_patches() "
+                      "reports is_disk; a closed surface must be cut by seams)");
     Flat_piece piece;
     piece.patch = p;
-    piece.area_3d = area_3d[p];
-    // Walk the loop from the first outline halfedge; each step turns around the target through
-    // the patch's faces until it meets the next outline halfedge.
-    const halfedge_descriptor start = border.front();
-    halfedge_descriptor h = start;
-    do
+    piece.area_3d = scale * scale * outline.area;
+    for(const patches_impl::Outline_side& side : outline.sides)
     {
-      const Point_2d q = flat(h);
-      if(!std::isfinite(q[0]) || !std::isfinite(q[1]))
-      {
-        error = "patch " + std::to_string(p) + " has a flat position that is not finite";
-        return false;
-      }
-      piece.outline.push_back(q);
-      halfedge_descriptor g = next(h, tmesh);
-      std::size_t turns = 0;
-      while(!on_outline(g))
-      {
-        g = next(opposite(g, tmesh), tmesh);
-        if(++turns > border.size() + num_halfedges(tmesh))
-          break;
-      }
-      h = g; // side i runs from target(h_i) to target(h_{i+1}): it is h_{i+1}
-      piece.side_edge.push_back(get(edge_index, edge(h, tmesh)));
-      piece.side_neighbor.push_back(patch_across(h));
-    } while(h != start && piece.outline.size() <= border.size());
-    if(h != start || piece.outline.size() != border.size())
-    {
-      error = "the outline of patch " + std::to_string(p) +
-              " is not one closed loop (the patch is not a topological disk; "
-              "unfold_developable_patches() reports is_disk)";
-      return false;
+      const auto f = local.faces[side.face];
+      const auto q = get(uv, descriptors.corner_halfedges[f][side.side]);
+      const Point_2d point = { { scale * CGAL::to_double(q.x()), scale * CGAL::to_double(q.y()) } };
+      if(!std::isfinite(point[0]) || !std::isfinite(point[1]))
+        return refuse(result, Cut_pattern_status::INVALID_PIECE,
+                      "patch " + std::to_string(p) + " has a flat position that is not finite");
+      piece.outline.push_back(point);
+      piece.side_edge.push_back(input.edge_of[f][side.side]);
+      const auto across = input.across[f][side.side];
+      piece.side_neighbor.push_back(across == Developable_common::no_index ? no_patch
+                                                                           : std::size_t(patches.patch_of[across]));
     }
     pieces.push_back(std::move(piece));
   }

@@ -8,16 +8,19 @@
 // cutters and plotters select by layer. The y axis is flipped (SVG's points down), so that the
 // pieces are not mirrored.
 //
-// The file is written next to the target and renamed at the end: a failure leaves no partial file.
+// The file is committed at once (Developable_common/file_commit.h): a failure leaves no partial
+// file, and an existing file is replaced.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_SVG_WRITER_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_SVG_WRITER_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/file_commit.h>
 
+#include <CGAL/number_type_config.h>
+
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -42,105 +45,122 @@ inline std::string xml_escaped(const std::string& text)
   return out;
 }
 
-inline bool write_pattern_svg(const Pattern& pattern, const std::string& filename, std::string& error)
+// Where the pattern's points go in the document: millimetres, sheets side by side, y flipped.
+struct Svg_frame
 {
-  const std::size_t sheets = (std::max)(std::size_t(1), pattern.number_of_sheets);
-  const double pitch = pattern.sheet_width + pattern.sheet_gap;
-  const double width = sheets * pitch - pattern.sheet_gap, height = pattern.sheet_height;
-  const double mm = pattern.unit == "cm" ? 10. : pattern.unit == "m" ? 1000. : pattern.unit == "in" ? 25.4 : 1.;
-  const double line = 0.001 * mm * (std::max)(pattern.sheet_width, pattern.sheet_height);
+  double mm = 1;      // millimetres per unit of the pattern
+  double pitch = 0;   // from one sheet to the next, in the pattern's unit
+  double height = 0;  // of the sheets, in the pattern's unit
+  mutable bool finite = true; // false once a coordinate written was not finite
 
-  std::ostringstream svg;
-  svg << std::setprecision(10);
-  auto x_of = [&](const Pattern_piece& piece, const Point_2d& p) { return mm * (p[0] + double(piece.sheet) * pitch); };
-  auto y_of = [&](const Point_2d& p) { return mm * (height - p[1]); };
-  bool finite = true;
-  auto point = [&](const Pattern_piece& piece, const Point_2d& p) {
-    const double x = x_of(piece, p), y = y_of(p);
-    finite = finite && std::isfinite(x) && std::isfinite(y);
+  double x(const Pattern_piece& piece, const Point_2d& p) const { return mm * (p[0] + double(piece.sheet) * pitch); }
+  double y(const Point_2d& p) const { return mm * (height - p[1]); }
+  std::string point(const Pattern_piece& piece, const Point_2d& p) const
+  {
+    const double px = x(piece, p), py = y(p);
+    finite = finite && std::isfinite(px) && std::isfinite(py);
     std::ostringstream s;
-    s << std::setprecision(10) << x << ',' << y;
+    s << std::setprecision(10) << px << ',' << py;
     return s.str();
-  };
+  }
+};
 
-  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"\n"
-      << "     width=\"" << mm * width << "mm\" height=\"" << mm * height << "mm\" viewBox=\"0 0 " << mm * width << ' '
-      << mm * height << "\">\n";
-  svg << "<g id=\"SHEET\" inkscape:groupmode=\"layer\" inkscape:label=\"SHEET\" fill=\"none\" stroke=\"#999999\" stroke-width=\""
-      << line << "\">\n";
+inline std::string svg_number(double value)
+{
+  std::ostringstream s;
+  s << std::setprecision(10) << value;
+  return s.str();
+}
+
+// The start of a layer group, named as the DXF layers and marked as a layer for Inkscape.
+inline void open_layer(std::ostringstream& svg, const char* name, const std::string& style)
+{
+  svg << "<g id=\"" << name << "\" inkscape:groupmode=\"layer\" inkscape:label=\"" << name << "\" " << style << ">\n";
+}
+
+inline void write_sheet_layer(std::ostringstream& svg, const Pattern& pattern, const Svg_frame& frame,
+                              std::size_t sheets, double line)
+{
+  open_layer(svg, "SHEET", "fill=\"none\" stroke=\"#999999\" stroke-width=\"" + svg_number(line) + "\"");
   for(std::size_t k = 0; k < sheets; ++k)
-    svg << "  <rect x=\"" << mm * double(k) * pitch << "\" y=\"0\" width=\"" << mm * pattern.sheet_width << "\" height=\""
-        << mm * height << "\"/>\n";
+    svg << "  <rect x=\"" << frame.mm * double(k) * frame.pitch << "\" y=\"0\" width=\"" << frame.mm * pattern.sheet_width
+        << "\" height=\"" << frame.mm * frame.height << "\"/>\n";
   svg << "</g>\n";
+}
 
-  svg << "<g id=\"CUT\" inkscape:groupmode=\"layer\" inkscape:label=\"CUT\" fill=\"#f4f0e6\" stroke=\"#d00000\" stroke-width=\""
-      << line << "\">\n";
+inline void write_cut_layer(std::ostringstream& svg, const Pattern& pattern, const Svg_frame& frame, double line)
+{
+  open_layer(svg, "CUT", "fill=\"#f4f0e6\" stroke=\"#d00000\" stroke-width=\"" + svg_number(line) + "\"");
   for(const Pattern_piece& piece : pattern.pieces)
   {
     svg << "  <path id=\"piece-" << piece.patch << "\" d=\"M";
     for(std::size_t i = 0; i < piece.cut_line.size(); ++i)
-      svg << (i == 0 ? " " : " L ") << point(piece, piece.cut_line[i]);
+      svg << (i == 0 ? " " : " L ") << frame.point(piece, piece.cut_line[i]);
     svg << " Z\"/>\n";
   }
   svg << "</g>\n";
+}
 
-  svg << "<g id=\"FOLD\" inkscape:groupmode=\"layer\" inkscape:label=\"FOLD\" fill=\"none\" stroke=\"#0050d0\" stroke-width=\""
-      << line << "\" stroke-dasharray=\"" << 4 * line << ',' << 2 * line << "\">\n";
+inline void write_fold_layer(std::ostringstream& svg, const Pattern& pattern, const Svg_frame& frame, double line)
+{
+  open_layer(svg, "FOLD", "fill=\"none\" stroke=\"#0050d0\" stroke-width=\"" + svg_number(line) +
+                            "\" stroke-dasharray=\"" + svg_number(4 * line) + ',' + svg_number(2 * line) + "\"");
   for(const Pattern_piece& piece : pattern.pieces)
     for(const Polyline_2d& fold : piece.fold_lines)
     {
       svg << "  <polyline points=\"";
       for(std::size_t i = 0; i < fold.size(); ++i)
-        svg << (i == 0 ? "" : " ") << point(piece, fold[i]);
+        svg << (i == 0 ? "" : " ") << frame.point(piece, fold[i]);
       svg << "\"/>\n";
     }
   svg << "</g>\n";
+}
 
-  svg << "<g id=\"LABEL\" inkscape:groupmode=\"layer\" inkscape:label=\"LABEL\" fill=\"#000000\" "
-         "font-family=\"sans-serif\" text-anchor=\"middle\" dominant-baseline=\"central\">\n";
+inline void write_label_layer(std::ostringstream& svg, const Pattern& pattern, const Svg_frame& frame)
+{
+  open_layer(svg, "LABEL", "fill=\"#000000\" font-family=\"sans-serif\" text-anchor=\"middle\" dominant-baseline=\"central\"");
   for(const Pattern_piece& piece : pattern.pieces)
     for(const Pattern_text& label : piece.labels)
     {
-      const double x = x_of(piece, label.position), y = y_of(label.position);
-      finite = finite && std::isfinite(x) && std::isfinite(y) && std::isfinite(label.height) && std::isfinite(label.angle);
+      const double x = frame.x(piece, label.position), y = frame.y(label.position);
+      frame.finite = frame.finite && std::isfinite(x) && std::isfinite(y) && std::isfinite(label.height) &&
+                     std::isfinite(label.angle);
       // Font size is about 1.4 times the cap height; the rotation is clockwise in SVG's frame.
-      svg << "  <text x=\"" << x << "\" y=\"" << y << "\" font-size=\"" << 1.4 * mm * label.height << "\"";
+      svg << "  <text x=\"" << x << "\" y=\"" << y << "\" font-size=\"" << 1.4 * frame.mm * label.height << "\"";
       if(label.angle != 0)
         svg << " transform=\"rotate(" << -label.angle * 180 / CGAL_PI << ' ' << x << ' ' << y << ")\"";
       svg << ">" << xml_escaped(label.text) << "</text>\n";
     }
-  svg << "</g>\n</svg>\n";
+  svg << "</g>\n";
+}
 
-  if(!finite)
+inline bool write_pattern_svg(const Pattern& pattern, const std::string& filename, std::string& error)
+{
+  const std::size_t sheets = (std::max)(std::size_t(1), pattern.number_of_sheets);
+  Svg_frame frame;
+  frame.mm = pattern.unit == "cm" ? 10. : pattern.unit == "m" ? 1000. : pattern.unit == "in" ? 25.4 : 1.;
+  frame.pitch = pattern.sheet_width + pattern.sheet_gap;
+  frame.height = pattern.sheet_height;
+  const double width = sheets * frame.pitch - pattern.sheet_gap;
+  const double line = 0.001 * frame.mm * (std::max)(pattern.sheet_width, pattern.sheet_height);
+
+  std::ostringstream svg;
+  svg << std::setprecision(10);
+  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"\n"
+      << "     width=\"" << frame.mm * width << "mm\" height=\"" << frame.mm * frame.height << "mm\" viewBox=\"0 0 "
+      << frame.mm * width << ' ' << frame.mm * frame.height << "\">\n";
+  write_sheet_layer(svg, pattern, frame, sheets, line);
+  write_cut_layer(svg, pattern, frame, line);
+  write_fold_layer(svg, pattern, frame, line);
+  write_label_layer(svg, pattern, frame);
+  svg << "</svg>\n";
+  if(!frame.finite)
   {
     error = "the pattern has a coordinate that is not finite; nothing written to " + filename;
     return false;
   }
-  const std::string partial = filename + ".part";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if(!out)
-    {
-      error = "cannot write " + filename;
-      return false;
-    }
-    out << svg.str();
-    out.close();
-    if(!out)
-    {
-      std::remove(partial.c_str());
-      error = "cannot write " + filename;
-      return false;
-    }
-  }
-  if(std::rename(partial.c_str(), filename.c_str()) != 0)
-  {
-    std::remove(partial.c_str());
-    error = "cannot write " + filename;
-    return false;
-  }
-  return true;
+  return Developable_common::commit_file(filename, svg.str(), error);
 }
 
 } // namespace Cut_pattern

@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/poisson_stitching.h>
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 
 #include <CGAL/number_type_config.h>
 
@@ -29,6 +30,12 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
+
+// The visitor of a run without visitor.
+struct Continue_always
+{
+  bool operator()(const Developable_approximation_iteration&) const { return true; }
+};
 
 template <typename SparseSolver, typename ConcurrencyTag>
 class Developability_flow
@@ -48,8 +55,8 @@ public:
   {
     m_geometry.template compute<ConcurrencyTag>(m_points, m_mesh.faces);
     if(!m_stitching.factor())
-      return fail(result, Developable_approximation_status::FACTORIZATION_FAILED,
-                  "the sparse linear solver could not factor the system matrix");
+      return Developable_common::refuse(result, Developable_approximation_status::FACTORIZATION_FAILED,
+                                        "the sparse linear solver could not factor the system matrix");
     return true;
   }
 
@@ -62,17 +69,17 @@ public:
       Developable_approximation_iteration report;
       if(!iterate(k, report))
       {
-        fail(result, Developable_approximation_status::SOLVE_FAILED,
-             "the solve of iteration " + std::to_string(k + 1) +
-             " failed or produced non-finite coordinates");
+        Developable_common::refuse(result, Developable_approximation_status::SOLVE_FAILED,
+                                   "the solve of iteration " + std::to_string(k + 1) +
+                                     " failed or produced non-finite coordinates");
         return;
       }
       result.number_of_iterations = report.iteration;
       result.max_displacement = report.max_displacement;
       result.final_cone_angle = report.cone_angle;
       result.max_deviation = max_deviation();
-      const bool may_converge = !m_settings.converge_only_at_minimum_cone_angle || m_settings.at_minimum_cone_angle(k);
-      if(may_converge && m_settings.convergence_threshold > 0 && report.max_displacement < m_settings.convergence_threshold)
+      if(m_settings.at_minimum_cone_angle(k) && m_settings.convergence_threshold > 0 &&
+         report.max_displacement < m_settings.convergence_threshold)
         result.converged = true;
       if(!visitor(static_cast<const Developable_approximation_iteration&>(report)))
       {
@@ -148,14 +155,6 @@ private:
     for(std::size_t v = 0; v < m_points.size(); ++v)
       largest = (std::max)(largest, (m_points[v] - m_mesh.points[v]).norm());
     return largest;
-  }
-
-  static bool fail(Developable_approximation_result& result, Developable_approximation_status status,
-                   const std::string& message)
-  {
-    result.status = status;
-    result.message = message;
-    return false;
   }
 
   const Indexed_mesh& m_mesh;

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Per-face normals, barycentres and areas of an iterate: what both the local step (the search
+// Per-face normals and barycentres of an iterate: what both the local step (the search
 // and the fit) and the global step (the rotations) read.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_FACE_GEOMETRY_H
@@ -31,7 +31,6 @@ struct Face_geometry
     Eigen::Vector3d barycenter;
   };
   std::vector<Sample> samples;
-  std::vector<double> areas;
 
   const Eigen::Vector3d& normal(std::size_t f) const { return samples[f].normal; }
 
@@ -39,7 +38,6 @@ struct Face_geometry
   void compute(const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& faces)
   {
     samples.resize(faces.size());
-    areas.resize(faces.size());
     parallel_loop<ConcurrencyTag>(faces.size(), 4096, [&](std::size_t begin, std::size_t end) {
       for(std::size_t f = begin; f < end; ++f)
       {
@@ -53,7 +51,6 @@ struct Face_geometry
         const double longest = (std::max)({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
         samples[f].normal = norm > 1e-12 * longest ? Eigen::Vector3d(cross / norm) : Eigen::Vector3d::Zero();
         samples[f].barycenter = (a + b + c) / 3.;
-        areas[f] = 0.5 * norm;
       }
     });
   }

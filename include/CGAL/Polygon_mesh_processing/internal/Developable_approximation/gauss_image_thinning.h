@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/neighborhood_search.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/symmetric_eigen_batch.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/vector_instructions.h>
 
@@ -29,9 +30,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <type_traits>
 #include <vector>
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/vector_instructions_begin.h>
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
@@ -44,30 +46,30 @@ namespace Developable_approximation {
 // the plane of A_f's two largest eigenvectors. Owns the per-thread scratch of the search, so a run
 // allocates it once and the per-face work allocates nothing.
 //
-// The search (Neighborhood_search) finds N_f as bit masks over patches of faces; this class sums
-// eq. 2 over it in one pass over arrays of normals (whole patches where they lie, the faces of
-// partial patches gathered), with the weight polynomial (Cone_weight) inlined at a fixed degree,
+// The search (Neighborhood_search) finds N_f as bit masks over blocks of faces; this class sums
+// eq. 2 over it in one pass over arrays of normals (whole blocks where they lie, the faces of
+// partial blocks gathered), with the weight polynomial (Cone_weight) inlined at a fixed degree,
 // so that faces are independent multiply-adds that vectorise.
 //
-// Choices where the paper is silent (measured by the benchmark `developable_approximation_choices`,
-// 100 iterations, paper defaults otherwise):
-// - Adjacency of the search (`Settings::adjacency`). Default: faces that share a *vertex*, as the
-//   authors' code does. Both criteria of eq. 1 compare a candidate with the seed face f, so the two
+// Choices where the paper is silent (each measured against its alternative, 100 iterations,
+// paper defaults otherwise; the alternatives were removed since):
+// - Adjacency of the search: faces that share a *vertex*, as the authors' code does, rather than
+//   an edge. Both criteria of eq. 1 compare a candidate with the seed face f, so the two
 //   adjacencies differ only where N_f is cut by the cone test: stepping across vertices reaches
 //   faces that the edge-connected search loses behind one rejected face. On fandisk the 90th
 //   percentile of |angle defect| ends 5x lower (5.2e-4 against 2.5e-3) and on the coarse cylinder
 //   13x lower (3.6e-4 against 4.6e-3), for the same Hausdorff distance. It costs about 1.2x the
 //   time of the shared-edge search (bunny, omega = 25 degrees, one thread: 0.138 s against
 //   0.115 s for the neighbourhoods and sums of all faces).
-// - Weights (`Settings::area_weighted_fit`). Default: eq. 2 alone, as the paper writes it.
-//   Weighting by face area as well changed the median |angle defect| by less than 2x either way
-//   on the test meshes, with no consistent winner, so the paper's form stays.
+// - Weights: eq. 2 alone, as the paper writes it. Weighting by face area as well changed the
+//   median |angle defect| by less than 2x either way on the test meshes, with no consistent
+//   winner.
 class Gauss_image_thinning
 {
 public:
   Gauss_image_thinning(const Indexed_mesh& mesh, const Settings& settings)
     : m_mesh(mesh), m_settings(settings),
-      m_search(mesh, settings.adjacency, settings.neighborhood_radius),
+      m_search(mesh, settings.neighborhood_radius),
       m_serial_scratch(mesh),
       m_scatters(mesh.faces.size()),
       m_neighborhood_sizes(mesh.faces.size(), 0)
@@ -85,8 +87,7 @@ public:
     const std::size_t nf = geometry.samples.size();
     CGAL_precondition(nf == m_neighborhood_sizes.size());
     m_search.prepare<ConcurrencyTag>(geometry, cone_angle);
-    m_weight = Cone_weight(cone_angle, m_settings.weight_falloff);
-    const Cone_weight& weight = *m_weight;
+    const Cone_weight weight(cone_angle, m_settings.weight_falloff);
     for_each_face<ConcurrencyTag>(nf, [&](std::size_t f, Scratch& s) {
       m_neighborhood_sizes[f] = accumulate(f, geometry, weight, s, m_scatters[f]);
     });
@@ -119,32 +120,15 @@ public:
     });
   }
 
-  // The faces of N_f (internal indices) as the search of the last collect_neighborhoods() found
-  // them, for the tests; `geometry` must be the one given to it.
-  std::vector<Index> neighborhood(std::size_t f, const Face_geometry& geometry)
-  {
-    CGAL_precondition(m_weight.has_value());
-    std::vector<Index> found;
-    if(geometry.normal(f).squaredNorm() == 0)
-      return found;
-    Neighborhood_search::Scratch& s = m_serial_scratch.search;
-    m_search.search(f, geometry, s);
-    s.for_each_patch([&](Index p, Face_mask in) {
-      for(; in; in &= in - 1)
-        found.push_back(m_mesh.patch_offsets[p] + lowest_face(in));
-    });
-    return found;
-  }
-
 private:
   typedef std::array<double, 6> Scatter; // xx, xy, xz, yy, yz, zz of the symmetric A_f
 
-  // Normals (and areas) of faces of N_f that the search found in parts of patches, gathered
-  // into arrays; faces of whole patches are read where they are.
-  struct Normal_block
+  // Normals of faces of N_f that the search found in parts of blocks, gathered into arrays;
+  // faces of whole blocks are read where they are.
+  struct Gathered_normals
   {
     static constexpr std::size_t capacity = 256;
-    double x[capacity], y[capacity], z[capacity], area[capacity];
+    double x[capacity], y[capacity], z[capacity];
     std::size_t size = 0;
   };
 
@@ -170,7 +154,7 @@ private:
   {
     explicit Scratch(const Indexed_mesh& m) : search(m) {}
     Neighborhood_search::Scratch search;
-    Normal_block block;
+    Gathered_normals gathered;
   };
 
   template <typename ConcurrencyTag, typename PerFace>
@@ -198,85 +182,77 @@ private:
       return 0;
     m_search.search(seed, g, s.search);
     std::size_t size = 0;
-    weight.with_fixed_degree([&](const auto& w) {
-      if(m_settings.area_weighted_fit)
-        size = sum_weighted<true>(n_f, g, w, s, a);
-      else
-        size = sum_weighted<false>(n_f, g, w, s, a);
-    });
+    weight.with_fixed_degree([&](const auto& w) { size = sum_weighted(n_f, w, s, a); });
     return static_cast<Index>(size);
   }
 
   // A_f over the N_f that the scratch holds; returns |N_f|.
-  template <bool area_weighted, typename Weight>
-  std::size_t sum_weighted(const Eigen::Vector3d& n_f, const Face_geometry& g, const Weight& weight, Scratch& s,
-                           Scatter& a) const
+  template <typename Weight>
+  std::size_t sum_weighted(const Eigen::Vector3d& n_f, const Weight& weight, Scratch& s, Scatter& a) const
   {
     Weighted_sums sums;
-    Normal_block& block = s.block;
-    block.size = 0;
+    Gathered_normals& gathered = s.gathered;
+    gathered.size = 0;
     std::size_t size = 0;
-    s.search.for_each_patch([&](Index p, Face_mask in) {
-      const Index first = m_mesh.patch_offsets[p], patch_size = m_mesh.patch_offsets[p + 1] - first;
-      const double* x = m_search.normal_coordinates(first, patch_size, 0);
-      const double* y = m_search.normal_coordinates(first, patch_size, 1);
-      const double* z = m_search.normal_coordinates(first, patch_size, 2);
-      const double* area = g.areas.data() + first;
-      if(in == all_faces_mask(patch_size))
+    s.search.for_each_block([&](Index p, Face_mask in) {
+      const Index first = m_mesh.block_offsets[p], block_size = m_mesh.block_offsets[p + 1] - first;
+      const double* x = m_search.normal_coordinates(first, block_size, 0);
+      const double* y = m_search.normal_coordinates(first, block_size, 1);
+      const double* z = m_search.normal_coordinates(first, block_size, 2);
+      if(in == all_faces_mask(block_size))
       {
-        add_faces<area_weighted>(n_f, weight, x, y, z, area, patch_size, sums);
-        size += patch_size;
+        add_faces(n_f, weight, x, y, z, block_size, sums);
+        size += block_size;
         return;
       }
-      if(block.size + max_patch_size > Normal_block::capacity)
+      if(gathered.size + max_block_size > Gathered_normals::capacity)
       {
-        add_faces<area_weighted>(n_f, weight, block.x, block.y, block.z, block.area, block.size, sums);
-        block.size = 0;
+        add_faces(n_f, weight, gathered.x, gathered.y, gathered.z, gathered.size, sums);
+        gathered.size = 0;
       }
       size += number_of_faces(in);
       for(; in; in &= in - 1)
       {
         const int i = lowest_face(in);
-        block.x[block.size] = x[i];
-        block.y[block.size] = y[i];
-        block.z[block.size] = z[i];
-        block.area[block.size++] = area[i];
+        gathered.x[gathered.size] = x[i];
+        gathered.y[gathered.size] = y[i];
+        gathered.z[gathered.size++] = z[i];
       }
     });
-    add_faces<area_weighted>(n_f, weight, block.x, block.y, block.z, block.area, block.size, sums);
+    add_faces(n_f, weight, gathered.x, gathered.y, gathered.z, gathered.size, sums);
     a = sums.total();
     return size;
   }
 
   // Adds w_g n_g n_g^T of n faces, given by the coordinates of their normals, to the sums: face i
   // to lane i mod lanes. The loop is compiled twice, for AVX and for SSE2, and picked as the
-  // search's tests are (vector_instructions.h); both add the same products in the same order.
-  template <bool area_weighted, typename Weight>
+  // search's tests are (vector_instructions_begin.h); both add the same products in the same order.
+  template <typename Weight>
   static void add_faces(const Eigen::Vector3d& n_f, const Weight& weight, const double* x, const double* y,
-                        const double* z, const double* area, std::size_t n, Weighted_sums& sums)
+                        const double* z, std::size_t n, Weighted_sums& sums)
   {
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
     if(has_avx())
-      return add_faces_avx<area_weighted>(n_f, weight, x, y, z, area, n, sums);
+      return add_faces_avx(n_f, weight, x, y, z, n, sums);
 #endif
-    add_faces_in_lanes<area_weighted>(n_f, weight, x, y, z, area, n, sums);
+    add_faces_in_lanes(n_f, weight, x, y, z, n, sums);
   }
 
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET
-  template <bool area_weighted, typename Weight>
+  template <typename Weight>
   CGAL_DEVELOPABLE_APPROXIMATION_AVX_TARGET static void
   add_faces_avx(const Eigen::Vector3d& n_f, const Weight& weight, const double* x, const double* y, const double* z,
-                const double* area, std::size_t n, Weighted_sums& sums)
+                std::size_t n, Weighted_sums& sums)
   {
-    add_faces_in_lanes<area_weighted>(n_f, weight, x, y, z, area, n, sums);
+    add_faces_in_lanes(n_f, weight, x, y, z, n, sums);
   }
 #endif
 
   // One pass, with the weight inlined, so the compiler keeps the lanes in vector registers.
-  template <bool area_weighted, typename Weight>
+  template <typename Weight>
   CGAL_DEVELOPABLE_APPROXIMATION_ALWAYS_INLINE static void
   add_faces_in_lanes(const Eigen::Vector3d& n_f, const Weight& weight, const double* x, const double* y,
-                     const double* z, const double* area, std::size_t n, Weighted_sums& sums)
+                     const double* z, std::size_t n, Weighted_sums& sums)
   {
     constexpr std::size_t lanes = Weighted_sums::lanes;
     double e[6][lanes];
@@ -284,9 +260,7 @@ private:
     const double fx = n_f.x(), fy = n_f.y(), fz = n_f.z();
     auto add = [&](std::size_t i, std::size_t l) {
       // eq. 2: w_g = exp(-(angle(n_f, n_g) / (omega sigma))^2)
-      double w = weight((fx * x[i] + fy * y[i]) + fz * z[i]);
-      if(area_weighted)
-        w *= area[i];
+      const double w = weight((fx * x[i] + fy * y[i]) + fz * z[i]);
       const double wx = w * x[i], wy = w * y[i], wz = w * z[i];
       e[0][l] += wx * x[i];
       e[1][l] += wx * y[i];
@@ -324,7 +298,6 @@ private:
   Scratch m_serial_scratch;
   std::vector<Scatter> m_scatters;
   std::vector<Index> m_neighborhood_sizes; // per face, summed serially so the total is exact
-  std::optional<Cone_weight> m_weight;     // of the current cone angle
 #ifdef CGAL_LINKED_WITH_TBB
   tbb::enumerable_thread_specific<Scratch> m_thread_scratch;
 #endif
@@ -334,5 +307,7 @@ private:
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/vector_instructions_end.h>
 
 #endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_GAUSS_IMAGE_THINNING_H

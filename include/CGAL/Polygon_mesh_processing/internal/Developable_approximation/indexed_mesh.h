@@ -9,10 +9,8 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_INDEXED_MESH_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_INDEXED_MESH_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
 
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
@@ -33,7 +31,7 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
-typedef std::uint32_t Index;
+using Developable_common::Index;
 typedef std::array<Index, 3> Triangle;
 
 // Compressed rows: the entries of row i are entries[offsets[i]] .. entries[offsets[i+1]-1].
@@ -54,7 +52,7 @@ struct Normalization
   Eigen::Vector3d to_user(const Eigen::Vector3d& q) const { return q / scale + center; }
 };
 
-constexpr Index no_face = Index(-1);
+constexpr Index no_face = Developable_common::no_index;
 
 struct Indexed_mesh
 {
@@ -70,28 +68,29 @@ struct Indexed_mesh
   std::vector<std::array<Index, 3> > across;
   Compressed_rows vertex_faces;     // per vertex: its incident faces, by internal index
 
-  // Patches: small edge-connected groups of faces with consecutive indices; patch p holds faces
-  // patch_offsets[p] .. patch_offsets[p+1]-1. The search tests all faces of a patch at once
+  // Face blocks: small edge-connected groups of faces with consecutive indices (the unit of the
+  // neighbourhood search's tests and sets, not a piece of the surface); block p holds faces
+  // block_offsets[p] .. block_offsets[p+1]-1. The search tests all faces of a block at once
   // (at no cost when its bounds lie inside or outside both limits of eq. 1).
-  std::vector<Index> patch_offsets{ 0 };
-  std::vector<Index> patch_of; // per face
-  std::size_t number_of_patches() const { return patch_offsets.size() - 1; }
+  std::vector<Index> block_offsets{ 0 };
+  std::vector<Index> block_of; // per face
+  std::size_t number_of_blocks() const { return block_offsets.size() - 1; }
   Normalization normalization;
 };
 
-// The largest patch, at most 64 (one bit per face in a 64-bit mask). Measured on bunny_small,
+// The largest block, at most 64 (one bit per face in a 64-bit mask). Measured on bunny_small,
 // bunny and blade (100 iterations, paper defaults): 64 was 1.1-1.3x faster than 16, 32 in between.
-constexpr std::size_t max_patch_size = 64;
+constexpr std::size_t max_block_size = 64;
 
-// Regroups the faces (already in Hilbert order) into patches of at most `max_size` faces, grown
-// through edges from the first face not yet taken, and renumbers the faces patch by patch.
-inline void group_into_patches(Indexed_mesh& m, std::size_t max_size)
+// Regroups the faces (already in Hilbert order) into blocks of at most `max_size` faces, grown
+// through edges from the first face not yet taken, and renumbers the faces block by block.
+inline void group_into_blocks(Indexed_mesh& m, std::size_t max_size)
 {
   const std::size_t nf = m.faces.size();
   std::vector<Index> order; // new index -> old index
   order.reserve(nf);
   std::vector<char> taken(nf, 0);
-  m.patch_offsets.assign(1, 0);
+  m.block_offsets.assign(1, 0);
   for(std::size_t first = 0; first < nf; ++first)
   {
     if(taken[first])
@@ -106,7 +105,7 @@ inline void group_into_patches(Indexed_mesh& m, std::size_t max_size)
           taken[g] = 1;
           order.push_back(g);
         }
-    m.patch_offsets.push_back(static_cast<Index>(order.size()));
+    m.block_offsets.push_back(static_cast<Index>(order.size()));
   }
   std::vector<Index> new_index(nf);
   for(std::size_t f = 0; f < nf; ++f)
@@ -124,10 +123,10 @@ inline void group_into_patches(Indexed_mesh& m, std::size_t max_size)
   m.faces.swap(faces);
   m.user_face.swap(user_face);
   m.across.swap(across);
-  m.patch_of.resize(nf);
-  for(std::size_t p = 0; p + 1 < m.patch_offsets.size(); ++p)
-    for(Index f = m.patch_offsets[p]; f != m.patch_offsets[p + 1]; ++f)
-      m.patch_of[f] = static_cast<Index>(p);
+  m.block_of.resize(nf);
+  for(std::size_t p = 0; p + 1 < m.block_offsets.size(); ++p)
+    for(Index f = m.block_offsets[p]; f != m.block_offsets[p + 1]; ++f)
+      m.block_of[f] = static_cast<Index>(p);
 }
 
 // Renumbers the vertices in the order in which the faces first use them, so that the vertices of
@@ -162,48 +161,34 @@ inline std::vector<Index> renumber_vertices(Indexed_mesh& m)
 
 // The steps of make_indexed_mesh(), in order.
 
-// The points and constrained flags, in the order of vertices(tmesh), which `vertex_index` records.
-template <typename TriangleMesh, typename VertexPointMap, typename VertexIsConstrainedMap,
-          typename VertexIndexMap, typename GeomTraits>
-void copy_vertices(const TriangleMesh& tmesh, const VertexPointMap& vpm,
-                   const VertexIsConstrainedMap& is_constrained, VertexIndexMap& vertex_index,
-                   const GeomTraits& gt, Indexed_mesh& m)
+// The points and constrained flags of the mesh's copy, and its triangles in the order of its
+// faces, each turned to start at its smallest vertex index (same orientation), with the faces
+// across their sides; later every row is sorted by index: the order of all sums then depends on
+// the element order only, not on which halfedge the data structure stores for a face, so that
+// Surface_mesh and Polyhedron_3 agree bit for bit.
+template <typename TriangleMesh, typename VertexIsConstrainedMap>
+void take_copy(Developable_common::Indexed_triangle_mesh& copy,
+               const Developable_common::Mesh_descriptors<TriangleMesh>& descriptors,
+               const VertexIsConstrainedMap& is_constrained, Indexed_mesh& m, std::vector<Triangle>& triangles,
+               std::vector<std::array<Index, 3> >& across)
 {
-  const auto x = gt.compute_x_3_object();
-  const auto y = gt.compute_y_3_object();
-  const auto z = gt.compute_z_3_object();
-  Index i = 0;
-  for(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v : vertices(tmesh))
-  {
-    put(vertex_index, v, i++);
-    const auto p = get(vpm, v);
-    m.points.emplace_back(CGAL::to_double(x(p)), CGAL::to_double(y(p)), CGAL::to_double(z(p)));
+  m.points.swap(copy.points);
+  m.is_constrained.reserve(descriptors.vertices.size());
+  for(const auto& v : descriptors.vertices)
     m.is_constrained.push_back(get(is_constrained, v) ? 1 : 0);
-  }
-}
-
-// The triangles in the order of faces(tmesh), which `face_index` records. Each starts at its
-// smallest vertex index (same orientation), and later every row is sorted by index: the order of
-// all sums then depends on the element order only, not on which halfedge the data structure
-// stores for a face or a vertex, so Surface_mesh and Polyhedron_3 agree bit for bit.
-template <typename TriangleMesh, typename VertexIndexMap, typename FaceIndexMap>
-std::vector<Triangle> user_triangles(const TriangleMesh& tmesh, const VertexIndexMap& vertex_index,
-                                     FaceIndexMap& face_index)
-{
-  std::vector<Triangle> triangles;
-  triangles.reserve(num_faces(tmesh));
-  Index fi = 0;
-  for(typename boost::graph_traits<TriangleMesh>::face_descriptor f : faces(tmesh))
+  const std::size_t nf = copy.faces.size();
+  triangles.resize(nf);
+  across.resize(nf);
+  for(std::size_t f = 0; f < nf; ++f)
   {
-    put(face_index, f, fi++);
-    Triangle t;
-    int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, tmesh), tmesh))
-      t[k++] = static_cast<Index>(get(vertex_index, v));
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-    triangles.push_back(t);
+    const Triangle& t = copy.faces[f];
+    const int first = int(std::min_element(t.begin(), t.end()) - t.begin());
+    for(int k = 0; k < 3; ++k)
+    {
+      triangles[f][k] = t[(k + first) % 3];
+      across[f][k] = copy.across[f][(k + first) % 3];
+    }
   }
-  return triangles;
 }
 
 // Moves the points into the frame of the paper: the centroid of the vertices of the faces at the
@@ -271,30 +256,6 @@ inline std::vector<Index> order_faces_along_hilbert_curve(const std::vector<Tria
   return internal_face;
 }
 
-// The face across each edge, by BGL traversal.
-template <typename TriangleMesh, typename VertexIndexMap, typename FaceIndexMap>
-void find_faces_across_edges(const TriangleMesh& tmesh, const VertexIndexMap& vertex_index,
-                             const FaceIndexMap& face_index, const std::vector<Index>& internal_face,
-                             Indexed_mesh& m)
-{
-  typedef boost::graph_traits<TriangleMesh> GT;
-  m.across.assign(m.faces.size(), { no_face, no_face, no_face });
-  for(typename GT::face_descriptor f : faces(tmesh))
-  {
-    const Index fi = internal_face[get(face_index, f)];
-    const Triangle& t = m.faces[fi];
-    for(typename GT::halfedge_descriptor h : halfedges_around_face(halfedge(f, tmesh), tmesh))
-    {
-      const typename GT::face_descriptor g = face(opposite(h, tmesh), tmesh);
-      if(g == GT::null_face())
-        continue;
-      const Index source_index = static_cast<Index>(get(vertex_index, source(h, tmesh)));
-      const int k = int(std::find(t.begin(), t.end(), source_index) - t.begin());
-      m.across[fi][k] = internal_face[get(face_index, g)];
-    }
-  }
-}
-
 // The faces around each vertex, from the triangles themselves (every incident face is listed,
 // also around a non-manifold vertex), each row in increasing order.
 inline void list_faces_around_vertices(Indexed_mesh& m)
@@ -313,32 +274,42 @@ inline void list_faces_around_vertices(Indexed_mesh& m)
       m.vertex_faces.entries[fill[v]++] = static_cast<Index>(f);
 }
 
-// Builds the indexed copy. `vertex_index` and `face_index` are writable maps: `face_index`
-// receives the positions in `faces(tmesh)`, and `vertex_index` the internal index of each vertex
-// (`points[get(vertex_index, v)]` is v's point). All orders derive from the order of
-// `vertices(tmesh)` and `faces(tmesh)` and the geometry only, so that two meshes built the same
-// way (a Surface_mesh and a Polyhedron_3 read from one file) get the same indices.
-// Preconditions (checked by the caller): a valid, non-empty triangle mesh with finite coordinates
-// (isolated vertices allowed).
-template <typename TriangleMesh, typename VertexPointMap, typename VertexIsConstrainedMap,
-          typename VertexIndexMap, typename FaceIndexMap, typename GeomTraits>
-Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh,
-                               const VertexPointMap& vpm,
-                               const VertexIsConstrainedMap& is_constrained,
-                               VertexIndexMap& vertex_index,
-                               FaceIndexMap& face_index,
-                               const GeomTraits& gt)
+// Builds the indexed copy, and `vertex_of`, the user's vertex of each internal vertex index. All
+// orders derive from the order of `vertices(tmesh)` and `faces(tmesh)` and the geometry only, so
+// that two meshes built the same way (a Surface_mesh and a Polyhedron_3 read from one file) get
+// the same indices. Preconditions (checked by the caller): a valid, non-empty triangle mesh with
+// finite coordinates (isolated vertices allowed).
+template <typename TriangleMesh, typename VertexPointMap, typename VertexIsConstrainedMap, typename GeomTraits>
+Indexed_mesh make_indexed_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm,
+                               const VertexIsConstrainedMap& is_constrained, const GeomTraits& gt,
+                               std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_of)
 {
   Indexed_mesh m;
-  copy_vertices(tmesh, vpm, is_constrained, vertex_index, gt, m);
-  const std::vector<Triangle> triangles = user_triangles(tmesh, vertex_index, face_index);
+  std::vector<Triangle> triangles;
+  std::vector<std::array<Index, 3> > user_across; // by user face index
+  {
+    std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> faces_in_order;
+    for(typename boost::graph_traits<TriangleMesh>::face_descriptor f : faces(tmesh))
+      faces_in_order.push_back(f);
+    Developable_common::Indexed_triangle_mesh copy;
+    Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
+    Developable_common::index_triangle_mesh(tmesh, vpm, gt, faces_in_order, copy, descriptors);
+    take_copy(copy, descriptors, is_constrained, m, triangles, user_across);
+    vertex_of.swap(descriptors.vertices);
+  }
   normalize(triangles, m);
   const std::vector<Index> internal_face = order_faces_along_hilbert_curve(triangles, m);
-  find_faces_across_edges(tmesh, vertex_index, face_index, internal_face, m);
-  group_into_patches(m, max_patch_size);
+  m.across.assign(m.faces.size(), { no_face, no_face, no_face });
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+    for(int k = 0; k < 3; ++k)
+      if(user_across[f][k] != no_face)
+        m.across[internal_face[f]][k] = internal_face[user_across[f][k]];
+  group_into_blocks(m, max_block_size);
   const std::vector<Index> new_vertex_index = renumber_vertices(m);
-  for(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v : vertices(tmesh))
-    put(vertex_index, v, new_vertex_index[get(vertex_index, v)]);
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> user_vertex(vertex_of.size());
+  for(std::size_t v = 0; v < vertex_of.size(); ++v)
+    user_vertex[new_vertex_index[v]] = vertex_of[v];
+  vertex_of.swap(user_vertex);
   list_faces_around_vertices(m);
   return m;
 }

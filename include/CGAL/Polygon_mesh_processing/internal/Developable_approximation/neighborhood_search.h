@@ -11,7 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/patch_graph.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_block_graph.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/vector_instructions.h>
 
 #include <CGAL/number_type_config.h>
@@ -23,19 +23,21 @@
 #include <cstdint>
 #include <vector>
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/vector_instructions_begin.h>
+
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
-// The search works on the patches of the indexed mesh (at most 64 faces, consecutive indices) and
-// on sets of faces as one bit mask per patch:
-// - Testing. The first time the search meets a patch, it decides eq. 1 for all its faces at once:
-//   from the patch's bounds when they lie inside or outside both limits (bounding sphere and
+// The search works on the blocks of the indexed mesh (at most 64 faces, consecutive indices) and
+// on sets of faces as one bit mask per block:
+// - Testing. The first time the search meets a block, it decides eq. 1 for all its faces at once:
+//   from the block's bounds when they lie inside or outside both limits (bounding sphere and
 //   normal cone, with a margin), else face by face, two faces per vector instruction, into a mask.
-// - Flooding. Within a patch, the faces reached so far grow through the precomputed neighbour
-//   masks of the Patch_graph (a few word operations per face); the newly reached faces that have
-//   neighbours in other patches then pass on the faces they reach there.
+// - Flooding. Within a block, the faces reached so far grow through the precomputed neighbour
+//   masks of the Block_graph (a few word operations per face); the newly reached faces that have
+//   neighbours in other blocks then pass on the faces they reach there.
 // Every face is tested at most once per seed and no per-face mark is written. With the sums of
 // Gauss_image_thinning, this made the neighbourhood collection 2.3x faster than stepping face by
 // face (bunny, paper defaults, 2 threads: 0.037 against 0.086 s per iteration). The sets are the
@@ -43,29 +45,29 @@ namespace Developable_approximation {
 class Neighborhood_search
 {
 public:
-  // Which faces are in N_f: for each patch looked at, in the order of the search, the mask of its
+  // Which faces are in N_f: for each block looked at, in the order of the search, the mask of its
   // faces in N_f (possibly empty).
-  struct Patch_state
+  struct Block_state
   {
-    std::uint32_t mark = 0;   // the seed that last looked at the patch
+    std::uint32_t mark = 0;   // the seed that last looked at the block
     Face_mask passing = 0;    // its faces that pass eq. 1
     Face_mask reached = 0;    // its faces in N_f found so far
     Face_mask pending = 0;    // reached faces whose neighbours are still to visit
   };
 
-  // Per-thread state of the search. Patches are marked with the seed's number, so nothing is
+  // Per-thread state of the search. Blocks are marked with the seed's number, so nothing is
   // cleared between seeds.
   struct Scratch
   {
     explicit Scratch(const Indexed_mesh& m)
-      : states(m.number_of_patches()), touched(m.number_of_patches()), worklist(m.faces.size() + 2)
+      : states(m.number_of_blocks()), touched(m.number_of_blocks()), worklist(m.faces.size() + 2)
     {}
-    std::vector<Patch_state> states;
-    // The patches looked at, in order: N_f is their reached faces. Sized for everything, so a
+    std::vector<Block_state> states;
+    // The blocks looked at, in order: N_f is their reached faces. Sized for everything, so a
     // push need not check.
     std::vector<Index> touched;
     std::size_t number_of_touched = 0;
-    // Patches with pending faces; a patch is pushed when its pending set becomes non-empty, which
+    // Blocks with pending faces; a block is pushed when its pending set becomes non-empty, which
     // adds a reached face, so there are at most as many pushes as faces (plus the seed's), and one
     // more slot for the branch-free push, which writes before it decides.
     std::vector<Index> worklist;
@@ -75,17 +77,17 @@ public:
     {
       if(++seed_mark == 0) // wrapped around: forget all marks
       {
-        for(Patch_state& state : states)
+        for(Block_state& state : states)
           state.mark = 0;
         seed_mark = 1;
       }
       number_of_touched = 0;
     }
 
-    // Calls visit(patch, mask of its faces in N_f) for each patch with faces in N_f, in the order
+    // Calls visit(block, mask of its faces in N_f) for each block with faces in N_f, in the order
     // of the search.
     template <typename Visit>
-    void for_each_patch(const Visit& visit) const
+    void for_each_block(const Visit& visit) const
     {
       for(std::size_t t = 0; t < number_of_touched; ++t)
         if(states[touched[t]].reached)
@@ -93,13 +95,13 @@ public:
     }
   };
 
-  Neighborhood_search(const Indexed_mesh& mesh, Face_adjacency adjacency, double radius)
-    : m_mesh(mesh), m_graph(mesh, adjacency), m_radius(radius), m_bounds(mesh.number_of_patches()),
+  Neighborhood_search(const Indexed_mesh& mesh, double radius)
+    : m_mesh(mesh), m_graph(mesh), m_radius(radius), m_bounds(mesh.number_of_blocks()),
       m_coordinates(6 * mesh.faces.size())
   {}
 
   // Takes the iterate `g` and the cone angle for the searches that follow: copies the normals and
-  // barycentres into arrays and bounds every patch.
+  // barycentres into arrays and bounds every block.
   template <typename ConcurrencyTag>
   void prepare(const Face_geometry& g, double cone_angle)
   {
@@ -110,8 +112,8 @@ public:
     parallel_loop<ConcurrencyTag>(m_bounds.size(), 256, [&](std::size_t begin, std::size_t end) {
       for(std::size_t p = begin; p < end; ++p)
       {
-        const Index first = m_mesh.patch_offsets[p], last = m_mesh.patch_offsets[p + 1];
-        Patch_bounds& b = m_bounds[p];
+        const Index first = m_mesh.block_offsets[p], last = m_mesh.block_offsets[p + 1];
+        Block_bounds& b = m_bounds[p];
         Eigen::Vector3d center = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::Zero();
         bool degenerate = false;
         for(Index f = first; f != last; ++f)
@@ -164,21 +166,21 @@ public:
     const Eigen::Vector3d b_f = g.samples[seed].barycenter;
     s.next_seed();
     const std::uint32_t seed_mark = s.seed_mark;
-    Patch_state* states = s.states.data();
+    Block_state* states = s.states.data();
     Index* touched = s.touched.data();
     Index* worklist = s.worklist.data();
     std::size_t number_of_touched = 0, top = 0;
 
     auto look_at = [&](Index p) {
-      Patch_state& state = states[p];
+      Block_state& state = states[p];
       state.mark = seed_mark;
       state.reached = 0;
       state.pending = 0;
       touched[number_of_touched++] = p;
-      const Patch_bounds& b = m_bounds[p];
+      const Block_bounds& b = m_bounds[p];
       const double d2 = (b.center - b_f).squaredNorm();
       const double c = n_f.dot(b.axis);
-      const Index first = m_mesh.patch_offsets[p], size = m_mesh.patch_offsets[p + 1] - first;
+      const Index first = m_mesh.block_offsets[p], size = m_mesh.block_offsets[p + 1] - first;
       if(d2 <= b.inside_squared_distance && c >= b.inside_cosine)
         state.passing = all_faces_mask(size);
       else if(d2 > b.outside_squared_distance || c < b.outside_cosine)
@@ -188,27 +190,27 @@ public:
     };
 
     // The seed passes eq. 1 by definition (even if rounding says n_f . n_f < cos omega).
-    const Index seed_patch = m_mesh.patch_of[seed];
-    const Face_mask seed_bit = Face_mask(1) << (seed - m_mesh.patch_offsets[seed_patch]);
-    look_at(seed_patch);
-    states[seed_patch].passing |= seed_bit;
-    states[seed_patch].reached = states[seed_patch].pending = seed_bit;
-    worklist[top++] = seed_patch;
+    const Index seed_block = m_mesh.block_of[seed];
+    const Face_mask seed_bit = Face_mask(1) << (seed - m_mesh.block_offsets[seed_block]);
+    look_at(seed_block);
+    states[seed_block].passing |= seed_bit;
+    states[seed_block].reached = states[seed_block].pending = seed_bit;
+    worklist[top++] = seed_block;
 
     const Face_mask* inner = m_graph.inner.data();
     const Index* outer_offsets = m_graph.outer_offsets.data();
-    const Patch_graph::Neighbors_in_patch* outer = m_graph.outer.data();
+    const Block_graph::Neighbors_in_block* outer = m_graph.outer.data();
     while(top > 0)
     {
       const Index p = worklist[--top];
-      Patch_state& state = states[p];
-      const Index first = m_mesh.patch_offsets[p];
+      Block_state& state = states[p];
+      const Index first = m_mesh.block_offsets[p];
       const Face_mask pass = state.passing;
       const Face_mask expanded = state.reached & ~state.pending; // already passed their faces on
       Face_mask frontier = state.pending, in = state.reached;
       state.pending = 0;
-      const Face_mask all = all_faces_mask(m_mesh.patch_offsets[p + 1] - first);
-      if(pass == all) // a connected patch: all of it is reached
+      const Face_mask all = all_faces_mask(m_mesh.block_offsets[p + 1] - first);
+      if(pass == all) // a connected block: all of it is reached
         in = all;
       else
         // Grow ring by ring: the neighbour masks of a ring are loaded independently of each
@@ -222,22 +224,22 @@ public:
           in |= frontier;
         }
       state.reached = in;
-      // The faces reached in other patches through the new faces.
-      auto reach = [&](const Patch_graph::Neighbors_in_patch& next) {
-        Patch_state& there = states[next.patch];
+      // The faces reached in other blocks through the new faces.
+      auto reach = [&](const Block_graph::Neighbors_in_block& next) {
+        Block_state& there = states[next.block];
         if(there.mark != seed_mark)
-          look_at(next.patch);
+          look_at(next.block);
         // Branch-free: whether faces are added is hard to predict.
         const Face_mask added = next.faces & there.passing & ~there.reached;
-        worklist[top] = next.patch;
+        worklist[top] = next.block;
         top += std::size_t((added != 0) & (there.pending == 0));
         there.reached |= added;
         there.pending |= added;
       };
       const Face_mask leaving = in & ~expanded & m_graph.has_outer[p];
       if(leaving == m_graph.has_outer[p])
-        for(Index k = m_graph.patch_outer_offsets[p]; k != m_graph.patch_outer_offsets[p + 1]; ++k)
-          reach(m_graph.patch_outer[k]);
+        for(Index k = m_graph.block_outer_offsets[p]; k != m_graph.block_outer_offsets[p + 1]; ++k)
+          reach(m_graph.block_outer[k]);
       else
         for(Face_mask faces = leaving; faces; faces &= faces - 1)
         {
@@ -249,7 +251,7 @@ public:
     s.number_of_touched = number_of_touched;
   }
 
-  // Coordinate k (0, 1, 2 for x, y, z) of the normals of the iterate in the patch that starts at
+  // Coordinate k (0, 1, 2 for x, y, z) of the normals of the iterate in the block that starts at
   // face `first` and has `size` faces, as `size` consecutive values.
   const double* normal_coordinates(Index first, Index size, int k) const
   {
@@ -257,7 +259,7 @@ public:
   }
 
 private:
-  struct Patch_bounds
+  struct Block_bounds
   {
     Eigen::Vector3d center;
     Eigen::Vector3d axis;
@@ -267,8 +269,8 @@ private:
     double outside_cosine; // < -1: never outside
   };
 
-  // eq. 1 for each face of a patch, branch-free (whether a face passes is hard to predict), two
-  // faces per SSE2 instruction, four per AVX instruction (vector_instructions.h). Measured
+  // eq. 1 for each face of a block, branch-free (whether a face passes is hard to predict), two
+  // faces per SSE2 instruction, four per AVX instruction (vector_instructions_begin.h). Measured
   // against each other (bunny_small and bunny, sequential CPU time, 2026-12-16): SSE2 makes the
   // whole run 1.06-1.24x faster than the plain C++ loop (test_remaining_faces() for every face),
   // which GCC 12 does not vectorise, even rewritten as a loop of flags and a loop of bits; AVX
@@ -361,12 +363,12 @@ private:
 #endif
 
   const Indexed_mesh& m_mesh;
-  Patch_graph m_graph;
+  Block_graph m_graph;
   double m_radius;
   double m_squared_radius = 0;
   double m_cos_cone_angle = 1;
-  std::vector<Patch_bounds> m_bounds;  // of the current iterate
-  // Per patch starting at face `first` with `size` faces: barycentre x, y, z, then normal x, y,
+  std::vector<Block_bounds> m_bounds;  // of the current iterate
+  // Per block starting at face `first` with `size` faces: barycentre x, y, z, then normal x, y,
   // z, each as `size` consecutive values from 6 * first on.
   std::vector<double> m_coordinates;
 };
@@ -375,5 +377,7 @@ private:
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/vector_instructions_end.h>
 
 #endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_NEIGHBORHOOD_SEARCH_H

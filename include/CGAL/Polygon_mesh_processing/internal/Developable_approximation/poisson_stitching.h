@@ -13,8 +13,8 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/ldlt_column_solve.h>
-
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Simple_cartesian.h>

@@ -24,13 +24,6 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
-// Which faces the neighbourhood search steps to from a face (the paper does not say).
-enum class Face_adjacency
-{
-  SHARED_EDGE,  // the (at most) three faces across the edges
-  SHARED_VERTEX // every face that shares a vertex (about twelve), as the authors' code does
-};
-
 struct Settings
 {
   long long number_of_iterations = 100;
@@ -38,8 +31,8 @@ struct Settings
   double initial_cone_angle = 25;   // degrees
   double cone_angle_decay = 0.95;
   double neighborhood_radius = 0.1; // in units of the mesh scaled to a unit-diameter sphere
-  // If given, r is this many mean edge lengths of the input instead (set by
-  // `developable_approximation_with_settings()` once the mesh is indexed).
+  // If given, r is this many mean edge lengths of the input instead (resolved by
+  // resolve_settings() once the mesh is indexed).
   bool relative_radius_given = false;
   double neighborhood_radius_in_edge_lengths = 0;
   double weight_falloff = 2;        // sigma of eq. 2
@@ -55,22 +48,14 @@ struct Settings
   // point of a face then stays within it of the same point of the input face (the faces are
   // affine images), so it bounds the Hausdorff distance. Infinite: no bound.
   double maximum_deviation = std::numeric_limits<double>::infinity();
-  // Whether the convergence test waits until the cone angle has reached minimum_cone_angle.
-  // Without the wait, the test stopped runs after 3-15 iterations at 12-23 degrees, so that
-  // minimum_cone_angle changed nothing; with it, the developable fraction rose on all seven
-  // quality meshes (`developable_approximation_quality`). The paper's runs (a fixed number of
-  // iterations) have convergence_threshold = 0, which the wait does not change.
-  bool converge_only_at_minimum_cone_angle = true;
   // The same bound in the normalised frame (set by `resolve_settings()`).
   double maximum_deviation_normalized = std::numeric_limits<double>::infinity();
 
-  // Choices the paper leaves open; the defaults and their reasons are given in
-  // `Gauss_image_thinning`. They are settings (not named parameters) so that the benchmark can
-  // measure their effect.
-  Face_adjacency adjacency = Face_adjacency::SHARED_VERTEX;
-  bool area_weighted_fit = false;
-
-  // Whether eq. 3 has reached minimum_cone_angle at the 0-based iteration k.
+  // Whether eq. 3 has reached minimum_cone_angle at the 0-based iteration k. The convergence test
+  // waits for it: without the wait, the test stopped runs after 3-15 iterations at 12-23 degrees,
+  // so that minimum_cone_angle changed nothing; with it, the developable fraction rose on all
+  // seven meshes of the benchmark `developable_approximation_quality`. The paper's runs (a fixed
+  // number of iterations) have convergence_threshold = 0, which the wait does not change.
   bool at_minimum_cone_angle(std::size_t k) const
   {
     return initial_cone_angle * std::pow(cone_angle_decay, double(k)) <= minimum_cone_angle;
@@ -127,7 +112,7 @@ Settings settings_from_named_parameters(const NamedParameters& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  namespace np_tags = Developable_approximation::internal_np;
+  namespace np_tags = Developable_common::internal_np;
 
   Settings s;
   s.number_of_iterations = static_cast<long long>(

@@ -11,7 +11,6 @@
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
 
-#include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <Eigen/Core>
@@ -30,12 +29,12 @@ inline void report_normalization(const Normalization& n, Developable_approximati
 }
 
 // Writes `moved` (normalised, in the internal vertex order) into `vpm`, or nothing if a point does
-// not map back to finite user coordinates (then `result` says so). A vertex that did not move
-// (constrained, or no iteration done) keeps its exact point rather than the round trip through
-// the normalised frame.
-template <typename TriangleMesh, typename VertexPointMap, typename VertexIndexMap>
+// not map back to finite user coordinates (then `result` says so). `vertex_of` gives the user's
+// vertex of each internal index. A vertex that did not move (constrained, or no iteration done)
+// keeps its exact point rather than the round trip through the normalised frame.
+template <typename VertexDescriptors, typename VertexPointMap>
 void write_points_back(const std::vector<Eigen::Vector3d>& moved, const Indexed_mesh& mesh,
-                       TriangleMesh& tmesh, const VertexPointMap& vpm, const VertexIndexMap& vertex_index,
+                       const VertexDescriptors& vertex_of, const VertexPointMap& vpm,
                        Developable_approximation_result& result)
 {
   typedef typename boost::property_traits<VertexPointMap>::value_type Point;
@@ -50,12 +49,9 @@ void write_points_back(const std::vector<Eigen::Vector3d>& moved, const Indexed_
       return;
     }
   }
-  for(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v : vertices(tmesh))
-  {
-    const std::size_t i = get(vertex_index, v);
+  for(std::size_t i = 0; i < moved.size(); ++i)
     if(moved[i] != mesh.points[i])
-      put(vpm, v, Point(user_points[i].x(), user_points[i].y(), user_points[i].z()));
-  }
+      put(vpm, vertex_of[i], Point(user_points[i].x(), user_points[i].y(), user_points[i].z()));
 }
 
 } // namespace Developable_approximation

@@ -171,42 +171,71 @@ private:
     return order;
   }
 
+  // A patch while it grows from a seed: its faces in the order they joined, the candidates next to
+  // it (nearest the seed first), its area, perimeter and the angle defects of its inner vertices,
+  // and the wedges it touches (whose marks are cleared when the growth ends).
+  struct Growth
+  {
+    typedef std::pair<double, Index> Candidate; // (distance to the seed, face)
+    std::vector<Index> faces;
+    std::vector<Index> touched_wedges;
+    std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate> > candidates;
+    Eigen::Vector3d center;
+    double signed_defect = 0, absolute_defect = 0;
+    double area = 0, perimeter = 0;
+  };
+
+  // The perimeter of the growing patch once face f has joined it (a side shared with the patch
+  // leaves the border, the others join it).
+  double perimeter_with(const Growth& growth, Index f) const
+  {
+    double perimeter = growth.perimeter;
+    for(int k = 0; k < 3; ++k)
+      perimeter += (!m_input.side_is_cut(f, k) && m_in_growing_patch[m_input.across[f][k]] ? -1. : 1.) *
+                   m_input.edge_length[m_input.edge_of[f][k]];
+    return perimeter;
+  }
+
+  void add_face(Growth& growth, Index f)
+  {
+    growth.faces.push_back(f);
+    growth.area += m_input.area(f);
+    growth.perimeter = perimeter_with(growth, f);
+    m_in_growing_patch[f] = 1;
+    for(Index w : m_input.corner_wedge[f])
+      if(m_faces_in_patch_at[w]++ == 0)
+        growth.touched_wedges.push_back(w);
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index g = m_input.across[f][k];
+      if(!m_input.side_is_cut(f, k) && m_patch_of[g] == no_index && !m_in_growing_patch[g])
+        growth.candidates.emplace((m_input.centroid(g) - growth.center).norm(), g);
+    }
+  }
+
+  void end_growth(const Growth& growth)
+  {
+    for(Index f : growth.faces)
+      m_in_growing_patch[f] = 0;
+    for(Index w : growth.touched_wedges)
+    {
+      m_faces_in_patch_at[w] = 0;
+      m_is_blocked[w] = 0;
+    }
+  }
+
   // Grows a disk from `seed` over unassigned faces, within `share` of the budget; returns its
   // faces in the order they joined.
   std::vector<Index> grow(Index seed, double share)
   {
     const double signed_budget = share * m_signed_budget, absolute_budget = share * m_absolute_budget;
-    std::vector<Index> patch;
-    std::vector<Index> touched_wedges;
-    typedef std::pair<double, Index> Candidate; // (distance to the seed, face)
-    std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate> > candidates;
-    const Eigen::Vector3d center = m_input.centroid(seed);
-    double signed_defect = 0, absolute_defect = 0;
-    double area = 0, perimeter = 0;
-    auto side_length = [&](Index f, int k) { return m_input.edge_length[m_input.edge_of[f][k]]; };
-
-    auto add = [&](Index f) {
-      patch.push_back(f);
-      area += m_input.area(f);
-      for(int k = 0; k < 3; ++k)
-        perimeter += (!m_input.side_is_cut(f, k) && m_in_growing_patch[m_input.across[f][k]] ? -1. : 1.) * side_length(f, k);
-      m_in_growing_patch[f] = 1;
-      for(Index w : m_input.corner_wedge[f])
-        if(m_faces_in_patch_at[w]++ == 0)
-          touched_wedges.push_back(w);
-      for(int k = 0; k < 3; ++k)
-      {
-        const Index g = m_input.across[f][k];
-        if(!m_input.side_is_cut(f, k) && m_patch_of[g] == no_index && !m_in_growing_patch[g])
-          candidates.emplace((m_input.centroid(g) - center).norm(), g);
-      }
-    };
-
-    add(seed);
-    while(!candidates.empty())
+    Growth growth;
+    growth.center = m_input.centroid(seed);
+    add_face(growth, seed);
+    while(!growth.candidates.empty())
     {
-      const Index f = candidates.top().second;
-      candidates.pop();
+      const Index f = growth.candidates.top().second;
+      growth.candidates.pop();
       if(m_in_growing_patch[f])
         continue;
       // Sides shared with the patch (a seam is not shared), and corners already in it.
@@ -228,21 +257,16 @@ private:
         // defects are above the budget) the patch would grow as a tree of triangles, valid but
         // with a seam through every vertex. Keep it compact: perimeter^2 <= 16 (4 pi area), a
         // strip about 60 times longer than wide.
-        double new_perimeter = perimeter;
-        for(int k = 0; k < 3; ++k)
-          new_perimeter += (!m_input.side_is_cut(f, k) && m_in_growing_patch[m_input.across[f][k]] ? -1. : 1.) * side_length(f, k);
-        const double new_area = area + m_input.area(f);
-        if(patch.size() > 4 && new_perimeter * new_perimeter > m_compactness * 4 * CGAL_PI * new_area)
-          continue;
-        add(f);
+        const double new_perimeter = perimeter_with(growth, f), new_area = growth.area + m_input.area(f);
+        if(growth.faces.size() <= 4 || new_perimeter * new_perimeter <= m_compactness * 4 * CGAL_PI * new_area)
+          add_face(growth, f);
         continue;
       }
       if(shared_sides != 2 || corners_in != 3)
         continue; // it would pinch the patch or close a hole
       // Two sides: the corner between them, opposite the free side, becomes an inner vertex (its
       // umbrella closes).
-      const int corner = (free_side + 2) % 3;
-      const Index w = wedges[corner];
+      const Index w = wedges[(free_side + 2) % 3];
       const double defect = m_input.angle_defect[m_input.wedge_vertex[w]];
       if(!m_input.wedge_is_closed[w] || m_faces_in_patch_at[w] + 1 != m_input.wedge_faces[w] ||
          std::abs(defect) > signed_budget)
@@ -253,21 +277,15 @@ private:
         m_is_blocked[w] = 1;
         continue;
       }
-      if(std::abs(signed_defect + defect) > signed_budget || absolute_defect + std::abs(defect) > absolute_budget)
+      if(std::abs(growth.signed_defect + defect) > signed_budget ||
+         growth.absolute_defect + std::abs(defect) > absolute_budget)
         break; // the budget is spent: growing on would only add slits, not area around inner vertices
-      signed_defect += defect;
-      absolute_defect += std::abs(defect);
-      add(f);
+      growth.signed_defect += defect;
+      growth.absolute_defect += std::abs(defect);
+      add_face(growth, f);
     }
-
-    for(Index f : patch)
-      m_in_growing_patch[f] = 0;
-    for(Index w : touched_wedges)
-    {
-      m_faces_in_patch_at[w] = 0;
-      m_is_blocked[w] = 0;
-    }
-    return patch;
+    end_growth(growth);
+    return growth.faces;
   }
 
   // Grows from `seed` and lays the patch flat; while it breaks the bound, grows it again with half

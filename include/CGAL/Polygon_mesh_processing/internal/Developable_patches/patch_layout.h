@@ -15,10 +15,9 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_LAYOUT_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_LAYOUT_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/flat_polygon.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_outline.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/rigid_layout_refinement.h>
 
 #include <Eigen/Core>
@@ -62,14 +61,11 @@ struct Patch_measures
   }
 };
 
-// A patch's local numbering: its vertices (wedges: a vertex on a seam inside the patch is there
-// once per side), and per face the local indices of its corners.
-struct Patch_layout
+// A patch in its local numbering (patch_outline.h), laid flat: a position per local vertex.
+struct Patch_layout : Local_patch
 {
-  std::vector<Index> faces;    // global face indices, the first is the root of the layout
-  std::vector<Index> vertices; // wedge of each local vertex, in order of first appearance
-  std::vector<std::array<Index, 3> > corners;
   std::vector<Eigen::Vector2d> uv; // per local vertex
+  Patch_outline outline;
   Patch_measures measures;
 };
 
@@ -85,35 +81,24 @@ public:
   void lay_out(const std::vector<Index>& patch_faces, Patch_layout& layout) const
   {
     layout = Patch_layout();
-    layout.faces = patch_faces;
-    order_from_middle(layout.faces);
-    number_locally(layout);
-    // (global face, local index), sorted: the patch's faces, looked up by binary search.
-    std::vector<std::pair<Index, Index> > local_faces(layout.faces.size());
-    for(std::size_t i = 0; i < layout.faces.size(); ++i)
-      local_faces[i] = { layout.faces[i], Index(i) };
-    std::sort(local_faces.begin(), local_faces.end());
-    auto local_of = [&](Index f) {
-      const auto it = std::lower_bound(local_faces.begin(), local_faces.end(), std::make_pair(f, Index(0)));
-      return it != local_faces.end() && it->first == f ? it->second : no_index;
-    };
-    // The local index of the face across side k of face f, or no_index if that side is cut (a
-    // border, a seam) or leads out of the patch.
-    auto across_in_patch = [&](Index f, int k) { return m_input.side_is_cut(f, k) ? no_index : local_of(m_input.across[f][k]); };
-
-    std::vector<Index> outline; // local vertices, in order
-    measure_topology(layout, across_in_patch, outline);
+    number_locally(m_input, patch_faces, layout);
+    trace_outline(m_input, layout, layout.outline);
+    Patch_measures& m = layout.measures;
+    m.number_of_faces = layout.faces.size();
+    m.area = layout.outline.area;
+    m.outline_length = layout.outline.length;
+    m.number_of_edges = layout.outline.number_of_edges;
+    m.is_disk = layout.outline.is_disk;
     // Not a disk (a user's patch): no layout can be exact; the isometric one is reported.
-    lay_out_isometrically(layout, across_in_patch);
-    measure_layout(layout, outline);
-    if(!layout.measures.is_disk || layout.measures.makeable(m_maximum_edge_strain) ||
-       !has_inner_vertex(layout, outline))
+    lay_out_isometrically(layout);
+    measure_layout(layout);
+    if(!layout.measures.is_disk || layout.measures.makeable(m_maximum_edge_strain) || !has_inner_vertex(layout))
       return;
 
     Patch_layout arap = layout;
-    if(refine_as_rigidly_as_possible(arap, outline))
+    if(refine_as_rigidly_as_possible(arap))
     {
-      measure_layout(arap, outline);
+      measure_layout(arap);
       const bool arap_makeable = arap.measures.makeable(m_maximum_edge_strain);
       if(arap_makeable || (!layout.measures.makeable(m_maximum_edge_strain) &&
                            arap.measures.max_edge_strain < layout.measures.max_edge_strain))
@@ -122,146 +107,14 @@ public:
   }
 
 private:
-  // Sorted, then the face nearest the middle of the patch first: the breadth-first layout starts
-  // there, so that its paths (and their rounding) stay short.
-  void order_from_middle(std::vector<Index>& faces) const
+  static bool has_inner_vertex(const Patch_layout& layout)
   {
-    std::sort(faces.begin(), faces.end());
-    Eigen::Vector3d middle = Eigen::Vector3d::Zero();
-    for(Index f : faces)
-      middle += m_input.centroid(f);
-    middle /= double(faces.size());
-    std::size_t root = 0;
-    double nearest = std::numeric_limits<double>::infinity();
-    for(std::size_t i = 0; i < faces.size(); ++i)
-    {
-      const double d = (m_input.centroid(faces[i]) - middle).squaredNorm();
-      if(d < nearest)
-      {
-        nearest = d;
-        root = i;
-      }
-    }
-    std::rotate(faces.begin(), faces.begin() + std::ptrdiff_t(root), faces.begin() + std::ptrdiff_t(root) + 1);
-  }
-
-  // Local vertices in order of first appearance in the faces (not by wedge number), so that the
-  // numbering, and the layout, depend only on the patch: the wedges of a disk are the same whether
-  // the other patches' seams are known (unfolding) or not (segmentation).
-  void number_locally(Patch_layout& layout) const
-  {
-    std::vector<std::pair<Index, Index> > first_seen; // (wedge, first corner position)
-    for(std::size_t i = 0; i < layout.faces.size(); ++i)
-      for(int k = 0; k < 3; ++k)
-        first_seen.emplace_back(m_input.corner_wedge[layout.faces[i]][k], Index(3 * i + k));
-    std::sort(first_seen.begin(), first_seen.end());
-    first_seen.erase(std::unique(first_seen.begin(), first_seen.end(),
-                                 [](const std::pair<Index, Index>& a, const std::pair<Index, Index>& b) { return a.first == b.first; }),
-                     first_seen.end());
-    std::vector<std::pair<Index, Index> > by_position(first_seen.size());
-    for(std::size_t j = 0; j < first_seen.size(); ++j)
-      by_position[j] = { first_seen[j].second, first_seen[j].first };
-    std::sort(by_position.begin(), by_position.end());
-    layout.vertices.resize(by_position.size());
-    std::vector<std::pair<Index, Index> > local_of_wedge(by_position.size());
-    for(std::size_t j = 0; j < by_position.size(); ++j)
-    {
-      layout.vertices[j] = by_position[j].second;
-      local_of_wedge[j] = { by_position[j].second, Index(j) };
-    }
-    std::sort(local_of_wedge.begin(), local_of_wedge.end());
-    layout.corners.resize(layout.faces.size());
-    for(std::size_t i = 0; i < layout.faces.size(); ++i)
-      for(int k = 0; k < 3; ++k)
-      {
-        const Index w = m_input.corner_wedge[layout.faces[i]][k];
-        layout.corners[i][k] = std::lower_bound(local_of_wedge.begin(), local_of_wedge.end(),
-                                                std::make_pair(w, Index(0)))->second;
-      }
-  }
-
-  // A disk: connected through its inner edges, V - E + F = 1, and one border loop that passes
-  // each of its vertices once.
-  template <typename AcrossInPatch>
-  void measure_topology(Patch_layout& layout, const AcrossInPatch& across_in_patch, std::vector<Index>& outline) const
-  {
-    Patch_measures& m = layout.measures;
-    m.number_of_faces = layout.faces.size();
-    const std::size_t nv = layout.vertices.size();
-    std::vector<Index> next_on_border(nv, no_index);
-    bool border_vertex_twice = false;
-    std::size_t border_edges = 0, inner_sides = 0;
-    for(std::size_t i = 0; i < layout.faces.size(); ++i)
-    {
-      const Index f = layout.faces[i];
-      m.area += m_input.area(f);
-      for(int k = 0; k < 3; ++k)
-      {
-        if(across_in_patch(f, k) != no_index)
-        {
-          ++inner_sides;
-          continue;
-        }
-        ++border_edges;
-        m.outline_length += m_input.edge_length[m_input.edge_of[f][k]];
-        const Index from = layout.corners[i][k];
-        if(next_on_border[from] != no_index)
-          border_vertex_twice = true;
-        next_on_border[from] = layout.corners[i][(k + 1) % 3];
-      }
-    }
-    const std::size_t ne = border_edges + inner_sides / 2;
-    const bool euler_disk = nv + layout.faces.size() == ne + 1;
-
-    outline.clear();
-    if(border_edges > 0 && !border_vertex_twice)
-    {
-      Index start = no_index;
-      for(Index v = 0; v < nv && start == no_index; ++v)
-        if(next_on_border[v] != no_index)
-          start = v;
-      Index v = start;
-      do
-      {
-        outline.push_back(v);
-        v = next_on_border[v];
-      } while(v != no_index && v != start && outline.size() <= border_edges);
-      if(v != start)
-        outline.clear();
-    }
-    const bool one_loop = !outline.empty() && outline.size() == border_edges;
-    m.number_of_edges = ne;
-    m.is_disk = euler_disk && one_loop && connected(layout, across_in_patch);
-  }
-
-  template <typename AcrossInPatch>
-  bool connected(const Patch_layout& layout, const AcrossInPatch& across_in_patch) const
-  {
-    std::vector<Index> reached{ 0 }; // local indices
-    std::vector<char> seen(layout.faces.size(), 0);
-    seen[0] = 1;
-    for(std::size_t i = 0; i < reached.size(); ++i)
-      for(int k = 0; k < 3; ++k)
-      {
-        const Index j = across_in_patch(layout.faces[reached[i]], k);
-        if(j != no_index && !seen[j])
-        {
-          seen[j] = 1;
-          reached.push_back(j);
-        }
-      }
-    return reached.size() == layout.faces.size();
-  }
-
-  bool has_inner_vertex(const Patch_layout& layout, const std::vector<Index>& outline) const
-  {
-    return layout.vertices.size() > outline.size();
+    return layout.vertices.size() > layout.outline.sides.size();
   }
 
   // Breadth-first from the first face; each new triangle keeps its 3D shape, hinged on the edge
   // it shares with the triangle it is reached from.
-  template <typename AcrossInPatch>
-  void lay_out_isometrically(Patch_layout& layout, const AcrossInPatch& across_in_patch) const
+  void lay_out_isometrically(Patch_layout& layout) const
   {
     const std::size_t nf = layout.faces.size();
 
@@ -292,7 +145,7 @@ private:
         const Index fi = layout.faces[i];
         for(int k = 0; k < 3; ++k)
         {
-          const Index j = across_in_patch(fi, k);
+          const Index j = layout.across_in_patch(m_input, fi, k);
           if(j == no_index || reached[j])
             continue;
           reached[j] = 1;
@@ -328,7 +181,7 @@ private:
     placed[c] = 1;
   }
 
-  bool refine_as_rigidly_as_possible(Patch_layout& layout, const std::vector<Index>& outline) const
+  bool refine_as_rigidly_as_possible(Patch_layout& layout) const
   {
     std::vector<Eigen::Vector3d> points(layout.vertices.size());
     for(std::size_t v = 0; v < points.size(); ++v)
@@ -336,7 +189,7 @@ private:
     Patch_layout trial = layout;
     auto good_enough = [&](const std::vector<Eigen::Vector2d>& uv) {
       trial.uv = uv;
-      measure_layout(trial, outline);
+      measure_layout(trial);
       return trial.measures.makeable(m_maximum_edge_strain);
     };
     if(!refine_rigidly(points, layout.corners, layout.uv, 100, good_enough))
@@ -351,7 +204,7 @@ private:
     return u.x() * w.y() - u.y() * w.x();
   }
 
-  void measure_layout(Patch_layout& layout, const std::vector<Index>& outline) const
+  void measure_layout(Patch_layout& layout) const
   {
     Patch_measures& m = layout.measures;
     if(m.method == Layout_method::NONE)
@@ -394,20 +247,20 @@ private:
     }
     m.max_edge_strain = std::isfinite(worst) ? worst : std::numeric_limits<double>::infinity();
     m.rms_edge_strain = count > 0 ? std::sqrt(sum_of_squares / double(count)) : 0.;
-    m.outline_is_simple = outline_is_simple(layout, outline);
+    m.outline_is_simple = outline_is_simple(layout);
   }
 
-  // CGAL's test with exact predicates, on the border loop traced by measure_topology().
-  static bool outline_is_simple(const Patch_layout& layout, const std::vector<Index>& outline)
+  // On the border loop traced by trace_outline().
+  static bool outline_is_simple(const Patch_layout& layout)
   {
-    typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
-    if(outline.size() < 3)
-      return false;
-    std::vector<Kernel::Point_2> polygon;
-    polygon.reserve(outline.size());
-    for(Index v : outline)
-      polygon.emplace_back(layout.uv[v].x(), layout.uv[v].y());
-    return CGAL::is_simple_2(polygon.begin(), polygon.end(), Kernel());
+    Developable_common::Polyline_2d polygon;
+    polygon.reserve(layout.outline.sides.size());
+    for(std::size_t i = 0; i < layout.outline.sides.size(); ++i)
+    {
+      const Eigen::Vector2d& q = layout.uv[layout.outline.vertex(layout, i)];
+      polygon.push_back({ { q.x(), q.y() } });
+    }
+    return Developable_common::is_simple_polygon(polygon);
   }
 
   const Patch_input& m_input;

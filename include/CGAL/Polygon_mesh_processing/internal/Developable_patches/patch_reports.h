@@ -9,7 +9,8 @@
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_REPORTS_H
 
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/input_checks.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout.h>
 
@@ -22,28 +23,24 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_patches {
 
-inline bool refuse(Developable_patches_result& result, Developable_approximation_status status,
-                   const std::string& message)
-{
-  result.status = status;
-  result.message = message;
-  return false;
-}
-
-// The mesh checks of developable_approximation() (empty, structure, triangles, finite
-// coordinates), and the strain bound.
-template <typename TriangleMesh, typename VertexPointMap, typename GeomTraits>
+// The strain bound, the mesh (a valid triangle mesh with finite coordinates) and the face index
+// map, whose order `faces_in_order` receives.
+template <typename TriangleMesh, typename VertexPointMap, typename GeomTraits, typename NamedParameters>
 bool check_patch_input(const TriangleMesh& tmesh, const VertexPointMap& vpm, const GeomTraits& gt,
-                       double maximum_edge_strain, Developable_patches_result& result)
+                       double maximum_edge_strain, const NamedParameters& np,
+                       std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& faces_in_order,
+                       Developable_patches_result& result)
 {
   result.maximum_edge_strain = maximum_edge_strain;
   if(!(maximum_edge_strain > 0 && maximum_edge_strain < 1))
-    return refuse(result, Developable_approximation_status::INVALID_PARAMETER,
-                  "named parameter maximum_edge_strain must be in (0, 1), got " + std::to_string(maximum_edge_strain));
-  Developable_approximation_result mesh_check;
-  if(!Developable_approximation::check_input_mesh(tmesh, vpm, gt, mesh_check))
-    return refuse(result, mesh_check.status, mesh_check.message);
-  return true;
+    return Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER,
+                                      "named parameter maximum_edge_strain must be in (0, 1), got " +
+                                        std::to_string(maximum_edge_strain));
+  if(!Developable_common::check_mesh<Developable_common::Faces_accepted::TRIANGLES>(tmesh, vpm, gt, "mesh", result))
+    return false;
+  std::string error;
+  return Developable_common::faces_in_index_order(tmesh, np, faces_in_order, error) ||
+         Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
 }
 
 inline Developable_patch_report report_of(const Patch_measures& m, double maximum_edge_strain)

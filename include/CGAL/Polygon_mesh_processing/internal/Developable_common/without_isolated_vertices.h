@@ -3,13 +3,13 @@
 //
 // A read-only view of a halfedge graph without its isolated vertices (vertices without incident
 // halfedge), so that CGAL::is_valid_polygon_mesh() can check the rest of a mesh that has some.
-// CGAL 5.5 counts an isolated vertex as invalid, CGAL 6 does not; the method ignores such vertices
+// CGAL 5.5 counts an isolated vertex as invalid, CGAL 6 does not; the package ignores such vertices
 // (they keep their point), so the view gives the same answer with both. Every other function is
 // the graph's own: the view changes what vertices() lists and nothing else. A halfedge that still
 // points to a hidden vertex is caught by CGAL's count of the halfedges around the listed vertices.
 
-#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_WITHOUT_ISOLATED_VERTICES_H
-#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_WITHOUT_ISOLATED_VERTICES_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_WITHOUT_ISOLATED_VERTICES_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_WITHOUT_ISOLATED_VERTICES_H
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Iterator_range.h>
@@ -22,7 +22,7 @@
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Developable_approximation {
+namespace Developable_common {
 
 template <typename Graph>
 struct Without_isolated_vertices
@@ -41,7 +41,7 @@ struct Has_incident_halfedge
   }
 };
 
-} // namespace Developable_approximation
+} // namespace Developable_common
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
@@ -49,12 +49,12 @@ struct Has_incident_halfedge
 namespace boost {
 
 template <typename Graph>
-struct graph_traits<CGAL::Polygon_mesh_processing::internal::Developable_approximation::
+struct graph_traits<CGAL::Polygon_mesh_processing::internal::Developable_common::
                       Without_isolated_vertices<Graph> >
   : public graph_traits<Graph>
 {
   typedef boost::filter_iterator<
-    CGAL::Polygon_mesh_processing::internal::Developable_approximation::Has_incident_halfedge<Graph>,
+    CGAL::Polygon_mesh_processing::internal::Developable_common::Has_incident_halfedge<Graph>,
     typename graph_traits<Graph>::vertex_iterator> vertex_iterator;
 };
 
@@ -63,7 +63,7 @@ struct graph_traits<CGAL::Polygon_mesh_processing::internal::Developable_approxi
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Developable_approximation {
+namespace Developable_common {
 
 template <typename Graph>
 CGAL::Iterator_range<typename boost::graph_traits<Without_isolated_vertices<Graph> >::vertex_iterator>
@@ -82,24 +82,24 @@ auto edges(const Without_isolated_vertices<Graph>& view) { return edges(view.gra
 template <typename Graph>
 auto faces(const Without_isolated_vertices<Graph>& view) { return faces(view.graph); }
 
-#define CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(function, descriptor)                                      \
+#define CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(function, descriptor)                                      \
   template <typename Graph>                                                                        \
   auto function(typename boost::graph_traits<Graph>::descriptor d,                                 \
                 const Without_isolated_vertices<Graph>& view)                                      \
   {                                                                                                \
     return function(d, view.graph);                                                                \
   }
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(next, halfedge_descriptor)
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(prev, halfedge_descriptor)
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(opposite, halfedge_descriptor)
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(target, halfedge_descriptor)
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(source, halfedge_descriptor)
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(edge, halfedge_descriptor)
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(face, halfedge_descriptor)
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(halfedge, vertex_descriptor)
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(halfedge, edge_descriptor)
-CGAL_DEVELOPABLE_FORWARD_TO_GRAPH(halfedge, face_descriptor)
-#undef CGAL_DEVELOPABLE_FORWARD_TO_GRAPH
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(next, halfedge_descriptor)
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(prev, halfedge_descriptor)
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(opposite, halfedge_descriptor)
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(target, halfedge_descriptor)
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(source, halfedge_descriptor)
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(edge, halfedge_descriptor)
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(face, halfedge_descriptor)
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(halfedge, vertex_descriptor)
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(halfedge, edge_descriptor)
+CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH(halfedge, face_descriptor)
+#undef CGAL_DEVELOPABLE_COMMON_FORWARD_TO_GRAPH
 
 // CGAL::is_valid_polygon_mesh() on the mesh without its isolated vertices.
 template <typename PolygonMesh>
@@ -108,9 +108,9 @@ bool is_valid_polygon_mesh_but_isolated_vertices(const PolygonMesh& pmesh)
   return CGAL::is_valid_polygon_mesh(Without_isolated_vertices<PolygonMesh>(pmesh));
 }
 
-} // namespace Developable_approximation
+} // namespace Developable_common
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_WITHOUT_ISOLATED_VERTICES_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_WITHOUT_ISOLATED_VERTICES_H

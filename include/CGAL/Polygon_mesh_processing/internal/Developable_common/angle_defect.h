@@ -2,12 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The angle defect 2 pi - (sum of the corner angles) at each interior vertex of a polygon mesh,
-// the discrete Gauss curvature by which developability is measured. Interior means: with an
+// the discrete Gauss curvature by which developability is measured (angle_defects()) and by which
+// the pieces decide where a patch may grow (segment_developable_patches()). Interior means: with an
 // incident face, no border halfedge around it, and one umbrella of faces (a non-manifold vertex,
 // where the halfedge structure holds one, has several; its angle sum means nothing).
 
-#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABILITY_MEASURES_VERTEX_ANGLE_DEFECTS_H
-#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABILITY_MEASURES_VERTEX_ANGLE_DEFECTS_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_ANGLE_DEFECT_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_ANGLE_DEFECT_H
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -20,9 +21,10 @@
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Developability_measures {
+namespace Developable_common {
 
-// Calls visit(v, 2 pi - angle sum) for each interior vertex v, in the order of vertices(pmesh).
+// Calls visit(v, i, 2 pi - angle sum) for each interior vertex v, in the order of vertices(pmesh);
+// i is the position of v in that order.
 // Preconditions: a valid polygon mesh (walks around vertices must end).
 template <typename PolygonMesh, typename VertexPointMap, typename GeomTraits, typename Visit>
 void for_each_interior_angle_defect(const PolygonMesh& pmesh, const VertexPointMap& vpm,
@@ -53,8 +55,10 @@ void for_each_interior_angle_defect(const PolygonMesh& pmesh, const VertexPointM
                    CGAL::to_double(z(q)) - CGAL::to_double(z(p)) };
   };
 
+  std::size_t position = 0;
   for(vertex_descriptor v : vertices(pmesh))
   {
+    const std::size_t i = position++;
     if(halfedge(v, pmesh) == Graph_traits::null_halfedge()) // isolated
       continue;
     double angle_sum = 0;
@@ -75,13 +79,13 @@ void for_each_interior_angle_defect(const PolygonMesh& pmesh, const VertexPointM
       angle_sum += std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), a.x * b.x + a.y * b.y + a.z * b.z);
     }
     if(interior && around == get(pointing_to, v))
-      visit(v, 2 * CGAL_PI - angle_sum);
+      visit(v, i, 2 * CGAL_PI - angle_sum);
   }
 }
 
-} // namespace Developability_measures
+} // namespace Developable_common
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABILITY_MEASURES_VERTEX_ANGLE_DEFECTS_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_ANGLE_DEFECT_H

@@ -1,0 +1,162 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The parameters of write_cut_pattern(), read from its named parameters and checked: in mesh
+// units as the user gave them, then again once converted to the pattern's unit (a huge unit can
+// turn a finite sheet into an infinite one), before anything else is computed.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_OPTIONS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_OPTIONS_H
+
+#include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Cut_pattern {
+
+enum class Pattern_format
+{
+  SVG,
+  DXF
+};
+
+// In mesh units, as the named parameters give them.
+struct Pattern_parameters
+{
+  double unit_in_mm = 1;
+  double sheet_width = 0, sheet_height = 0;
+  double seam_allowance = 0;
+  double glue_tab_width = 0;
+  double piece_spacing = -1; // not given: 0.5 % of the sheet's shorter side
+};
+
+// In the pattern's unit, as the pattern is made.
+struct Pattern_options
+{
+  std::string unit;               // "mm", "cm", "m" or "in"
+  double sheet_width = 0, sheet_height = 0; // 0: one sheet sized to the pieces
+  double seam_allowance = 0;
+  double glue_tab_width = 0;
+  double piece_spacing = 0;
+};
+
+template <typename NamedParameters>
+Pattern_parameters pattern_parameters(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace np_tags = Developable_common::internal_np;
+  Pattern_parameters p;
+  p.unit_in_mm = choose_parameter(get_parameter(np, np_tags::length_unit_in_millimeters), p.unit_in_mm);
+  p.sheet_width = choose_parameter(get_parameter(np, np_tags::sheet_width), p.sheet_width);
+  p.sheet_height = choose_parameter(get_parameter(np, np_tags::sheet_height), p.sheet_height);
+  p.seam_allowance = choose_parameter(get_parameter(np, np_tags::seam_allowance), p.seam_allowance);
+  p.glue_tab_width = choose_parameter(get_parameter(np, np_tags::glue_tab_width), p.glue_tab_width);
+  p.piece_spacing = choose_parameter(get_parameter(np, np_tags::piece_spacing), p.piece_spacing);
+  return p;
+}
+
+// Why the sizes are out of range ("" if they are not): `where` says in which units.
+inline std::string invalid_size(const Pattern_options& o, double spacing, const std::string& where)
+{
+  auto finite = [](double x) { return std::isfinite(x); };
+  if(!(o.sheet_width >= 0) || !(o.sheet_height >= 0) || !finite(o.sheet_width) || !finite(o.sheet_height) ||
+     (o.sheet_width > 0) != (o.sheet_height > 0))
+    return "named parameters sheet_width and sheet_height must be both > 0 (or both 0: one sheet that holds all) and "
+           "finite " + where;
+  if(!(o.seam_allowance >= 0) || !finite(o.seam_allowance))
+    return "named parameter seam_allowance must be >= 0 and finite " + where;
+  if(!(o.glue_tab_width >= 0) || !finite(o.glue_tab_width))
+    return "named parameter glue_tab_width must be >= 0 and finite " + where;
+  if(spacing != -1. && (!(spacing >= 0) || !finite(spacing)))
+    return "named parameter piece_spacing must be >= 0 and finite " + where;
+  return "";
+}
+
+// The file's format from its extension, the pattern's unit, and the sizes in it; `scale` is the
+// length of a mesh unit in the pattern's unit. Returns false, with `result` set, if anything is
+// out of range.
+inline bool make_pattern_options(const std::string& filename, const Pattern_parameters& p, Pattern_format& format,
+                                 Pattern_options& options, double& scale, Cut_pattern_result& result)
+{
+  using Developable_common::refuse;
+  const std::string extension = filename.size() >= 4 ? filename.substr(filename.size() - 4) : std::string();
+  if(extension == ".svg" || extension == ".SVG")
+    format = Pattern_format::SVG;
+  else if(extension == ".dxf" || extension == ".DXF")
+    format = Pattern_format::DXF;
+  else
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
+                  "the cut pattern's file name must end in .svg or .dxf, got \"" + filename + "\"");
+  if(!(p.unit_in_mm > 0) || !std::isfinite(p.unit_in_mm))
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
+                  "named parameter length_unit_in_millimeters must be > 0 and finite");
+  Pattern_options given;
+  given.sheet_width = p.sheet_width;
+  given.sheet_height = p.sheet_height;
+  given.seam_allowance = p.seam_allowance;
+  given.glue_tab_width = p.glue_tab_width;
+  std::string invalid = invalid_size(given, p.piece_spacing, "(in mesh units)");
+  if(invalid.empty() && p.seam_allowance > 0 && p.glue_tab_width > 0)
+    invalid = "a seam allowance and glue tabs exclude each other: give one of seam_allowance, glue_tab_width";
+  if(!invalid.empty())
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
+#ifndef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
+  if(format == Pattern_format::DXF)
+    return refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
+                  "DXF output needs dxflib (Debian: libdxflib-dev): link CGAL::Developable_approximation found with it, "
+                  "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB and link -ldxflib");
+#endif
+
+  // A named unit writes the file in it; any other length writes millimetres.
+  options.unit = "mm";
+  scale = p.unit_in_mm;
+  for(const auto& named : { std::make_pair(1., "mm"), std::make_pair(10., "cm"), std::make_pair(1000., "m"),
+                            std::make_pair(25.4, "in") })
+    if(p.unit_in_mm == named.first)
+    {
+      options.unit = named.second;
+      scale = 1;
+    }
+  options.sheet_width = scale * p.sheet_width;
+  options.sheet_height = scale * p.sheet_height;
+  options.seam_allowance = scale * p.seam_allowance;
+  options.glue_tab_width = scale * p.glue_tab_width;
+  const double spacing = p.piece_spacing >= 0 ? scale * p.piece_spacing : -1.;
+  invalid = invalid_size(options, spacing, "once converted to " + options.unit + " (length_unit_in_millimeters)");
+  if(!invalid.empty())
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
+  options.piece_spacing = spacing >= 0 ? spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
+  return true;
+}
+
+// Without a sheet nor a spacing given, the spacing is 0.5 % of the square root of the pieces' area.
+inline void default_spacing_without_sheet(const Pattern_parameters& p, const std::vector<Flat_piece>& pieces,
+                                          Pattern_options& options)
+{
+  if(p.piece_spacing >= 0 || options.sheet_width > 0)
+    return;
+  double area = 0;
+  for(const Flat_piece& piece : pieces)
+    area += std::abs(signed_area(piece.outline));
+  options.piece_spacing = 0.005 * std::sqrt(area);
+}
+
+} // namespace Cut_pattern
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_OPTIONS_H
