@@ -26,14 +26,16 @@ create_single_source_cgal_program("developable_cut_pattern_example.cpp")
 target_link_libraries(developable_cut_pattern_example PRIVATE CGAL::Developable_approximation)
 
 find_package(Boost QUIET COMPONENTS program_options)
-if(NOT TARGET Boost::program_options)
+find_package(nlohmann_json 3 QUIET)
+if(NOT TARGET Boost::program_options OR NOT TARGET nlohmann_json::nlohmann_json)
   message(STATUS "NOTICE: the command-line program needs Boost.Program_options (Debian: "
-                 "libboost-program-options-dev) and will not be built.")
+                 "libboost-program-options-dev) and nlohmann's JSON (nlohmann-json3-dev) and will not be built.")
   return()
 endif()
 create_single_source_cgal_program("developable_approximation_cli.cpp")
 set_target_properties(developable_approximation_cli PROPERTIES OUTPUT_NAME developable_approximation)
-target_link_libraries(developable_approximation_cli PRIVATE CGAL::Developable_approximation Boost::program_options)
+target_link_libraries(developable_approximation_cli PRIVATE CGAL::Developable_approximation Boost::program_options
+                      nlohmann_json::nlohmann_json)
 
 # Tests of the programs on CGAL's demo data (as part of the package's test suite, or with
 # -DBUILD_TESTING=ON when this folder is built on its own).
@@ -57,51 +59,82 @@ add_test(NAME example_developable_approximation_constrained_polyhedron
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME cli_runs_on_default_mesh COMMAND ${cli} --quiet --iterations 5
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-# The quality preset keeps every vertex within 1.2 % of the diagonal; the summary says so.
-add_test(NAME cli_quality_preset COMMAND ${cli} --quality --iterations 10 "${meshes}/elephant.off"
+# The quality preset keeps every vertex within 1.2 % of the diagonal; the summary says so, and with
+# --hausdorff gives the measured Hausdorff distance too.
+add_test(NAME cli_quality_preset COMMAND ${cli} --quality --hausdorff --iterations 10 "${meshes}/elephant.off"
                                          "${CMAKE_CURRENT_BINARY_DIR}/cli_quality.off"
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-set_tests_properties(cli_quality_preset PROPERTIES PASS_REGULAR_EXPRESSION "largest deviation from the input")
-# The pieces of the result: every one within the strain bound, the files written.
+set_tests_properties(cli_quality_preset PROPERTIES PASS_REGULAR_EXPRESSION
+                     "largest deviation from the input [^\n]*(0\\.[0-9]+|1\\.[01][0-9]*|1\\.200)% of the bounding-box diagonal[^\n]*\n  Hausdorff distance to the input [0-9.e-]+ \\([^\n]*within")
+# The pieces of the result: every one within the strain bound, the files written (listed on stdout
+# once all are).
 add_test(NAME cli_pieces COMMAND ${cli} --quiet --iterations 5 --patches cli_patches.ply --pieces cli_pieces.obj
                                  "${meshes}/fandisk.off" cli_pieces.off
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_pieces PROPERTIES PASS_REGULAR_EXPRESSION
-                     "area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_patches\\.ply[^\n]*\nWrote [^\n]*cli_pieces\\.obj")
+                     "area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_pieces\\.off\nWrote [^\n]*cli_patches\\.ply\nWrote [^\n]*cli_patches\\.polylines\\.txt\nWrote [^\n]*cli_pieces\\.obj\n")
 # The cut patterns of the result: SVG with glue tabs (fandisk taken as metres, one sheet that holds
 # all), DXF with an allowance on given sheets; the summary reports them.
 add_test(NAME cli_pattern_svg COMMAND ${cli} --quiet --iterations 5 --pattern cli_pattern.svg --unit m --tabs
                                       "${meshes}/fandisk.off" cli_pattern.off
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_pattern_svg PROPERTIES PASS_REGULAR_EXPRESSION
-                     "Pattern: [0-9]+ pieces on 1 sheet[^\n]*[1-9][0-9]* tabs[^\n]*\nWrote [^\n]*cli_pattern\.svg")
+                     "Pattern: [0-9]+ pieces on 1 sheet[^\n]*[1-9][0-9]* tabs[^\n]*\nWrote [^\n]*cli_pattern\\.off\nWrote [^\n]*cli_pattern\\.svg\n")
 if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
   add_test(NAME cli_pattern_dxf COMMAND ${cli} --quiet --iterations 5 --pattern cli_pattern.dxf --unit m --sheet 1.2x0.8
                                         --allowance 0.01 "${meshes}/fandisk.off" cli_pattern_dxf.off
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(cli_pattern_dxf PROPERTIES PASS_REGULAR_EXPRESSION
-                       "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 1\\.2 x 0\\.8 m[^\n]*\nWrote [^\n]*cli_pattern\.dxf")
+                       "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 1\\.2 x 0\\.8 m[^\n]*\nWrote [^\n]*cli_pattern_dxf\\.off\nWrote [^\n]*cli_pattern\\.dxf\n")
 endif()
-# A sheet smaller than a piece is found once the pieces are known: the error names the piece.
+# A sheet smaller than a piece is found once the pieces are known, after the whole computation:
+# the error names the piece, and no output is left, not even the mesh (all are written at the end).
+set(small_sheet_outputs "${CMAKE_CURRENT_BINARY_DIR}/cli_pattern_small.off,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.svg,${CMAKE_CURRENT_BINARY_DIR}/small_sheet_pieces.obj,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.json")
 add_test(NAME cli_pattern_sheet_smaller_than_a_piece
-         COMMAND ${cli} --quiet --iterations 2 --pattern small_sheet.svg --unit m --sheet 0.01x0.01
-                 "${meshes}/fandisk.off" cli_pattern_small.off
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DEXIT_CODE=1 -DTIMEOUT=600 -DOUTPUT=${small_sheet_outputs}
+                 "-DARGS=--quiet,--iterations,2,--pattern,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.svg,--pieces,${CMAKE_CURRENT_BINARY_DIR}/small_sheet_pieces.obj,--report,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.json,--unit,m,--sheet,0.01x0.01,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/cli_pattern_small.off"
+                 "-DMESSAGE=cannot write the cut pattern [^ ]*small_sheet\\.svg: piece [0-9]+ \\([^)]*\\) does not fit on a 0\\.01 m x 0\\.01 m sheet"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake")
+# A valid OFF file with a non-manifold vertex (two octahedra with one vertex in common), which
+# CGAL::IO::read_polygon_mesh() refuses: read as a polygon soup, repaired (stderr says so), run.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/non_manifold_vertex.off"
+     "OFF\n11 16 0\n0 0 0\n0 0 2\n1 0 1\n0 1 1\n-1 0 1\n0 -1 1\n0 0 -2\n1 0 -1\n0 1 -1\n-1 0 -1\n0 -1 -1\n"
+     "3 1 2 3\n3 1 3 4\n3 1 4 5\n3 1 5 2\n3 0 3 2\n3 0 4 3\n3 0 5 4\n3 0 2 5\n"
+     "3 0 7 8\n3 0 8 9\n3 0 9 10\n3 0 10 7\n3 6 8 7\n3 6 9 8\n3 6 10 9\n3 6 7 10\n")
+add_test(NAME cli_non_manifold_vertex COMMAND ${cli} --quiet --iterations 3 "${CMAKE_CURRENT_BINARY_DIR}/non_manifold_vertex.off"
+                                              "${CMAKE_CURRENT_BINARY_DIR}/cli_non_manifold_vertex.off")
+set_tests_properties(cli_non_manifold_vertex PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Repaired [^\n]*non_manifold_vertex\\.off, which is not a valid polygon mesh as written: read it as a polygon soup of 11 points and 16 polygons, then 1 non-manifold vertex duplicated \\(1 vertex added\\)\nRead [^\n]*: 12 vertices, 16 faces\n.*Done: 3 iterations.*\nWrote [^\n]*cli_non_manifold_vertex\\.off\n")
+# --report: the figures of the summary as JSON, checked by Python's JSON parser, in a file whose
+# name needs escaping in JSON (a quote and a backslash).
+set(cli_report "${CMAKE_CURRENT_BINARY_DIR}/cli_report_\"quoted\"\\.json")
+add_test(NAME cli_report COMMAND ${cli} --quiet --iterations 3 --pieces cli_report_pieces.obj --report "${cli_report}"
+                                 "${meshes}/fandisk.off" cli_report.off
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-set_tests_properties(cli_pattern_sheet_smaller_than_a_piece PROPERTIES PASS_REGULAR_EXPRESSION
-                     "developable_approximation: cannot write the cut pattern small_sheet\\.svg: piece [0-9]+ \\([^)]*\\) does not fit on a 0\\.01 m x 0\\.01 m sheet")
-# The defaults of --help are the library's, and the default output is <input stem>_developable.off.
+set_tests_properties(cli_report PROPERTIES FIXTURES_SETUP cli_report_file PASS_REGULAR_EXPRESSION
+                     "Wrote [^\n]*cli_report_\"quoted\"\\\\\\.json\n")
+find_program(PYTHON3_EXECUTABLE python3)
+if(PYTHON3_EXECUTABLE)
+  add_test(NAME cli_report_is_json COMMAND "${PYTHON3_EXECUTABLE}" -m json.tool "${cli_report}")
+  set_tests_properties(cli_report_is_json PROPERTIES FIXTURES_REQUIRED cli_report_file PASS_REGULAR_EXPRESSION
+                       "\"iterations\": 3,.*\"converged\": (true|false),.*\"hausdorff_distance\": {\n *\"measured\": false,\n *\"at_most\": [0-9].*\"angle_defects\": {\n *\"input\": {\n *\"status\": \"success\",.*\"developable_fraction\": .*\"pieces\": {\n *\"number\": [1-9].*\"pattern\": null,\n *\"written\": \\[\n *\"[^\n]*cli_report\\.off\",\n *\"[^\n]*cli_report_pieces\\.obj\",\n *\"[^\n]*cli_report_\\\\\"quoted\\\\\"\\\\\\\\\\.json\"\n *\\]\n}")
+endif()
+# The defaults of --help are the library's, and the default output is <input stem>_developable.off;
+# the runs also check where their lines go (the summary on stdout, the progress on stderr).
 add_test(NAME cli_help_defaults_are_the_library_defaults
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DMESH=${meshes}/helmet.off
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_help_defaults
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/check_help_defaults.cmake")
-# Each failure: its exit code, one line naming the problem, no output file left. The bad outputs
-# come with a huge iteration count: check_failed_run.cmake allows 10 s, so they must be found
-# before the computation.
+# Each failure: its exit code, one line naming the problem, nothing on stdout, no output file left.
+# The bad outputs come with a huge iteration count: check_failed_run.cmake allows 10 s, so they must
+# be found before the computation. A file of an option with a wrong extension is a bad command line.
 set(cli_output "${CMAKE_CURRENT_BINARY_DIR}/cli_test_output.off")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off" "this is not an OFF file\n")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.obj" "this is not an OBJ file\n")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/mesh.unknown" "OFF\n0 0 0\n")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/no_face.off" "OFF\n0 0 0\n")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/index_out_of_range.off" "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/truncated.off" "OFF\n3 1 0\n0 0 0\n1 0 0\n")
 # name|expected exit code|arguments separated by commas (a CMake list would split the entries)
 # [|regular expression the error line must match].
 set(cli_failures
@@ -115,9 +148,10 @@ set(cli_failures
   "zero_deviation|2|--max-deviation,0,${meshes}/fandisk.off,${cli_output}|maximum_deviation"
   "negative_input_weight|2|--lambda-input,-1,${meshes}/fandisk.off,${cli_output}|input_position_weight"
   "zero_strain|2|--max-strain,0,${meshes}/fandisk.off,${cli_output}|--max-strain"
-  "patches_not_ply|1|--iterations,100000,--patches,${CMAKE_CURRENT_BINARY_DIR}/patches.txt,${meshes}/fandisk.off,${cli_output}|extension must be .ply"
-  "pieces_not_obj|1|--iterations,100000,--pieces,${CMAKE_CURRENT_BINARY_DIR}/pieces.off,${meshes}/fandisk.off,${cli_output}|extension must be .obj"
-  "pattern_not_svg_or_dxf|1|--iterations,100000,--pattern,${CMAKE_CURRENT_BINARY_DIR}/pattern.pdf,${meshes}/fandisk.off,${cli_output}|extension must be .svg"
+  "patches_not_ply|2|--iterations,100000,--patches,${CMAKE_CURRENT_BINARY_DIR}/patches.txt,${meshes}/fandisk.off,${cli_output}|--patches [^ ]*patches\\.txt: the extension must be \\.ply \\(try --help\\)$"
+  "pieces_not_obj|2|--iterations,100000,--pieces,${CMAKE_CURRENT_BINARY_DIR}/pieces.off,${meshes}/fandisk.off,${cli_output}|--pieces [^ ]*pieces\\.off: the extension must be \\.obj \\(try --help\\)$"
+  "report_not_json|2|--iterations,100000,--report,${CMAKE_CURRENT_BINARY_DIR}/report.txt,${meshes}/fandisk.off,${cli_output}|--report [^ ]*report\\.txt: the extension must be \\.json \\(try --help\\)$"
+  "same_file_for_two_outputs|2|--iterations,100000,--pieces,${CMAKE_CURRENT_BINARY_DIR}/pieces.obj,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/pieces.obj|is given for two outputs"
   "pattern_unwritable|1|--iterations,100000,--pattern,/nonexistent/folder/pattern.svg,${meshes}/fandisk.off,${cli_output}|does not exist"
   "bad_sheet|2|--sheet,0x400,${meshes}/fandisk.off,${cli_output}|--sheet"
   "bad_unit|2|--unit,furlong,${meshes}/fandisk.off,${cli_output}|--unit"
@@ -125,7 +159,9 @@ set(cli_failures
   "missing_file|1|/nonexistent/mesh.off,${cli_output}"
   "directory|1|${CMAKE_CURRENT_BINARY_DIR},${cli_output}"
   "unknown_input_format|1|${CMAKE_CURRENT_BINARY_DIR}/mesh.unknown,${cli_output}"
-  "wrong_format|1|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off,${cli_output}"
+  "wrong_format|1|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off,${cli_output}|not_a_mesh\\.off: not a valid OFF file: no OFF header"
+  "index_out_of_range|1|${CMAKE_CURRENT_BINARY_DIR}/index_out_of_range.off,${cli_output}|index_out_of_range\\.off: not a valid OFF file: face 0 \\(of 1\\): vertex index 7 is out of range \\(the 3 vertices are numbered from 0\\)$"
+  "truncated_off|1|${CMAKE_CURRENT_BINARY_DIR}/truncated.off,${cli_output}|truncated\\.off: not a valid OFF file: vertex 2 \\(of 3\\): missing, or not numbers$"
   "message_of_cgal_on_the_same_line|1|${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.obj,${cli_output}|\\([Ee]rror: unrecognized line: this\\)$"
   "no_face|1|${CMAKE_CURRENT_BINARY_DIR}/no_face.off,${cli_output}|empty mesh"
   "polygons|1|${meshes}/cube_poly.off,${cli_output}|not a triangle mesh"
@@ -133,6 +169,13 @@ set(cli_failures
   "unwritable_output|1|--iterations,100000,${meshes}/fandisk.off,/nonexistent/folder/out.off"
   "unknown_output_format|1|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out.unknown"
   "output_without_extension|1|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out")
+if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
+  set(pattern_extensions "\\.svg or \\.dxf")
+else()
+  set(pattern_extensions "\\.svg")
+endif()
+list(APPEND cli_failures
+  "pattern_not_svg_or_dxf|2|--iterations,100000,--pattern,${CMAKE_CURRENT_BINARY_DIR}/pattern.pdf,${meshes}/fandisk.off,${cli_output}|--pattern [^ ]*pattern\\.pdf: the extension must be ${pattern_extensions} \\(try --help\\)$")
 foreach(failure ${cli_failures})
   string(REPLACE "|" ";" fields "${failure}")
   list(GET fields 0 name)

@@ -3,6 +3,8 @@
 # all of them when one is, so a run without options and a run given every default of --help must
 # write the same file, byte for byte. Done on the default mesh (no INPUT, no OUTPUT: this checks
 # the default output name too) and on MESH, which runs more iterations, to smaller cone angles.
+# Each run also checks where its lines go: the results (the summary, then the files written) on
+# stdout, and on stderr (the runs are --quiet) only the program's messages, no result.
 # WORK: a scratch folder.
 cmake_minimum_required(VERSION 3.16)
 execute_process(COMMAND "${PROGRAM}" --help RESULT_VARIABLE status OUTPUT_VARIABLE help)
@@ -31,9 +33,16 @@ function(run folder)
   file(REMOVE_RECURSE "${WORK}/${folder}")
   file(MAKE_DIRECTORY "${WORK}/${folder}")
   execute_process(COMMAND "${PROGRAM}" --quiet ${ARGN} WORKING_DIRECTORY "${WORK}/${folder}"
-                  RESULT_VARIABLE status ERROR_VARIABLE errors)
+                  RESULT_VARIABLE status ERROR_VARIABLE errors OUTPUT_VARIABLE printed)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "${PROGRAM} --quiet ${ARGN} failed with exit code ${status}:\n${errors}")
+  endif()
+  if(NOT printed MATCHES "^Done: [0-9]+ iterations in [^\n]*\n(  [^\n]*\n)+(Pieces: [^\n]*\n)?(Pattern: [^\n]*\n)?(Wrote [^\n]*\n)+$")
+    message(FATAL_ERROR "${PROGRAM} --quiet ${ARGN}: stdout is not the summary:\n${printed}")
+  endif()
+  string(REGEX REPLACE "(No input given: |Read )[^\n]*\n" "" others "${errors}")
+  if(NOT others STREQUAL "")
+    message(FATAL_ERROR "${PROGRAM} --quiet ${ARGN}: stderr has more than the program's messages:\n${others}")
   endif()
 endfunction()
 

@@ -2,9 +2,12 @@
 //
 //   developable_approximation [options] [INPUT [OUTPUT]]
 //
-// Reads any mesh format CGAL::IO::read_polygon_mesh() reads (OFF, OBJ, PLY, STL, TS), makes it
-// piecewise developable with CGAL::Polygon_mesh_processing::developable_approximation(), and
-// writes it with CGAL::IO::write_polygon_mesh(). Run with --help for the options.
+// Reads any mesh format CGAL::IO::read_polygon_mesh() reads (OFF, OBJ, PLY, STL, TS), or else
+// reads the file as a polygon soup and repairs it; makes it piecewise developable with
+// CGAL::Polygon_mesh_processing::developable_approximation(), optionally cuts the result into flat
+// pieces and a cut pattern, and writes every output at the end, all or none. The results go to
+// stdout (and, with --report, to a JSON file), progress and messages to stderr. Run with --help
+// for the options.
 //
 // Only the package's public API is used: the program is also an example of it.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -17,11 +20,20 @@
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/IO/Color.h>
+#include <CGAL/IO/OFF/File_scanner_OFF.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <boost/lexical_cast.hpp>
 #include <boost/program_options.hpp>
+
+#include <nlohmann/json.hpp>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
@@ -31,10 +43,13 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -43,6 +58,7 @@
 #include <string>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -53,7 +69,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // The exit codes, as the help lists them.
-const int exit_failure = 1; // the input cannot be read or is refused, or the output cannot be written
+const int exit_failure = 1; // the input cannot be read or is refused, or an output cannot be written
 const int exit_usage = 2;   // a bad command line
 
 // The extensions CGAL::IO::read_polygon_mesh() and write_polygon_mesh() know, in lower case
@@ -105,8 +121,8 @@ std::string one_line(const std::string& text)
 
 // Calls `io`, a CGAL reader or writer, with std::cerr and std::cout captured: CGAL prints its
 // reasons on std::cerr (and, being verbose, a few notes on std::cout), which would break the
-// program's one-line messages. Returns what `io` returns; `printed` gets what it printed, for the
-// caller to add to its message on failure.
+// program's one-line messages and its results on stdout. Returns what `io` returns; `printed` gets
+// what it printed, for the caller to add to its message on failure.
 template <typename IO>
 bool call_capturing_output(IO io, std::string& printed)
 {
@@ -142,6 +158,12 @@ std::string with_details(const std::string& message, const std::string& details)
   return details.empty() ? message : message + " (" + details + ")";
 }
 
+// "1 vertex", "3 vertices".
+std::string count(std::size_t n, const char* one, const char* many)
+{
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 // Why `input` cannot be read, or "" (the reader itself tells the rest).
 std::string input_problem(const fs::path& input)
 {
@@ -157,17 +179,24 @@ std::string input_problem(const fs::path& input)
   return "";
 }
 
+// The file an output is written to before it is renamed to `output`: beside it, so that the rename
+// does not copy, hidden, and with the same extension in lower case, which selects the format.
+fs::path temporary_beside(const fs::path& output)
+{
+  static unsigned number = 0; // two temporaries made in the same clock tick still differ
+  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+  return output.parent_path() / ("." + output.stem().string() + ".partial-" + std::to_string(stamp) + "-" +
+                                 std::to_string(++number) + lower_case(output.extension().string()));
+}
+
 // Why `output` cannot be written, or "". Checked before the run, which may take long. Whether the
-// folder is writable is only known by trying, so this creates `temporary` and removes it.
-std::string output_problem(const fs::path& output, const fs::path& temporary, const std::string& extension = "")
+// folder is writable is only known by trying, so this creates `temporary` and removes it. (The
+// extensions are checked with the command line: see parse().)
+std::string output_problem(const fs::path& output, const fs::path& temporary)
 {
   std::error_code error;
   if(fs::is_directory(output, error))
     return output.string() + ": the output is a directory; give a file name";
-  if(extension.empty() && !has_known_format(output))
-    return output.string() + ": cannot write this format (the extension must be one of " + format_list() + ")";
-  if(!extension.empty() && lower_case(output.extension().string()) != extension)
-    return output.string() + ": the extension must be " + extension;
   const fs::path folder = output.has_parent_path() ? output.parent_path() : fs::path(".");
   if(!fs::is_directory(folder, error))
     return output.string() + ": the folder " + folder.string() + " does not exist";
@@ -177,15 +206,58 @@ std::string output_problem(const fs::path& output, const fs::path& temporary, co
   return "";
 }
 
-// The file the result is written to before it is renamed to `output`, beside it so that the
-// rename does not copy, and with the same extension, which selects the format: a failed or
-// interrupted write never leaves a partial output file.
-fs::path temporary_beside(const fs::path& output)
+// The outputs of a run, none of which appears before all are written: each is written to a
+// temporary file beside its target (temporary_beside()), and commit() renames them all at the end.
+// Until then, and if a rename fails, every temporary is removed, and so is every output already
+// renamed: a failed run leaves no output, not even the mesh.
+class Outputs
 {
-  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-  return output.parent_path() / ("." + output.stem().string() + ".partial-" + std::to_string(stamp) +
-                                 output.extension().string());
-}
+public:
+  struct File
+  {
+    fs::path target, temporary;
+  };
+
+  Outputs() = default;
+  Outputs(const Outputs&) = delete;
+  Outputs& operator=(const Outputs&) = delete;
+  ~Outputs()
+  {
+    if(committed)
+      return;
+    std::error_code error;
+    for(std::size_t i = 0; i < files.size(); ++i)
+      fs::remove(i < renamed ? files[i].target : files[i].temporary, error);
+  }
+
+  // Returns the temporary file to write `target` to.
+  fs::path add(const fs::path& target)
+  {
+    files.push_back({ target, temporary_beside(target) });
+    return files.back().temporary;
+  }
+  const std::vector<File>& all() const { return files; }
+
+  // Renames the temporaries to their targets. Returns why this failed, or "".
+  std::string commit()
+  {
+    for(; renamed < files.size(); ++renamed)
+    {
+      std::error_code error;
+      fs::rename(files[renamed].temporary, files[renamed].target, error);
+      if(error)
+        return "cannot write " + files[renamed].target.string() + " (renaming the written file failed: " +
+               error.message() + "); no output written";
+    }
+    committed = true;
+    return "";
+  }
+
+private:
+  std::vector<File> files;
+  std::size_t renamed = 0;
+  bool committed = false;
+};
 
 // An option whose default is that of developable_approximation()'s documentation, spelled as a
 // user types it ("0.95", not 0.94999999999999996). `value` gets it too, for the runs in which the
@@ -212,6 +284,8 @@ struct Options
   bool quality = false;
   int threads = 0;
   bool quiet = false;
+  bool hausdorff = false; // measure the Hausdorff distance (else the summary gives its bound)
+  std::string report;     // the JSON file of the results, if asked for
   bool method_given = false; // a parameter of the method, which all then get passed: see approximate()
   bool radius_in_edges_given = false;
   bool max_deviation_is_relative = false; // --quality without --max-deviation: 1.2 % of the diagonal
@@ -254,9 +328,25 @@ po::options_description visible_options(Options& o)
     ("tabs", po::bool_switch(&o.tabs), "glue tabs on one side of each seam (papercraft), --tab-width wide")
     ("tab-width", po::value(&o.tab_width), "width of the glue tabs; default: 1.5 % of the sheet's shorter side [glue_tab_width]")
     ("spacing", po::value(&o.spacing), "smallest distance between nested pieces; default: 0.5 % of the sheet's shorter side [piece_spacing]")
+    ("hausdorff", po::bool_switch(&o.hausdorff), "measure the Hausdorff distance between input and result (error 1e-4 of the diagonal; on large meshes as long as a few iterations); without it the summary gives its bound, the largest deviation of a vertex [surface_deviation()]")
+    ("report", po::value(&o.report), "also write the results to this JSON file")
     ("threads", documented_default(&o.threads, "0"), "number of threads; 0: all")
     ("quiet,q", po::bool_switch(&o.quiet), "no progress line per iteration");
   return options;
+}
+
+// Throws if the extension of the file of `option` is none of `extensions` (lower case, with the
+// dot), in any case: a bad command line.
+void check_extension(const std::string& option, const std::string& file, std::vector<std::string> extensions)
+{
+  if(file.empty())
+    return;
+  if(std::find(extensions.begin(), extensions.end(), lower_case(fs::path(file).extension().string())) != extensions.end())
+    return;
+  std::string list;
+  for(std::size_t i = 0; i < extensions.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == extensions.size() ? " or " : ", ") + extensions[i];
+  throw std::invalid_argument(option + " " + file + ": the extension must be " + list);
 }
 
 // Fills `o` from the command line. Throws on a bad one.
@@ -274,6 +364,17 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--max-strain must be in (0, 1)");
   if(o.unit != "mm" && o.unit != "cm" && o.unit != "m" && o.unit != "in")
     throw std::invalid_argument("--unit must be mm, cm, m or in");
+  check_extension("--patches", o.patches, { ".ply" });
+  check_extension("--pieces", o.pieces, { ".obj" });
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
+  check_extension("--pattern", o.pattern, { ".svg", ".dxf" });
+#else
+  if(lower_case(fs::path(o.pattern).extension().string()) == ".dxf")
+    throw std::invalid_argument("--pattern " + o.pattern + ": this build writes no DXF (it was built without dxflib); "
+                                "the extension must be .svg");
+  check_extension("--pattern", o.pattern, { ".svg" });
+#endif
+  check_extension("--report", o.report, { ".json" });
   if(!o.sheet.empty())
   {
     char separator = 0, extra = 0;
@@ -317,15 +418,22 @@ void print_help(const po::options_description& visible)
 {
   std::cout << "Usage: developable_approximation [options] [INPUT [OUTPUT]]\n\n"
                "Deforms a triangle mesh into a nearby piecewise developable surface by Gauss image\n"
-               "thinning (Binninger et al., SGP 2021). Reads and writes the formats " << format_list() << ".\n"
+               "thinning (Binninger et al., SGP 2021). Reads and writes the formats " << format_list() << ";\n"
+               "a file that is no valid polygon mesh as it is (a non-manifold vertex or edge, faces\n"
+               "oriented inconsistently) is read as a polygon soup and repaired, as stderr then says.\n"
                "Without INPUT, runs on CGAL's demo mesh meshes/elephant.off (CGAL::data_file_path()), taken as 1 m\n"
                "tall, and (unless --patches, --pieces or --pattern is given) also writes its pieces to\n"
                "elephant_pieces.obj and a cut pattern to elephant_pattern.svg (with --tabs, on 1 x 0.7 m sheets\n"
                "unless --unit or --sheet is given).\n"
-               "Without OUTPUT, writes INPUT's name with _developable added, in the current folder.\n\n"
+               "Without OUTPUT, writes INPUT's name with _developable added, in the current folder.\n"
+               "All outputs are written at the end, once everything is computed, and only if all can be:\n"
+               "a failed run leaves no file.\n\n"
             << visible << "\n"
-               "Exit status: 0 success; 1 the input cannot be read or is refused, or the output\n"
-               "cannot be written; 2 a bad command line (unknown option, or a value out of range).\n";
+               "The results (the summary, and the files written) go to stdout, the progress lines and\n"
+               "the messages to stderr.\n"
+               "Exit status: 0 success; 1 the input cannot be read or is refused, or an output\n"
+               "cannot be written; 2 a bad command line (unknown option, a value out of range, or a\n"
+               "file of an option with the wrong extension).\n";
 }
 
 double bounding_box_diagonal(const Mesh& mesh)
@@ -333,6 +441,153 @@ double bounding_box_diagonal(const Mesh& mesh)
   const CGAL::Bbox_3 box = PMP::bbox(mesh);
   return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                    CGAL::square(box.zmax() - box.zmin()));
+}
+
+// Counts what orient_polygon_soup() does (its visitor is copied: the counts are kept outside).
+struct Soup_orientation_counts
+{
+  std::size_t non_manifold_vertices = 0, non_manifold_edges = 0, duplicated_vertices = 0, reversed_polygons = 0;
+};
+struct Soup_orientation_visitor : PMP::Default_orientation_visitor
+{
+  Soup_orientation_counts* counts;
+  explicit Soup_orientation_visitor(Soup_orientation_counts* c) : counts(c) {}
+  void non_manifold_edge(std::size_t, std::size_t, std::size_t) { ++counts->non_manifold_edges; }
+  void non_manifold_vertex(std::size_t, std::size_t) { ++counts->non_manifold_vertices; }
+  void duplicated_vertex(std::size_t, std::size_t) { ++counts->duplicated_vertices; }
+  void polygon_orientation_reversed(std::size_t) { ++counts->reversed_polygons; }
+};
+
+// Why CGAL's OFF readers refuse `input`, which they do not say (their scanner is not verbose): the
+// file is scanned again as they scan it, with CGAL's OFF scanner verbose, up to where it fails.
+// Returns "" if it does not.
+std::string off_problem(const std::string& input)
+{
+  std::ifstream in(input, std::ios::binary);
+  std::string where, printed;
+  std::size_t vertices = 0;
+  call_capturing_output([&] {
+    CGAL::File_scanner_OFF scanner(in, true);
+    if(in.fail())
+    {
+      where = "no OFF header (OFF, COFF, NOFF, ..., then the numbers of vertices, faces and edges)";
+      return false;
+    }
+    vertices = scanner.size_of_vertices();
+    for(std::size_t i = 0; i < vertices; ++i)
+    {
+      double x = 0, y = 0, z = 0, w = 0;
+      scanner.scan_vertex(x, y, z, w);
+      if(scanner.has_normals())
+        scanner.scan_normal(x, y, z);
+      if(scanner.has_vcolors())
+      {
+        unsigned char r = 0, g = 0, b = 0;
+        scanner.scan_color(r, g, b);
+      }
+      if(scanner.has_textures())
+        scanner.scan_texture(x, y);
+      if(!in.good())
+      {
+        where = "vertex " + std::to_string(i) + " (of " + std::to_string(vertices) + "): missing, or not numbers";
+        return false;
+      }
+    }
+    const std::size_t faces = scanner.size_of_facets();
+    for(std::size_t i = 0; i < faces; ++i)
+    {
+      const std::string face = "face " + std::to_string(i) + " (of " + std::to_string(faces) + ")";
+      std::size_t n = std::size_t(-1);
+      scanner.scan_facet(n, i);
+      if((!in.eof() && !in.good()) || n == std::size_t(-1))
+      {
+        where = face + ": missing, or its number of vertices cannot be read";
+        return false;
+      }
+      for(std::size_t j = 0; j < n; ++j)
+      {
+        std::size_t index = 0;
+        scanner.scan_facet_vertex_index(index, j + 1, i);
+        if(!in)
+        {
+          where = face + ": its vertex " + std::to_string(j + 1) + " of " + std::to_string(n) + " is missing or not a vertex index";
+          return false;
+        }
+      }
+      if(scanner.has_fcolors())
+      {
+        unsigned char r = 0, g = 0, b = 0;
+        scanner.scan_color(r, g, b);
+      }
+    }
+    return true;
+  }, printed);
+  // The scanner names an index out of range: "... facet 0: vertex index 7: is out of range."
+  const std::string said = "vertex index ";
+  const std::size_t at = printed.find(said);
+  if(at != std::string::npos && printed.find("out of range", at) != std::string::npos)
+  {
+    const std::size_t begin = at + said.size();
+    const std::size_t end = printed.find_first_not_of("0123456789", begin);
+    where = where.substr(0, where.find(':')) + ": vertex index " + printed.substr(begin, end - begin) +
+            " is out of range (the " + count(vertices, "vertex is", "vertices are") + " numbered from 0)";
+  }
+  return where.empty() ? "" : input + ": not a valid OFF file: " + where;
+}
+
+// Reads `input` into `mesh`. If CGAL::IO::read_polygon_mesh() refuses it, reads it as a polygon
+// soup, repairs and orients it and makes it a mesh, as CGAL's own examples (and
+// CGAL::Polygon_mesh_processing::IO::read_polygon_mesh()) do; `repair` then says what was done.
+// Returns why the file cannot be read, or "".
+std::string read_input(const std::string& input, Mesh& mesh, std::string& repair)
+{
+  std::string printed;
+  if(call_capturing_output([&] { return CGAL::IO::read_polygon_mesh(input, mesh, CGAL::parameters::verbose(true)); },
+                           printed))
+    return "";
+  const std::string mesh_details = reader_details(printed);
+  mesh.clear();
+  std::vector<K::Point_3> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  if(!call_capturing_output([&] { return CGAL::IO::read_polygon_soup(input, points, polygons, CGAL::parameters::verbose(true)); },
+                            printed))
+  {
+    const std::string off = lower_case(fs::path(input).extension().string()) == ".off" ? off_problem(input) : "";
+    if(!off.empty())
+      return off;
+    const std::string soup_details = reader_details(printed);
+    return with_details(input + ": neither a polygon mesh nor a polygon soup in the format of its extension",
+                        soup_details.empty() ? mesh_details : soup_details);
+  }
+  const std::size_t read_points = points.size(), read_polygons = polygons.size();
+  PMP::repair_polygon_soup(points, polygons);
+  const std::size_t removed_points = read_points - points.size(), removed_polygons = read_polygons - polygons.size();
+  Soup_orientation_counts counts;
+  PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(Soup_orientation_visitor(&counts)));
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    return input + ": not a polygon mesh, and its " + count(read_polygons, "polygon", "polygons") +
+           " cannot be made one by repairing and orienting them as a polygon soup";
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+
+  std::vector<std::string> done;
+  if(removed_points > 0 || removed_polygons > 0)
+    done.push_back(count(removed_points, "point", "points") + " and " + count(removed_polygons, "polygon", "polygons") +
+                   " removed (duplicate, degenerate or unused)");
+  if(counts.non_manifold_vertices > 0)
+    done.push_back(count(counts.non_manifold_vertices, "non-manifold vertex", "non-manifold vertices") + " duplicated");
+  if(counts.non_manifold_edges > 0)
+    done.push_back(count(counts.non_manifold_edges, "non-manifold edge", "non-manifold edges") + " cut apart");
+  if(counts.duplicated_vertices > 0 && counts.non_manifold_vertices + counts.non_manifold_edges > 0)
+    done.back() += " (" + count(counts.duplicated_vertices, "vertex", "vertices") + " added)";
+  if(counts.reversed_polygons > 0)
+    done.push_back(count(counts.reversed_polygons, "polygon", "polygons") + " reversed to orient them consistently");
+  std::string list;
+  for(const std::string& part : done)
+    list += (list.empty() ? "" : ", ") + part;
+  repair = with_details(input + ", which is not a valid polygon mesh as written", mesh_details) +
+           ": read it as a polygon soup of " + count(read_points, "point", "points") + " and " +
+           count(read_polygons, "polygon", "polygons") + ", then " + (list.empty() ? "nothing to change" : list);
+  return "";
 }
 
 // Runs the method on `mesh` as `o` says. Without a parameter of the method on the command line,
@@ -369,158 +624,342 @@ PMP::Developable_approximation_result approximate(Mesh& mesh, const Options& o)
            : PMP::developable_approximation(mesh, method.neighborhood_radius(o.radius));
 }
 
-void print_defects(const char* label, const Mesh& mesh)
-{
-  const PMP::Angle_defect_statistics s = PMP::angle_defect_statistics(mesh);
-  std::fprintf(stderr, "  %s |angle defect| over %zu interior vertices: developable fraction %.1f%%, "
-               "mean %.3g, median %.3g, 90%% %.3g, max %.3g, total %.4g rad\n",
-               label, s.number_of_interior_vertices, 100 * s.developable_fraction, s.mean, s.median,
-               s.percentile_90, s.max, s.total);
-}
 
-void print_summary(const PMP::Developable_approximation_result& result, double seconds,
-                   const Mesh& input, const Mesh& output)
+// printf into a std::string.
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2)))
+#endif
+std::string format(const char* pattern, ...)
 {
-  std::fprintf(stderr, "Done: %zu iterations in %.2f s (%.4f s per iteration), %s, final cone angle %.2f deg, "
-               "largest displacement of the last iteration %.3e, largest deviation from the input %.3e (mesh units)\n",
-               result.number_of_iterations, seconds,
-               result.number_of_iterations ? seconds / double(result.number_of_iterations) : 0.,
-               result.converged ? "converged" : "not converged (iteration limit)", result.final_cone_angle,
-               result.max_displacement_in_mesh_units(), result.max_deviation_in_mesh_units());
-  print_defects("input ", input);
-  print_defects("output", output);
-  const PMP::Surface_deviation deviation = PMP::surface_deviation(input, output);
-  if(deviation)
-    std::fprintf(stderr, "  Hausdorff distance to the input %.4g (%.3f%% of the bounding-box diagonal)\n",
-                 deviation.hausdorff_distance, deviation.hausdorff_percent());
+  va_list arguments, copy;
+  va_start(arguments, pattern);
+  va_copy(copy, arguments);
+  const int length = std::vsnprintf(nullptr, 0, pattern, copy);
+  va_end(copy);
+  std::string text(length > 0 ? std::size_t(length) : 0, '\0');
+  if(length > 0)
+    std::vsnprintf(&text[0], text.size() + 1, pattern, arguments);
+  va_end(arguments);
+  return text;
 }
 
 fs::path seams_path(const std::string& patches) { return fs::path(patches).replace_extension(".polylines.txt"); }
 
-
-// The pieces of the result: segment, unfold, print the summary, write the files asked for.
-// Returns why writing failed, or "".
-std::string cut_into_pieces(const Mesh& result_mesh, const Options& o)
+// The result cut into flat pieces (for --patches, --pieces and --pattern). Not copyable: the
+// property maps refer to `mesh`.
+struct Pieces
 {
-  Mesh mesh = result_mesh;
-  auto patch = mesh.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
-  auto seam = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  Mesh mesh; // the result, with the properties below
+  Mesh::Property_map<Mesh::Face_index, int> patch;
+  Mesh::Property_map<Mesh::Edge_index, bool> seam;
+  Mesh::Property_map<Mesh::Halfedge_index, K::Point_2> uv;
+  PMP::Developable_patches_result flat;
+  std::size_t laid_flat_by_arap = 0;
+  double seconds = 0, area = 0;
+
+  Pieces() = default;
+  Pieces(const Pieces&) = delete;
+  Pieces& operator=(const Pieces&) = delete;
+};
+
+// Segments and unfolds `result` into `pieces`. Returns why this failed, or "".
+std::string cut_into_pieces(const Mesh& result, const Options& o, Pieces& pieces)
+{
   const auto start = std::chrono::steady_clock::now();
+  pieces.mesh = result;
+  Mesh& mesh = pieces.mesh;
+  pieces.patch = mesh.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
+  pieces.seam = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
   const PMP::Developable_patches_result cut =
-    PMP::segment_developable_patches(mesh, patch, seam, PMP::parameters::maximum_edge_strain(o.max_strain));
+    PMP::segment_developable_patches(mesh, pieces.patch, pieces.seam, PMP::parameters::maximum_edge_strain(o.max_strain));
   if(!cut)
     return "cannot cut the result into pieces: " + cut.message;
-  auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
-  const PMP::Developable_patches_result flat =
-    PMP::unfold_developable_patches(mesh, patch, uv, PMP::parameters::maximum_edge_strain(o.max_strain).edge_is_constrained_map(seam));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::size_t arap = 0;
-  for(const auto& r : flat.patches)
-    arap += r.method == PMP::Patch_unfolding_method::ARAP;
-  std::fprintf(stderr, "Pieces: %zu (%zu laid flat by ARAP, the others exactly) in %.2f s; seam length %.4g "
-                       "(%.3g x sqrt(area)); edge strain max %.3g, rms %.3g (bound %.3g); area within the bound %.1f%%\n",
-               flat.number_of_patches, arap, seconds, flat.seam_length, flat.seam_length / std::sqrt(PMP::area(mesh)),
-               flat.max_edge_strain, flat.rms_edge_strain, o.max_strain, 100 * flat.area_share_within_strain_bound);
-
-  if(!o.patches.empty())
-  {
-    auto color = mesh.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
-    for(Mesh::Face_index f : faces(mesh))
-    {
-      // A well-spread colour per id (golden-ratio hue steps).
-      const double hue = std::fmod(0.618033988749895 * double(patch[f]), 1.) * 6;
-      const int sector = int(hue);
-      const double t = hue - sector;
-      const unsigned char hi = 230, lo = 60, up = static_cast<unsigned char>(lo + (hi - lo) * t),
-                          down = static_cast<unsigned char>(hi - (hi - lo) * t);
-      const unsigned char rgb[6][3] = { { hi, up, lo }, { down, hi, lo }, { lo, hi, up },
-                                        { lo, down, hi }, { up, lo, hi }, { hi, lo, down } };
-      color[f] = CGAL::IO::Color(rgb[sector][0], rgb[sector][1], rgb[sector][2]);
-    }
-    std::ofstream ply(o.patches, std::ios::binary);
-    if(!ply || !CGAL::IO::write_PLY(ply, mesh, CGAL::parameters::stream_precision(17)))
-      return "cannot write " + o.patches;
-    std::ofstream polylines(seams_path(o.patches));
-    polylines.precision(17);
-    for(Mesh::Edge_index e : edges(mesh))
-      if(seam[e])
-        polylines << "2 " << mesh.point(source(halfedge(e, mesh), mesh)) << " " << mesh.point(target(halfedge(e, mesh), mesh)) << "\n";
-    if(!polylines)
-      return "cannot write " + seams_path(o.patches).string();
-    std::cerr << "Wrote " << fs::absolute(o.patches).string() << " and " << fs::absolute(seams_path(o.patches)).string() << "\n";
-  }
-  if(!o.pieces.empty())
-  {
-    std::ofstream obj(o.pieces);
-    obj.precision(17);
-    obj << "# " << flat.number_of_patches << " flat pieces: v = 3D position, vt = flat position (mesh units)\n";
-    for(Mesh::Vertex_index v : vertices(mesh))
-      obj << "v " << mesh.point(v) << "\n";
-    std::vector<std::vector<Mesh::Face_index> > by_patch(flat.number_of_patches);
-    for(Mesh::Face_index f : faces(mesh))
-      by_patch[std::size_t(patch[f])].push_back(f);
-    std::size_t corner = 0;
-    for(std::size_t p = 0; p < by_patch.size(); ++p)
-    {
-      obj << "g piece_" << p << "\n";
-      for(Mesh::Face_index f : by_patch[p])
-      {
-        for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, mesh), mesh))
-          obj << "vt " << uv[h].x() << " " << uv[h].y() << "\n";
-        obj << "f";
-        for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, mesh), mesh))
-          obj << " " << std::size_t(target(h, mesh)) + 1 << "/" << ++corner;
-        obj << "\n";
-      }
-    }
-    if(!obj)
-      return "cannot write " + o.pieces;
-    std::cerr << "Wrote " << fs::absolute(o.pieces).string() << "\n";
-  }
-  if(!o.pattern.empty())
-  {
-    const double unit_in_mm = o.unit == "mm" ? 1. : o.unit == "cm" ? 10. : o.unit == "m" ? 1000. : 25.4;
-    double tab_width = 0;
-    if(o.tabs)
-      tab_width = o.tab_width > 0 ? o.tab_width
-                  : o.sheet_width > 0 ? 0.015 * (std::min)(o.sheet_width, o.sheet_height)
-                                      : 0.01 * std::sqrt(PMP::area(mesh));
-    auto np = PMP::parameters::length_unit_in_millimeters(unit_in_mm).sheet_width(o.sheet_width).sheet_height(o.sheet_height)
-                .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(seam);
-    const auto pattern_start = std::chrono::steady_clock::now();
-    const PMP::Cut_pattern_result written = o.spacing >= 0 ? PMP::write_cut_pattern(o.pattern, mesh, patch, uv, np.piece_spacing(o.spacing))
-                                                           : PMP::write_cut_pattern(o.pattern, mesh, patch, uv, np);
-    if(!written)
-      return "cannot write the cut pattern " + o.pattern + ": " + written.message;
-    std::fprintf(stderr, "Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s, material used %.1f%%, %zu seam marks, %zu tabs, "
-                         "in %.2f s\n",
-                 written.number_of_pieces, written.number_of_sheets, written.sheet_width, written.sheet_height,
-                 written.unit.c_str(), 100 * written.material_utilisation, written.number_of_seam_marks, written.number_of_tabs,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - pattern_start).count());
-    std::cerr << "Wrote " << fs::absolute(o.pattern).string() << "\n";
-  }
+  pieces.uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  pieces.flat = PMP::unfold_developable_patches(mesh, pieces.patch, pieces.uv,
+                                                PMP::parameters::maximum_edge_strain(o.max_strain).edge_is_constrained_map(pieces.seam));
+  if(!pieces.flat)
+    return "cannot lay the pieces flat: " + pieces.flat.message;
+  for(const auto& r : pieces.flat.patches)
+    pieces.laid_flat_by_arap += r.method == PMP::Patch_unfolding_method::ARAP;
+  pieces.area = PMP::area(mesh);
+  pieces.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return "";
 }
 
-// Writes `mesh` to `temporary`, then renames it to `output` (see temporary_beside()). Returns why
-// this failed, or "".
-std::string write_via(const fs::path& temporary, const Mesh& mesh, const std::string& output)
+// Writes `mesh` to `file` (a temporary for the output `name`). Returns why this failed, or "".
+std::string write_mesh(const fs::path& file, const Mesh& mesh, const std::string& name)
 {
   std::string printed;
-  std::error_code error;
-  if(!call_capturing_output([&] { return CGAL::IO::write_polygon_mesh(temporary.string(), mesh,
+  if(!call_capturing_output([&] { return CGAL::IO::write_polygon_mesh(file.string(), mesh,
                                                                        CGAL::parameters::stream_precision(17).verbose(true)); },
                             printed))
+    return with_details("cannot write " + name, one_line(printed));
+  return "";
+}
+
+// --patches: the pieces' mesh with a patch id and a colour per face (PLY), and the seams as
+// polylines. Returns why this failed, or "".
+std::string write_patches(const fs::path& ply_file, const fs::path& polylines_file, Pieces& pieces, const Options& o)
+{
+  Mesh& mesh = pieces.mesh;
+  auto color = mesh.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
+  for(Mesh::Face_index f : faces(mesh))
   {
-    fs::remove(temporary, error);
-    return with_details("cannot write " + output, one_line(printed));
+    // A well-spread colour per id (golden-ratio hue steps).
+    const double hue = std::fmod(0.618033988749895 * double(pieces.patch[f]), 1.) * 6;
+    const int sector = int(hue);
+    const double t = hue - sector;
+    const unsigned char hi = 230, lo = 60, up = static_cast<unsigned char>(lo + (hi - lo) * t),
+                        down = static_cast<unsigned char>(hi - (hi - lo) * t);
+    const unsigned char rgb[6][3] = { { hi, up, lo }, { down, hi, lo }, { lo, hi, up },
+                                      { lo, down, hi }, { up, lo, hi }, { hi, lo, down } };
+    color[f] = CGAL::IO::Color(rgb[sector][0], rgb[sector][1], rgb[sector][2]);
   }
-  fs::rename(temporary, output, error);
-  if(!error)
-    return "";
-  const std::string reason = error.message();
-  fs::remove(temporary, error);
-  return "cannot write " + output + " (renaming the written file failed: " + reason + ")";
+  std::ofstream ply(ply_file, std::ios::binary);
+  if(!ply || !CGAL::IO::write_PLY(ply, mesh, CGAL::parameters::stream_precision(17)) || !ply.flush())
+    return "cannot write " + o.patches;
+  std::ofstream polylines(polylines_file);
+  polylines.precision(17);
+  for(Mesh::Edge_index e : edges(mesh))
+    if(pieces.seam[e])
+      polylines << "2 " << mesh.point(source(halfedge(e, mesh), mesh)) << " " << mesh.point(target(halfedge(e, mesh), mesh)) << "\n";
+  if(!polylines.flush())
+    return "cannot write " + seams_path(o.patches).string();
+  return "";
+}
+
+// --pieces: the flat pieces as an OBJ file (a temporary for the output `name`), one group per
+// piece, the flat positions as per-corner texture coordinates. Returns why this failed, or "".
+std::string write_pieces(const fs::path& file, const Pieces& pieces, const std::string& name)
+{
+  const Mesh& mesh = pieces.mesh;
+  std::ofstream obj(file);
+  obj.precision(17);
+  obj << "# " << pieces.flat.number_of_patches << " flat pieces: v = 3D position, vt = flat position (mesh units)\n";
+  for(Mesh::Vertex_index v : vertices(mesh))
+    obj << "v " << mesh.point(v) << "\n";
+  std::vector<std::vector<Mesh::Face_index> > by_patch(pieces.flat.number_of_patches);
+  for(Mesh::Face_index f : faces(mesh))
+    by_patch[std::size_t(pieces.patch[f])].push_back(f);
+  std::size_t corner = 0;
+  for(std::size_t p = 0; p < by_patch.size(); ++p)
+  {
+    obj << "g piece_" << p << "\n";
+    for(Mesh::Face_index f : by_patch[p])
+    {
+      for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, mesh), mesh))
+        obj << "vt " << pieces.uv[h].x() << " " << pieces.uv[h].y() << "\n";
+      obj << "f";
+      for(Mesh::Halfedge_index h : halfedges_around_face(halfedge(f, mesh), mesh))
+        obj << " " << std::size_t(target(h, mesh)) + 1 << "/" << ++corner;
+      obj << "\n";
+    }
+  }
+  if(!obj.flush())
+    return "cannot write " + name;
+  return "";
+}
+
+// --pattern: the cut pattern of the pieces, written to `file` (nesting the pieces on the sheets
+// is part of it, and may fail: a piece larger than the sheet).
+PMP::Cut_pattern_result write_pattern(const fs::path& file, const Pieces& pieces, const Options& o)
+{
+  const double unit_in_mm = o.unit == "mm" ? 1. : o.unit == "cm" ? 10. : o.unit == "m" ? 1000. : 25.4;
+  double tab_width = 0;
+  if(o.tabs)
+    tab_width = o.tab_width > 0 ? o.tab_width
+                : o.sheet_width > 0 ? 0.015 * (std::min)(o.sheet_width, o.sheet_height)
+                                    : 0.01 * std::sqrt(pieces.area);
+  auto np = PMP::parameters::length_unit_in_millimeters(unit_in_mm).sheet_width(o.sheet_width).sheet_height(o.sheet_height)
+              .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(pieces.seam);
+  return o.spacing >= 0 ? PMP::write_cut_pattern(file.string(), pieces.mesh, pieces.patch, pieces.uv, np.piece_spacing(o.spacing))
+                        : PMP::write_cut_pattern(file.string(), pieces.mesh, pieces.patch, pieces.uv, np);
+}
+
+// What the run found: the summary on stdout and the report (--report) both say it.
+struct Results
+{
+  std::string input;
+  std::size_t vertices = 0, faces = 0;
+  std::string repair; // what was repaired, if the input was read as a polygon soup
+  double diagonal = 0, read_seconds = 0;
+  PMP::Developable_approximation_result approximation;
+  double seconds = 0;
+  PMP::Angle_defect_statistics input_defects, output_defects;
+  bool hausdorff = false; // measured (--hausdorff)
+  PMP::Surface_deviation deviation;
+  double hausdorff_seconds = 0;
+  const Pieces* pieces = nullptr; // if cut into pieces
+  double max_strain = 0;
+  bool has_pattern = false;
+  PMP::Cut_pattern_result pattern;
+  double pattern_seconds = 0;
+  std::vector<fs::path> written;
+};
+
+double percent_of(double length, double diagonal) { return diagonal > 0 ? 100 * length / diagonal : 0; }
+
+std::string defects_line(const char* label, const PMP::Angle_defect_statistics& s)
+{
+  if(!s)
+    return format("  %s angle defects not measured: %s: %s\n", label, PMP::to_string(s.status), s.message.c_str());
+  return format("  %s |angle defect| over %zu interior vertices: developable fraction %.1f%%, mean %.3g, median %.3g, "
+                "90%% %.3g, max %.3g, total %.4g rad\n",
+                label, s.number_of_interior_vertices, 100 * s.developable_fraction, s.mean, s.median, s.percentile_90,
+                s.max, s.total);
+}
+
+// The summary, for stdout.
+std::string summary_text(const Results& r)
+{
+  const PMP::Developable_approximation_result& a = r.approximation;
+  const double deviation = a.max_deviation_in_mesh_units();
+  std::string text =
+    format("Done: %zu iterations in %.2f s (%.4f s per iteration), %s, final cone angle %.2f deg, "
+           "largest displacement of the last iteration %.3e (mesh units)\n",
+           a.number_of_iterations, r.seconds, a.number_of_iterations ? r.seconds / double(a.number_of_iterations) : 0.,
+           a.converged ? "converged" : "not converged (iteration limit)", a.final_cone_angle,
+           a.max_displacement_in_mesh_units());
+  text += format("  largest deviation from the input %.3e (mesh units, %.3f%% of the bounding-box diagonal): the "
+                 "Hausdorff distance to the input is at most this%s\n",
+                 deviation, percent_of(deviation, r.diagonal), r.hausdorff ? "" : " (--hausdorff measures it)");
+  if(r.hausdorff && r.deviation)
+    text += format("  Hausdorff distance to the input %.4g (%.3f%% of the bounding-box diagonal, within %.2g), "
+                   "measured in %.2f s\n",
+                   r.deviation.hausdorff_distance, r.deviation.hausdorff_percent(), r.deviation.error_bound,
+                   r.hausdorff_seconds);
+  else if(r.hausdorff)
+    text += format("  Hausdorff distance to the input not measured: %s: %s\n", PMP::to_string(r.deviation.status),
+                   r.deviation.message.c_str());
+  text += defects_line("input ", r.input_defects);
+  text += defects_line("output", r.output_defects);
+  if(r.pieces != nullptr)
+  {
+    const Pieces& p = *r.pieces;
+    text += format("Pieces: %zu (%zu laid flat by ARAP, the others exactly) in %.2f s; seam length %.4g "
+                   "(%.3g x sqrt(area)); edge strain max %.3g, rms %.3g (bound %.3g); area within the bound %.1f%%\n",
+                   p.flat.number_of_patches, p.laid_flat_by_arap, p.seconds, p.flat.seam_length,
+                   p.flat.seam_length / std::sqrt(p.area), p.flat.max_edge_strain, p.flat.rms_edge_strain, r.max_strain,
+                   100 * p.flat.area_share_within_strain_bound);
+  }
+  if(r.has_pattern)
+  {
+    const PMP::Cut_pattern_result& w = r.pattern;
+    text += format("Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s, material used %.1f%%, %zu seam marks, "
+                   "%zu tabs, in %.2f s\n",
+                   w.number_of_pieces, w.number_of_sheets, w.sheet_width, w.sheet_height, w.unit.c_str(),
+                   100 * w.material_utilisation, w.number_of_seam_marks, w.number_of_tabs, r.pattern_seconds);
+  }
+  for(const fs::path& file : r.written)
+    text += "Wrote " + fs::absolute(file).string() + "\n";
+  return text;
+}
+
+// A JSON number, or null where the figure is not finite (JSON has no infinity).
+nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); }
+
+nlohmann::ordered_json defects_json(const PMP::Angle_defect_statistics& s)
+{
+  nlohmann::ordered_json json = { { "status", PMP::to_string(s.status) } };
+  if(!s)
+  {
+    json["message"] = s.message;
+    return json;
+  }
+  json["interior_vertices"] = s.number_of_interior_vertices;
+  json["developable_vertices"] = s.number_of_developable_vertices;
+  json["developable_fraction"] = number(s.developable_fraction);
+  json["mean"] = number(s.mean);
+  json["median"] = number(s.median);
+  json["percentile_90"] = number(s.percentile_90);
+  json["max"] = number(s.max);
+  json["total"] = number(s.total);
+  return json;
+}
+
+// The report (--report): the figures of the summary, in JSON (nlohmann's, Debian nlohmann-json3-dev).
+// Lengths in mesh units (the sheet size in the pattern's unit), angles in degrees (the cone angle)
+// or radians (the angle defects), fractions from 0 to 1. File names that are not valid UTF-8 get
+// U+FFFD where they are not.
+std::string summary_json(const Results& r)
+{
+  const PMP::Developable_approximation_result& a = r.approximation;
+  nlohmann::ordered_json input = { { "file", fs::absolute(r.input).string() },
+                           { "vertices", r.vertices },
+                           { "faces", r.faces },
+                           { "repaired_as_polygon_soup", !r.repair.empty() } };
+  if(!r.repair.empty())
+    input["repair"] = r.repair;
+  input["bounding_box_diagonal"] = number(r.diagonal);
+  input["reading_seconds"] = number(r.read_seconds);
+
+  const nlohmann::ordered_json approximation = {
+    { "iterations", a.number_of_iterations },
+    { "seconds", number(r.seconds) },
+    { "seconds_per_iteration", number(a.number_of_iterations ? r.seconds / double(a.number_of_iterations) : 0.) },
+    { "converged", a.converged },
+    { "final_cone_angle", number(a.final_cone_angle) },
+    { "max_displacement_last_iteration", number(a.max_displacement_in_mesh_units()) },
+    { "max_deviation", number(a.max_deviation_in_mesh_units()) },
+    { "max_deviation_percent_of_diagonal", number(percent_of(a.max_deviation_in_mesh_units(), r.diagonal)) }
+  };
+
+  nlohmann::ordered_json hausdorff = { { "measured", r.hausdorff && bool(r.deviation) },
+                               { "at_most", number(a.max_deviation_in_mesh_units()) } };
+  if(r.hausdorff && r.deviation)
+  {
+    hausdorff["distance"] = number(r.deviation.hausdorff_distance);
+    hausdorff["percent_of_diagonal"] = number(r.deviation.hausdorff_percent());
+    hausdorff["error_bound"] = number(r.deviation.error_bound);
+    hausdorff["reference_to_mesh"] = number(r.deviation.reference_to_mesh);
+    hausdorff["mesh_to_reference"] = number(r.deviation.mesh_to_reference);
+    hausdorff["seconds"] = number(r.hausdorff_seconds);
+  }
+  else if(r.hausdorff)
+  {
+    hausdorff["status"] = PMP::to_string(r.deviation.status);
+    hausdorff["message"] = r.deviation.message;
+  }
+
+  nlohmann::ordered_json report = { { "program", "developable_approximation" },
+                            { "input", input },
+                            { "approximation", approximation },
+                            { "hausdorff_distance", hausdorff },
+                            { "angle_defects",
+                              { { "input", defects_json(r.input_defects) }, { "output", defects_json(r.output_defects) } } } };
+  report["pieces"] = nullptr;
+  if(r.pieces != nullptr)
+  {
+    const Pieces& p = *r.pieces;
+    report["pieces"] = { { "number", p.flat.number_of_patches },
+                         { "laid_flat_by_arap", p.laid_flat_by_arap },
+                         { "seconds", number(p.seconds) },
+                         { "seam_length", number(p.flat.seam_length) },
+                         { "seam_length_per_sqrt_area", number(p.flat.seam_length / std::sqrt(p.area)) },
+                         { "max_edge_strain", number(p.flat.max_edge_strain) },
+                         { "rms_edge_strain", number(p.flat.rms_edge_strain) },
+                         { "strain_bound", number(r.max_strain) },
+                         { "area_share_within_bound", number(p.flat.area_share_within_strain_bound) } };
+  }
+  report["pattern"] = nullptr;
+  if(r.has_pattern)
+  {
+    const PMP::Cut_pattern_result& w = r.pattern;
+    report["pattern"] = { { "pieces", w.number_of_pieces },
+                          { "sheets", w.number_of_sheets },
+                          { "sheet_width", number(w.sheet_width) },
+                          { "sheet_height", number(w.sheet_height) },
+                          { "unit", w.unit },
+                          { "material_utilisation", number(w.material_utilisation) },
+                          { "seam_marks", w.number_of_seam_marks },
+                          { "tabs", w.number_of_tabs },
+                          { "seconds", number(r.pattern_seconds) } };
+  }
+  nlohmann::ordered_json written = nlohmann::ordered_json::array();
+  for(const fs::path& file : r.written)
+    written.push_back(fs::absolute(file).string());
+  report["written"] = written;
+  return report.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 int run(int argc, char* argv[])
@@ -578,50 +1017,127 @@ int run(int argc, char* argv[])
     thread_limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, o.threads));
 #endif
 
-  // Both paths are checked before the mesh is read: a bad output must not be found after the run.
-  const fs::path temporary = temporary_beside(o.output);
-  std::string problem = input_problem(o.input);
-  if(problem.empty())
-    problem = output_problem(o.output, temporary);
-  if(problem.empty() && !o.patches.empty())
-    problem = output_problem(o.patches, temporary_beside(o.patches), ".ply");
-  if(problem.empty() && !o.pieces.empty())
-    problem = output_problem(o.pieces, temporary_beside(o.pieces), ".obj");
-  if(problem.empty() && !o.pattern.empty())
+  // The outputs, each to be written to a temporary file first (see Outputs), in the order the
+  // summary lists them.
+  Outputs outputs;
+  const fs::path mesh_file = outputs.add(o.output);
+  fs::path ply_file, polylines_file, obj_file, pattern_file, report_file;
+  if(!o.patches.empty())
   {
-    const std::string extension = lower_case(fs::path(o.pattern).extension().string());
-    problem = output_problem(o.pattern, temporary_beside(o.pattern), extension == ".dxf" ? ".dxf" : ".svg");
+    ply_file = outputs.add(o.patches);
+    polylines_file = outputs.add(seams_path(o.patches));
   }
+  if(!o.pieces.empty())
+    obj_file = outputs.add(o.pieces);
+  if(!o.pattern.empty())
+    pattern_file = outputs.add(o.pattern);
+  if(!o.report.empty())
+    report_file = outputs.add(o.report);
+  for(std::size_t i = 0; i < outputs.all().size(); ++i)
+    for(std::size_t j = 0; j < i; ++j)
+      if(fs::absolute(outputs.all()[i].target).lexically_normal() == fs::absolute(outputs.all()[j].target).lexically_normal())
+        return fail(outputs.all()[i].target.string() + " is given for two outputs (try --help)", exit_usage);
+
+  // All paths are checked before the mesh is read: a bad output must not be found after the run.
+  std::error_code error;
+  std::string problem = input_problem(o.input);
+  if(problem.empty() && !fs::is_directory(o.output, error) && !has_known_format(o.output))
+    problem = o.output + ": cannot write this format (the extension must be one of " + format_list() + ")";
+  for(const Outputs::File& file : outputs.all())
+    if(problem.empty())
+      problem = output_problem(file.target, file.temporary);
   if(!problem.empty())
     return fail(problem);
 
+  Results r;
+  r.input = o.input;
+  r.max_strain = o.max_strain;
+  const auto read_start = std::chrono::steady_clock::now();
   Mesh mesh;
-  std::string printed;
-  if(!call_capturing_output([&] { return CGAL::IO::read_polygon_mesh(o.input, mesh, CGAL::parameters::verbose(true)); },
-                            printed))
-    return fail(with_details(o.input + ": not a polygon mesh in the format of its extension", reader_details(printed)));
-  std::cerr << "Read " << o.input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
+  problem = read_input(o.input, mesh, r.repair);
+  if(!problem.empty())
+    return fail(problem);
+  if(!r.repair.empty())
+    std::cerr << "Repaired " << r.repair << "\n";
+  r.vertices = num_vertices(mesh);
+  r.faces = num_faces(mesh);
+  r.diagonal = bounding_box_diagonal(mesh);
+  r.read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - read_start).count();
+  std::cerr << "Read " << o.input << ": " << r.vertices << " vertices, " << r.faces << " faces\n";
+
+  // The angle defects of the input are measured on the other core while the flow runs, whose
+  // sequential parts leave it idle (one thread only with --threads 1).
   const Mesh original = mesh;
+  const std::launch policy = o.threads == 1 ? std::launch::deferred : std::launch::async;
+  std::future<PMP::Angle_defect_statistics> input_defects =
+    std::async(policy, [&original] { return PMP::angle_defect_statistics(original); });
 
   const auto start = std::chrono::steady_clock::now();
-  const PMP::Developable_approximation_result result = approximate(mesh, o);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if(!result)
-    return result.status == PMP::Developable_approximation_status::INVALID_PARAMETER
-             ? fail(result.message + " (try --help)", exit_usage)
-             : fail(o.input + ": " + PMP::to_string(result.status) + ": " + result.message);
-  print_summary(result, seconds, original, mesh);
+  r.approximation = approximate(mesh, o);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(!r.approximation)
+    return r.approximation.status == PMP::Developable_approximation_status::INVALID_PARAMETER
+             ? fail(r.approximation.message + " (try --help)", exit_usage)
+             : fail(o.input + ": " + PMP::to_string(r.approximation.status) + ": " + r.approximation.message);
+  // And those of the result while the outputs are computed and written (`mesh` no longer changes).
+  std::future<PMP::Angle_defect_statistics> output_defects =
+    std::async(policy, [&mesh] { return PMP::angle_defect_statistics(mesh); });
 
-  problem = write_via(temporary, mesh, o.output);
-  if(!problem.empty())
-    return fail(problem);
-  std::cerr << "Wrote " << fs::absolute(o.output).string() << "\n";
+  // Everything is computed first (the Hausdorff distance if asked for, the pieces, the pattern,
+  // which fails if a piece is larger than the sheet), then each output is written to its temporary
+  // file, and all are renamed at the end: a failure on the way leaves no output.
+  if(o.hausdorff)
+  {
+    const auto hausdorff_start = std::chrono::steady_clock::now();
+    r.hausdorff = true;
+    r.deviation = PMP::surface_deviation(original, mesh);
+    r.hausdorff_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - hausdorff_start).count();
+  }
+  Pieces pieces;
   if(!o.patches.empty() || !o.pieces.empty() || !o.pattern.empty())
   {
-    problem = cut_into_pieces(mesh, o);
+    problem = cut_into_pieces(mesh, o, pieces);
     if(!problem.empty())
       return fail(problem);
+    r.pieces = &pieces;
   }
+  if(!o.pattern.empty())
+  {
+    const auto pattern_start = std::chrono::steady_clock::now();
+    r.pattern = write_pattern(pattern_file, pieces, o);
+    r.pattern_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - pattern_start).count();
+    if(!r.pattern)
+    {
+      std::string message = r.pattern.message; // about the temporary file: name the target
+      for(std::size_t at = message.find(pattern_file.string()); at != std::string::npos;
+          at = message.find(pattern_file.string(), at + o.pattern.size()))
+        message.replace(at, pattern_file.string().size(), o.pattern);
+      return fail("cannot write the cut pattern " + o.pattern + ": " + message);
+    }
+    r.has_pattern = true;
+  }
+  problem = write_mesh(mesh_file, mesh, o.output);
+  if(problem.empty() && !o.patches.empty())
+    problem = write_patches(ply_file, polylines_file, pieces, o);
+  if(problem.empty() && !o.pieces.empty())
+    problem = write_pieces(obj_file, pieces, o.pieces);
+  if(!problem.empty())
+    return fail(problem);
+  r.input_defects = input_defects.get();
+  r.output_defects = output_defects.get();
+  for(const Outputs::File& file : outputs.all())
+    r.written.push_back(file.target);
+  if(!o.report.empty())
+  {
+    std::ofstream json(report_file);
+    json << summary_json(r);
+    if(!json.flush())
+      return fail("cannot write " + o.report);
+  }
+  problem = outputs.commit();
+  if(!problem.empty())
+    return fail(problem);
+  std::cout << summary_text(r) << std::flush;
   return 0;
 }
 
