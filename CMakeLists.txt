@@ -18,6 +18,7 @@ option(DEVELOPABLE_APPROXIMATION_BUILD_TESTS "Build the tests (ctest)" ${DEVELOP
 option(DEVELOPABLE_APPROXIMATION_BUILD_BENCHMARKS "Build the benchmark programs" ${DEVELOPABLE_APPROXIMATION_TOP_LEVEL})
 option(DEVELOPABLE_APPROXIMATION_SANITIZE "Build the examples, tests and benchmarks with -fsanitize=address,undefined" OFF)
 option(DEVELOPABLE_APPROXIMATION_TEST_CONSUMER "Test that a project builds against the installed package and through add_subdirectory()" ON)
+option(DEVELOPABLE_APPROXIMATION_BUILD_LIBRARY "Build the compiled library CGAL::Developable_approximation_library of the steps that do not depend on the user's types" ON)
 option(DEVELOPABLE_APPROXIMATION_WARNINGS_AS_ERRORS "With GCC or Clang, build the examples, tests and benchmarks with -Wall -Wextra -Wshadow -Werror" ${DEVELOPABLE_APPROXIMATION_TOP_LEVEL})
 
 if(DEVELOPABLE_APPROXIMATION_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -96,16 +97,50 @@ else()
   set(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB OFF)
 endif()
 
-# Installation: the headers and a package configuration that makes CGAL::Developable_approximation
-# from the CGAL, Eigen and TBB found where the package is used.
+# The compiled library: the steps that do not depend on the user's mesh type or named parameters
+# (the flow with the default solver, the orders of the indexed mesh, the segmentation and layouts of
+# the pieces, the cut pattern from its flat pieces to the file), compiled once, so that a program
+# that links it compiles in a fraction of the time and memory of the header-only use (see the
+# manual). A program links CGAL::Developable_approximation_library instead of
+# CGAL::Developable_approximation; its translation units then get
+# CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY, and only declare those steps.
+if(DEVELOPABLE_APPROXIMATION_BUILD_LIBRARY)
+  add_library(CGAL_Developable_approximation_library STATIC
+    src/Developable_approximation/approximation_steps.cpp
+    src/Developable_approximation/patches_steps.cpp
+    src/Developable_approximation/cut_pattern_steps.cpp)
+  add_library(CGAL::Developable_approximation_library ALIAS CGAL_Developable_approximation_library)
+  target_link_libraries(CGAL_Developable_approximation_library PUBLIC CGAL_Developable_approximation)
+  # (Its sources define CGAL_DEVELOPABLE_APPROXIMATION_BUILDING_LIBRARY themselves.)
+  target_compile_definitions(CGAL_Developable_approximation_library INTERFACE CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY)
+  set_target_properties(CGAL_Developable_approximation_library PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Built as the package's own programs are (see below): instrumented with the sanitizers, and
+  # without warning.
+  if(DEVELOPABLE_APPROXIMATION_SANITIZE)
+    target_compile_options(CGAL_Developable_approximation_library PRIVATE
+                           -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  endif()
+  if(DEVELOPABLE_APPROXIMATION_WARNINGS_AS_ERRORS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(CGAL_Developable_approximation_library PRIVATE -Wall -Wextra -Wshadow -Werror)
+  endif()
+endif()
+
+# Installation: the headers, the compiled library and a package configuration that makes
+# CGAL::Developable_approximation (and CGAL::Developable_approximation_library) from the CGAL,
+# Eigen and TBB found where the package is used.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(DEVELOPABLE_APPROXIMATION_CONFIG_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Developable_approximation")
 install(DIRECTORY include/CGAL DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+if(DEVELOPABLE_APPROXIMATION_BUILD_LIBRARY)
+  install(TARGETS CGAL_Developable_approximation_library ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  set(DEVELOPABLE_APPROXIMATION_LIBRARY_FILE
+      "${CMAKE_STATIC_LIBRARY_PREFIX}CGAL_Developable_approximation_library${CMAKE_STATIC_LIBRARY_SUFFIX}")
+endif()
 configure_package_config_file(cmake/Developable_approximationConfig.cmake.in
   "${PROJECT_BINARY_DIR}/Developable_approximationConfig.cmake"
   INSTALL_DESTINATION "${DEVELOPABLE_APPROXIMATION_CONFIG_DIR}"
-  PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR)
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/Developable_approximationConfigVersion.cmake"
   COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES "${PROJECT_BINARY_DIR}/Developable_approximationConfig.cmake"

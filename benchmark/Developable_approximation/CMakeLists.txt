@@ -14,5 +14,9 @@ target_link_libraries(developable_approximation_setup PRIVATE Boost::program_opt
 # of these targets; they are not built with the rest).
 add_executable(compile_cost_workshop_program EXCLUDE_FROM_ALL compile_cost/workshop_program.cpp)
 target_link_libraries(compile_cost_workshop_program PRIVATE CGAL::Developable_approximation)
+if(TARGET CGAL::Developable_approximation_library)
+  add_executable(compile_cost_workshop_program_with_library EXCLUDE_FROM_ALL compile_cost/workshop_program_with_library.cpp)
+  target_link_libraries(compile_cost_workshop_program_with_library PRIVATE CGAL::Developable_approximation_library)
+endif()
 add_executable(compile_cost_smooth_shape_program EXCLUDE_FROM_ALL compile_cost/smooth_shape_program.cpp)
 target_link_libraries(compile_cost_smooth_shape_program PRIVATE CGAL::CGAL CGAL::Eigen3_support)

@@ -18,12 +18,20 @@ if(NOT TARGET CGAL::Developable_approximation)
   endif()
 endif()
 
+# The two first examples use the package header-only; the cut-pattern example and the
+# command-line program, which run the whole chain, link its compiled library where it is there
+# (the same results, in a fraction of the compile time).
+if(TARGET CGAL::Developable_approximation_library)
+  set(developable_library CGAL::Developable_approximation_library)
+else()
+  set(developable_library CGAL::Developable_approximation)
+endif()
 create_single_source_cgal_program("developable_approximation_example.cpp")
 target_link_libraries(developable_approximation_example PRIVATE CGAL::Developable_approximation)
 create_single_source_cgal_program("developable_approximation_constrained_polyhedron.cpp")
 target_link_libraries(developable_approximation_constrained_polyhedron PRIVATE CGAL::Developable_approximation)
 create_single_source_cgal_program("developable_cut_pattern_example.cpp")
-target_link_libraries(developable_cut_pattern_example PRIVATE CGAL::Developable_approximation)
+target_link_libraries(developable_cut_pattern_example PRIVATE ${developable_library})
 
 find_package(Boost QUIET COMPONENTS program_options)
 find_package(nlohmann_json 3 QUIET)
@@ -34,7 +42,7 @@ if(NOT TARGET Boost::program_options OR NOT TARGET nlohmann_json::nlohmann_json)
 endif()
 create_single_source_cgal_program("developable_approximation_cli.cpp")
 set_target_properties(developable_approximation_cli PROPERTIES OUTPUT_NAME developable_approximation)
-target_link_libraries(developable_approximation_cli PRIVATE CGAL::Developable_approximation Boost::program_options
+target_link_libraries(developable_approximation_cli PRIVATE ${developable_library} Boost::program_options
                       nlohmann_json::nlohmann_json)
 
 # Tests of the programs on CGAL's demo data (as part of the package's test suite, or with

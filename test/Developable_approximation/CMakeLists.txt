@@ -4,26 +4,63 @@
 # The meshes are generated in code (include/developable_test_meshes.h), or are CGAL's demo meshes
 # (Debian package libcgal-demo), found through CGAL::data_file_path(); a missing demo mesh fails.
 
-set(DEVELOPABLE_TESTS
+# Most tests link the compiled library (CGAL::Developable_approximation_library, where it is built):
+# they test the public functions, which compute the same with it as header-only (test_compiled_library
+# checks that to the last bit), and compile in a fraction of the time. The tests that reach into
+# the package's internals, give another sparse solver, or test the header-only build itself, use
+# the package header-only.
+set(DEVELOPABLE_LIBRARY_TESTS
   test_noisy_developables
   test_fixed_points_and_curved_inputs
   test_connectivity_frame_and_constraints
   test_mesh_types_and_threads
   test_invalid_input_and_parameters
-  test_named_parameters_and_result
-  test_hostile_input
   test_fuzz_hostile_input
   test_developability_measures
   test_fidelity_controls
-  test_developable_patches
+  test_developable_patches)
+set(DEVELOPABLE_HEADER_ONLY_TESTS
+  test_named_parameters_and_result
+  test_hostile_input
   test_sheet_nesting)
+if(TARGET CGAL::Developable_approximation_library)
+  set(developable_library CGAL::Developable_approximation_library)
+else()
+  set(developable_library CGAL::Developable_approximation)
+endif()
 
-foreach(name ${DEVELOPABLE_TESTS})
+foreach(name ${DEVELOPABLE_LIBRARY_TESTS} ${DEVELOPABLE_HEADER_ONLY_TESTS})
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PRIVATE CGAL::Developable_approximation CGAL::Data)
+  if(name IN_LIST DEVELOPABLE_LIBRARY_TESTS)
+    target_link_libraries(${name} PRIVATE ${developable_library} CGAL::Data)
+  else()
+    target_link_libraries(${name} PRIVATE CGAL::Developable_approximation CGAL::Data)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
+set(DEVELOPABLE_TESTS ${DEVELOPABLE_LIBRARY_TESTS} ${DEVELOPABLE_HEADER_ONLY_TESTS})
+
+# The compiled library against the header-only package: the same program built both ways writes
+# the points, pieces and patterns it computes, which must be the same to the last bit.
+if(TARGET CGAL::Developable_approximation_library)
+  foreach(way header_only library)
+    set(name test_compiled_library_${way})
+    add_executable(${name} test_compiled_library.cpp)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    add_test(NAME ${name} COMMAND ${name} ${CMAKE_CURRENT_BINARY_DIR}/compiled_library_${way}.txt
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${way})
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${way})
+    set_tests_properties(${name} PROPERTIES FIXTURES_SETUP compiled_library_outputs)
+    list(APPEND DEVELOPABLE_TESTS ${name})
+  endforeach()
+  target_link_libraries(test_compiled_library_header_only PRIVATE CGAL::Developable_approximation CGAL::Data)
+  target_link_libraries(test_compiled_library_library PRIVATE CGAL::Developable_approximation_library CGAL::Data)
+  add_test(NAME compiled_library_computes_as_header_only
+           COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/compiled_library_header_only.txt
+                   ${CMAKE_CURRENT_BINARY_DIR}/compiled_library_library.txt)
+  set_tests_properties(compiled_library_computes_as_header_only PROPERTIES FIXTURES_REQUIRED compiled_library_outputs)
+endif()
 
 # The oracle test, built twice: the local step picks AVX at run time where it can, and the
 # second build checks its SSE2 path. Both paths add the same products in the same order: the two

@@ -10,8 +10,13 @@
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/default_solver.h>
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/compiled_steps.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
+#else
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/developability_flow.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/indexed_mesh.h>
+#endif
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/mesh_indexing.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parameter_checks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/settings.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/user_coordinates.h>
@@ -291,13 +296,28 @@ developable_approximation(TriangleMesh& tmesh,
   if(!impl::resolve_settings(settings, mesh, resolved, result))
     return result;
 
-  const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
   Visitor visitor = choose_parameter<Visitor>(get_parameter(np, CGAL::internal_np::visitor));
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY
+  // The compiled library runs the flow with the default solver (see the manual's section on it).
+  static_assert(std::is_same<Sparse_solver, impl::Default_solver>::value,
+                "developable_approximation(): with CGAL::Developable_approximation_library linked "
+                "(CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY), the named parameter sparse_linear_solver takes the "
+                "default solver only; link CGAL::Developable_approximation alone (header-only) to use another");
+  std::vector<Eigen::Vector3d> points;
+  impl::run_flow_with_default_solver(
+    mesh, resolved, impl::runs_in_parallel<ConcurrencyTag>(),
+    [&visitor](const Developable_approximation_iteration& iteration) { return bool(visitor(iteration)); }, result,
+    points);
+  if(result)
+    impl::write_points_back(points, mesh, vertex_of, vpm, result);
+#else
+  const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
   impl::Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, resolved, solver);
   if(flow.set_up(result))
     flow.run(visitor, result);
   if(result)
     impl::write_points_back(flow.points(), mesh, vertex_of, vpm, result);
+#endif
   return result;
 }
 

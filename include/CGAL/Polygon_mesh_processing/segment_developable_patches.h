@@ -9,9 +9,13 @@
 
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_growing.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/compiled_steps.h>
+#else
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_steps.h>
+#endif
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -148,19 +152,19 @@ Developable_patches_result segment_developable_patches(const TriangleMesh& tmesh
   internal::Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
   impl::make_patch_input(tmesh, vpm, gt, faces_in_order, user_seams, input, descriptors);
 
-  impl::Patch_growing growing(input, maximum_edge_strain);
   std::vector<impl::Patch_layout> layouts;
-  growing.segment(layouts);
-  impl::summarize(input, layouts, growing.patch_of(), result);
+  std::vector<impl::Index> patch_of;
+  impl::segment_patches(input, maximum_edge_strain, layouts, patch_of);
+  impl::summarize(input, layouts, patch_of, result);
 
   for(std::size_t f = 0; f < descriptors.faces.size(); ++f)
-    put(face_patch_map, descriptors.faces[f], static_cast<Patch_id>(growing.patch_of()[f]));
+    put(face_patch_map, descriptors.faces[f], static_cast<Patch_id>(patch_of[f]));
   std::vector<char> is_seam(descriptors.edges.size(), 0);
   for(std::size_t f = 0; f < input.number_of_faces(); ++f)
     for(int k = 0; k < 3; ++k)
     {
       const impl::Index g = input.across[f][k];
-      if(g != impl::no_index && (growing.patch_of()[g] != growing.patch_of()[f] || input.side_is_cut(impl::Index(f), k)))
+      if(g != impl::no_index && (patch_of[g] != patch_of[f] || input.side_is_cut(impl::Index(f), k)))
         is_seam[input.edge_of[f][k]] = 1;
     }
   for(std::size_t e = 0; e < descriptors.edges.size(); ++e)

@@ -12,8 +12,12 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/compiled_steps.h>
+#else
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_steps.h>
+#endif
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -148,13 +152,9 @@ Developable_patches_result unfold_developable_patches(const TriangleMesh& tmesh,
     internal::Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
     return result;
   }
-  const std::size_t number_of_patches = patches.faces.size();
 
-  const impl::Patch_layout_builder builder(input, maximum_edge_strain);
-  std::vector<impl::Patch_layout> layouts(number_of_patches);
-  for(std::size_t p = 0; p < number_of_patches; ++p)
-    if(!patches.faces[p].empty())
-      builder.lay_out(patches.faces[p], layouts[p]);
+  std::vector<impl::Patch_layout> layouts;
+  impl::lay_out_patches(input, maximum_edge_strain, patches.faces, layouts);
   impl::summarize(input, layouts, patches.patch_of, result);
   impl::write_layouts<HalfedgeUVMap, Point_2>(layouts, descriptors.corner_halfedges, halfedge_uv_map);
   return result;

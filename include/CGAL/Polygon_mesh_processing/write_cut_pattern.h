@@ -11,14 +11,13 @@
 #include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_assembly.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_options.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/svg_writer.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
-#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/dxf_writer.h>
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/compiled_steps.h>
+#else
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_steps.h>
 #endif
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -176,18 +175,7 @@ Cut_pattern_result write_cut_pattern(const std::string& filename, const Triangle
   if(!impl::extract_flat_pieces(tmesh, face_patch_map, halfedge_uv_map, seams, vpm, gt, scale, pieces, result))
     return result;
   impl::default_spacing_without_sheet(given, pieces, options);
-  impl::Pattern pattern;
-  if(!impl::assemble_pattern(pieces, options, pattern, result))
-    return result;
-  std::string error;
-  const bool written = format == impl::Pattern_format::SVG ? impl::write_pattern_svg(pattern, filename, error)
-#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
-                                                           : impl::write_pattern_dxf(pattern, filename, error);
-#else
-                                                           : false; // refused above
-#endif
-  if(!written)
-    common::refuse(result, Cut_pattern_status::WRITE_FAILED, error);
+  impl::make_and_write_pattern(pieces, options, format, filename, result);
   return result;
 }
 

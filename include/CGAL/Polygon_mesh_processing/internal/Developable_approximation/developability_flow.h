@@ -31,12 +31,6 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
-// The visitor of a run without visitor.
-struct Continue_always
-{
-  bool operator()(const Developable_approximation_iteration&) const { return true; }
-};
-
 template <typename SparseSolver, typename ConcurrencyTag>
 class Developability_flow
 {

@@ -2,12 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The numeric parameters of the method, their defaults (the paper's, section 4), their valid
-// ranges, and the cone-angle schedule of eq. 3.
+// ranges, and the cone-angle schedule of eq. 3; the default visitor.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_APPROXIMATION_SETTINGS_H
 
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_result.h>
 
 #include <CGAL/number_type_config.h>
 
@@ -105,6 +106,12 @@ struct Settings
     check(maximum_deviation > 0, "maximum_deviation", maximum_deviation, "> 0");
     return out.str();
   }
+};
+
+// The visitor of a run without visitor (the default of the named parameter `visitor`).
+struct Continue_always
+{
+  bool operator()(const Developable_approximation_iteration&) const { return true; }
 };
 
 template <typename NamedParameters>

@@ -26,7 +26,7 @@
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_GROWING_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout_builder.h>
 
 #include <algorithm>
 #include <cmath>

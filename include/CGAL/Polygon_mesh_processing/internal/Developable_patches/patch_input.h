@@ -15,6 +15,7 @@
 #include <boost/pending/disjoint_sets.hpp>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cmath>

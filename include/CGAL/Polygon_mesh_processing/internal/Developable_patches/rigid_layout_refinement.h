@@ -16,6 +16,7 @@
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_RIGID_LAYOUT_REFINEMENT_H
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 

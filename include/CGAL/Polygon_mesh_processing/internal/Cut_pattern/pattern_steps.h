@@ -1,0 +1,58 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The step of write_cut_pattern() that does not depend on the user's types: from the flat pieces
+// to the file (the pattern put together and nested, then written as SVG or DXF). The compiled
+// library holds it; a header-only translation unit has it inline.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_STEPS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_STEPS_H
+
+#include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_assembly.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_options.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/svg_writer.h>
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/dxf_writer.h>
+#endif
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
+
+#include <string>
+#include <vector>
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/compiled_linkage_begin.h>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Cut_pattern {
+
+// Puts the pattern together (pattern_assembly.h) and writes it in `format`; returns false with
+// `result` set if a piece cannot be cut or nested, or the file cannot be written.
+CGAL_DEVELOPABLE_APPROXIMATION_COMPILED_STEP
+bool make_and_write_pattern(const std::vector<Flat_piece>& pieces, const Pattern_options& options,
+                            Pattern_format format, const std::string& filename, Cut_pattern_result& result)
+{
+  Pattern pattern;
+  if(!assemble_pattern(pieces, options, pattern, result))
+    return false;
+  std::string error;
+  const bool written = format == Pattern_format::SVG ? write_pattern_svg(pattern, filename, error)
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
+                                                     : write_pattern_dxf(pattern, filename, error);
+#else
+                                                     : false; // refused by make_pattern_options()
+#endif
+  return written || Developable_common::refuse(result, Cut_pattern_status::WRITE_FAILED, error);
+}
+
+} // namespace Cut_pattern
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/compiled_linkage_end.h>
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_STEPS_H
