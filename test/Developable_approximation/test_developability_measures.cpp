@@ -227,15 +227,7 @@ void non_manifold_and_isolated_vertices_are_left_out()
   // icosphere beside it has only interior vertices, and an isolated vertex is left out too.
   Mesh m = mesh_of(translated(make_icosphere(1), Vec(0, 0, 10)));
   const std::size_t sphere_vertices = num_vertices(m);
-  const Vertex centre = m.add_vertex(K::Point_3(0, 0, 0));
-  for(double side : { -1., 1. })
-  {
-    std::vector<Vertex> rim;
-    for(int k = 0; k < 4; ++k)
-      rim.push_back(m.add_vertex(K::Point_3(side * (1 + 0.3 * k), 0.6 * (k - 1.5), 0.2 * side * k)));
-    for(int k = 0; k + 1 < 4; ++k)
-      side > 0 ? m.add_face(centre, rim[k], rim[k + 1]) : m.add_face(centre, rim[k + 1], rim[k]);
-  }
+  const Vertex centre = add_bowtie(m);
   const Vertex isolated = m.add_vertex(K::Point_3(5, 5, 5));
   std::size_t count = 0;
   const auto defects = defect_map(m, count);

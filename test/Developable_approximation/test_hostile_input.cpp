@@ -201,15 +201,7 @@ void generated_meshes()
   }
   {
     Mesh bowtie; // two fans sharing only their centre: a non-manifold vertex
-    const Vertex c = bowtie.add_vertex(K::Point_3(0, 0, 0));
-    for(double side : { -1., 1. })
-    {
-      std::vector<Vertex> rim;
-      for(int k = 0; k < 4; ++k)
-        rim.push_back(bowtie.add_vertex(K::Point_3(side * (1 + 0.3 * k), 0.6 * (k - 1.5), 0.2 * side * k)));
-      for(int k = 0; k + 1 < 4; ++k)
-        side > 0 ? bowtie.add_face(c, rim[k], rim[k + 1]) : bowtie.add_face(c, rim[k + 1], rim[k]);
-    }
+    add_bowtie(bowtie);
     check_case("non-manifold vertex (two fans)", bowtie, defaults(), Status::SUCCESS);
   }
   {

@@ -275,6 +275,24 @@ inline Soup make_cone_with_apex(std::size_t around = 32, std::size_t rings = 6, 
 
 // The cube [0, size]^3, outward oriented: 6 quads, or 12 triangles (each quad split along one
 // diagonal). Vertex x + 2y + 4z is the corner (x, y, z) * size.
+// Adds to `m` a bowtie: two fans of three triangles sharing only their centre (a non-manifold
+// vertex, which the halfedge structure holds through the border). Returns the centre.
+template <typename Point>
+typename CGAL::Surface_mesh<Point>::Vertex_index add_bowtie(CGAL::Surface_mesh<Point>& m)
+{
+  typedef typename CGAL::Surface_mesh<Point>::Vertex_index Vertex;
+  const Vertex c = m.add_vertex(Point(0, 0, 0));
+  for(double side : { -1., 1. })
+  {
+    std::vector<Vertex> rim;
+    for(int k = 0; k < 4; ++k)
+      rim.push_back(m.add_vertex(Point(side * (1 + 0.3 * k), 0.6 * (k - 1.5), 0.2 * side * k)));
+    for(int k = 0; k + 1 < 4; ++k)
+      side > 0 ? m.add_face(c, rim[k], rim[k + 1]) : m.add_face(c, rim[k + 1], rim[k]);
+  }
+  return c;
+}
+
 template <typename Point>
 CGAL::Surface_mesh<Point> make_cube(double size = 1, bool triangulated = true)
 {
