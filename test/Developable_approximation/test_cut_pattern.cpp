@@ -345,22 +345,22 @@ void test_refusals()
           PMP::Cut_pattern_status::INVALID_PARAMETER, "a spacing that is infinite in the file's unit");
   {
     Mesh wrong_ids = p.mesh;
-    auto ids = wrong_ids.property_map<Mesh::Face_index, int>("f:patch").first;
+    auto ids = wrong_ids.add_property_map<Mesh::Face_index, int>("f:patch").first;
     ids[*faces(wrong_ids).begin()] = int(num_faces(wrong_ids));
-    auto flat = wrong_ids.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+    auto flat = wrong_ids.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
     refused("refused.svg", PMP::write_cut_pattern("refused.svg", wrong_ids, ids, flat),
             PMP::Cut_pattern_status::INVALID_PARAMETER, "a patch id out of range");
     Mesh with_nan = p.mesh;
     with_nan.point(*vertices(with_nan).begin()) = Point(std::nan(""), 0, 0);
     refused("refused.svg",
-            PMP::write_cut_pattern("refused.svg", with_nan, with_nan.property_map<Mesh::Face_index, int>("f:patch").first,
-                                   with_nan.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first),
+            PMP::write_cut_pattern("refused.svg", with_nan, with_nan.add_property_map<Mesh::Face_index, int>("f:patch").first,
+                                   with_nan.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first),
             PMP::Cut_pattern_status::NON_FINITE_COORDINATES, "a NaN coordinate");
     Mesh broken = p.mesh;
     broken.set_next(*halfedges(broken).begin(), *halfedges(broken).begin());
     refused("refused.svg",
-            PMP::write_cut_pattern("refused.svg", broken, broken.property_map<Mesh::Face_index, int>("f:patch").first,
-                                   broken.property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first),
+            PMP::write_cut_pattern("refused.svg", broken, broken.add_property_map<Mesh::Face_index, int>("f:patch").first,
+                                   broken.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first),
             PMP::Cut_pattern_status::INVALID_MESH, "a broken halfedge structure");
   }
   {
