@@ -136,7 +136,9 @@ add_test(NAME cli_help_defaults_are_the_library_defaults
 # Each failure: its exit code, one line naming the problem, nothing on stdout, no output file left.
 # The bad outputs come with a huge iteration count: check_failed_run.cmake allows 10 s, so they must
 # be found before the computation. A file of an option with a wrong extension is a bad command line.
-set(cli_output "${CMAKE_CURRENT_BINARY_DIR}/cli_test_output.off")
+# Each test has an output file of its own (@OUTPUT@ below), so that tests running at the same time
+# do not see each other's temporary files.
+set(cli_output "@OUTPUT@")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.off" "this is not an OFF file\n")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_mesh.obj" "this is not an OBJ file\n")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/mesh.unknown" "OFF\n0 0 0\n")
@@ -175,8 +177,8 @@ set(cli_failures
   "polygons|1|${meshes}/cube_poly.off,${cli_output}|not a triangle mesh"
   "output_is_a_directory|1|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}"
   "unwritable_output|1|--iterations,100000,${meshes}/fandisk.off,/nonexistent/folder/out.off"
-  "unknown_output_format|1|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out.unknown"
-  "output_without_extension|1|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out")
+  "unknown_output_format|2|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out.unknown|out\\.unknown: cannot write this format: the extension must be one of [^ ]+(, [^ ]+)* \\(try --help\\)$"
+  "output_without_extension|2|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out")
 if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
   set(pattern_extensions "\\.svg or \\.dxf")
 else()
@@ -195,7 +197,9 @@ foreach(failure ${cli_failures})
     list(GET fields 3 message)
     set(message_check "-DMESSAGE=${message}")
   endif()
+  set(test_output "${CMAKE_CURRENT_BINARY_DIR}/cli_refuses_${name}.off")
+  string(REPLACE "@OUTPUT@" "${test_output}" arguments "${arguments}")
   add_test(NAME cli_refuses_${name}
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DARGS=${arguments} -DEXIT_CODE=${code}
-                   -DOUTPUT=${cli_output} ${message_check} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake")
+                   -DOUTPUT=${test_output} ${message_check} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake")
 endforeach()

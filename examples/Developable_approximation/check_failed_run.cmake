@@ -46,9 +46,12 @@ endif()
 if(DEFINED MESSAGE AND NOT lines MATCHES "${MESSAGE}")
   message(FATAL_ERROR "the error line does not match '${MESSAGE}': ${lines}")
 endif()
+# The program's temporary files are named .<stem>.partial-*<extension> beside their output; other
+# files of the folder may belong to tests running at the same time.
 foreach(output IN LISTS OUTPUT)
   get_filename_component(folder "${output}" DIRECTORY)
-  file(GLOB leftovers "${output}" "${folder}/.*partial*")
+  get_filename_component(stem "${output}" NAME_WLE)
+  file(GLOB leftovers "${output}" "${folder}/.${stem}.partial*")
   if(leftovers)
     message(FATAL_ERROR "a failed run left ${leftovers}")
   endif()

@@ -432,8 +432,8 @@ void print_help(const po::options_description& visible)
                "The results (the summary, and the files written) go to stdout, the progress lines and\n"
                "the messages to stderr.\n"
                "Exit status: 0 success; 1 the input cannot be read or is refused, or an output\n"
-               "cannot be written; 2 a bad command line (unknown option, a value out of range, or a\n"
-               "file of an option with the wrong extension).\n";
+               "cannot be written; 2 a bad command line (unknown option, a value out of range, an\n"
+               "output mesh of an unknown format, or a file of an option with the wrong extension).\n";
 }
 
 double bounding_box_diagonal(const Mesh& mesh)
@@ -1039,10 +1039,15 @@ int run(int argc, char* argv[])
         return fail(outputs.all()[i].target.string() + " is given for two outputs (try --help)", exit_usage);
 
   // All paths are checked before the mesh is read: a bad output must not be found after the run.
-  std::error_code error;
+  // An output mesh of an unknown format is a bad command line, like a file of an option with the
+  // wrong extension (checked after the input, whose extension the default output name takes).
   std::string problem = input_problem(o.input);
-  if(problem.empty() && !fs::is_directory(o.output, error) && !has_known_format(o.output))
-    problem = o.output + ": cannot write this format (the extension must be one of " + format_list() + ")";
+  if(!problem.empty())
+    return fail(problem);
+  std::error_code error;
+  if(!fs::is_directory(o.output, error) && !has_known_format(o.output))
+    return fail(o.output + ": cannot write this format: the extension must be one of " + format_list() + " (try --help)",
+                exit_usage);
   for(const Outputs::File& file : outputs.all())
     if(problem.empty())
       problem = output_problem(file.target, file.temporary);
