@@ -5,8 +5,9 @@
 // Per pattern: pieces, sheets, material utilisation (the pieces' cut area over the sheets' area),
 // seam marks, tabs, and the time of write_cut_pattern() (outlines, labels, allowance or tabs,
 // nesting, writing), also in iterations of the flow on the same mesh in the same run.
-// Usage: cut_patterns [--size MM] [MESH ...]
-//   Meshes default to bunny and fandisk of ../shared/data (when there) and CGAL's elephant.
+// Usage: cut_patterns [--size MM] [--out FOLDER] [MESH ...]
+//   Meshes default to bunny and fandisk of ../shared/data (when there) and CGAL's elephant. The
+//   patterns are written to FOLDER (default: the current folder), to be looked at.
 #include "benchmark_support.h"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -22,11 +23,14 @@ using namespace benchmark_support;
 int main(int argc, char* argv[])
 {
   double size = 300;
+  std::filesystem::path folder = ".";
   std::vector<char*> files_argv{ argv[0] };
   for(int i = 1; i < argc; ++i)
   {
     if(std::strcmp(argv[i], "--size") == 0 && i + 1 < argc)
       size = std::atof(argv[++i]);
+    else if(std::strcmp(argv[i], "--out") == 0 && i + 1 < argc)
+      folder = argv[++i];
     else
       files_argv.push_back(argv[i]);
   }
@@ -34,7 +38,10 @@ int main(int argc, char* argv[])
   if(files_argv.size() == 1)
     files.push_back(CGAL::data_file_path("meshes/elephant.off"));
 
-  std::printf("Cut patterns of the pieces after the flow (strain bound 0.5 %%), each mesh %.0f mm across\n", size);
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  std::printf("Cut patterns of the pieces after the flow (strain bound 0.5 %%), each mesh %.0f mm across, written to %s\n",
+              size, std::filesystem::absolute(folder).string().c_str());
   std::printf("  %-28s %7s %7s %9s %7s %7s %9s %9s\n", "", "pieces", "sheets", "material", "marks", "tabs", "write s",
               "in iter.");
   for(const std::string& file : files)
@@ -55,8 +62,9 @@ int main(int argc, char* argv[])
     auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
     PMP::segment_developable_patches(mesh, patch, seam);
     PMP::unfold_developable_patches(mesh, patch, uv, PMP::parameters::edge_is_constrained_map(seam));
-    const std::string stem = std::filesystem::path(file).stem().string();
-    std::printf("%s: %zu faces, %.0f mm across; flow %zu iterations, %.3f s per iteration\n", stem.c_str(),
+    const std::string stem = (folder / std::filesystem::path(file).stem()).string();
+    std::printf("%s: %zu faces, %.0f mm across; flow %zu iterations, %.3f s per iteration\n",
+                std::filesystem::path(file).stem().string().c_str(),
                 std::size_t(num_faces(mesh)), size, result.number_of_iterations, per_iteration);
     struct Case
     {
