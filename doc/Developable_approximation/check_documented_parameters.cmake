@@ -10,7 +10,8 @@
 # whose reference documentation has a \cgalNamedParamsBegin list, three sets must be equal:
 #   (a) the named parameters the function reads: every get_parameter(np, TAG) in its own definition
 #       and in the files listed in READ_SOURCES_<function> below. A tag of this package is mapped
-#       to its parameter through the X-macro list CGAL_DEVELOPABLE_PARAMETERS of
+#       to its parameter through the X-macro lists CGAL_DEVELOPABLE_PARAMETERS and
+#       CGAL_DEVELOPABLE_MAP_PARAMETERS of
 #       internal/Developable_common/named_parameter_tags.h, a CGAL tag through CGAL_TAG_<tag> below
 #       (or CGAL's parameters_interface.h), e.g. vertex_point -> vertex_point_map;
 #   (b) the parameters of its \cgalParamNBegin{...} entries in the header;
@@ -42,7 +43,8 @@ set(CLI_SOURCE "examples/Developable_approximation/developable_approximation_cli
 
 # Where a function reads its named parameters besides its own definition (paths relative to
 # SOURCE_DIR): developable_approximation() in settings_from_named_parameters() (settings.h); the
-# pieces read face_index_map in faces_in_index_order() (indexed_triangle_mesh.h);
+# pieces read face_index_map in faces_in_index_order() (indexed_triangle_mesh.h), the refinement and
+# the merging their other parameters in read_refinement_input() (refinement_input.h);
 # write_cut_pattern() reads the pattern's sizes in pattern_parameters() (pattern_options.h).
 set(READ_SOURCES_developable_approximation
   "${PMP_DIR}/internal/Developable_approximation/settings.h")
@@ -50,6 +52,12 @@ set(READ_SOURCES_segment_developable_patches
   "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h")
 set(READ_SOURCES_unfold_developable_patches
   "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h")
+set(READ_SOURCES_refine_developable_patches
+  "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
+  "${PMP_DIR}/internal/Developable_patches/refinement_input.h")
+set(READ_SOURCES_merge_developable_patches
+  "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
+  "${PMP_DIR}/internal/Developable_patches/refinement_input.h")
 set(READ_SOURCES_write_cut_pattern
   "${PMP_DIR}/internal/Cut_pattern/pattern_options.h")
 
@@ -102,6 +110,10 @@ endfunction()
 read_source("${NAMED_PARAMETERS_HEADER}" np_header)
 string(REGEX MATCH "#define CGAL_DEVELOPABLE_PARAMETERS\\(X\\)([^\n]*\\\\\n)*[^\n]*"
        xmacro "${np_header}")
+# and the list of the parameters whose value is a property map, in the same form.
+string(REGEX MATCH "#define CGAL_DEVELOPABLE_MAP_PARAMETERS\\(X\\)([^\n]*\\\\\n)*[^\n]*"
+       map_xmacro "${np_header}")
+string(APPEND xmacro "\n${map_xmacro}")
 string(REGEX MATCHALL "X\\([ \t]*[A-Za-z0-9_]+[ \t]*,[ \t]*[A-Za-z0-9_]+[ \t]*,[ \t]*[A-Za-z0-9_]+[ \t]*\\)"
        entries "${xmacro}")
 set(PACKAGE_PARAMETERS "")

@@ -81,6 +81,18 @@ add_test(NAME cli_pieces COMMAND ${cli} --quiet --iterations 5 --patches cli_pat
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_pieces PROPERTIES PASS_REGULAR_EXPRESSION
                      "area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_pieces\\.off\nWrote [^\n]*cli_patches\\.ply\nWrote [^\n]*cli_patches\\.polylines\\.txt\nWrote [^\n]*cli_pieces\\.obj\n")
+# --refine: the pieces made developable inside, every inner vertex within the angle-defect bound,
+# every piece within the strain bound, the refined mesh written.
+add_test(NAME cli_refine COMMAND ${cli} --quiet --refine --pieces cli_refine_pieces.obj "${meshes}/elephant.off" cli_refine.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_refine PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Refinement: [1-9][0-9]* inner vertices, largest \\|angle defect\\| [0-9.e-]+ -> [0-9.e-]+ \\(bound 0\\.0005\\), 0 above the bound[^\n]*\nPieces: [^\n]*area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_refine\\.off\nWrote [^\n]*cli_refine_pieces\\.obj\n")
+# --merge: few large pieces, each within the strain bound and flat inside.
+add_test(NAME cli_merge COMMAND ${cli} --quiet --merge --pieces cli_merge_pieces.obj --report cli_merge.json
+                                "${meshes}/elephant.off" cli_merge.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_merge PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Merging: [1-9][0-9]+ pieces into [1-9][0-9]?\nRefinement: [^\n]* 0 above the bound[^\n]*\nPieces: [1-9][0-9]? [^\n]*area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_merge\\.off\n")
 # The cut patterns of the result: SVG with glue tabs (fandisk taken as metres, one sheet that holds
 # all), DXF with an allowance on given sheets; the summary reports them.
 add_test(NAME cli_pattern_svg COMMAND ${cli} --quiet --iterations 5 --pattern cli_pattern.svg --unit m --tabs
@@ -158,6 +170,7 @@ set(cli_failures
   "zero_deviation|2|--max-deviation,0,${meshes}/fandisk.off,${cli_output}|maximum_deviation"
   "negative_input_weight|2|--lambda-input,-1,${meshes}/fandisk.off,${cli_output}|input_position_weight"
   "zero_strain|2|--max-strain,0,${meshes}/fandisk.off,${cli_output}|--max-strain"
+  "zero_angle_defect|2|--refine,--max-angle-defect,0,${meshes}/fandisk.off,${cli_output}|--max-angle-defect"
   "patches_not_ply|2|--iterations,100000,--patches,${CMAKE_CURRENT_BINARY_DIR}/patches.txt,${meshes}/fandisk.off,${cli_output}|--patches [^ ]*patches\\.txt: the extension must be \\.ply \\(try --help\\)$"
   "pieces_not_obj|2|--iterations,100000,--pieces,${CMAKE_CURRENT_BINARY_DIR}/pieces.off,${meshes}/fandisk.off,${cli_output}|--pieces [^ ]*pieces\\.off: the extension must be \\.obj \\(try --help\\)$"
   "report_not_json|2|--iterations,100000,--report,${CMAKE_CURRENT_BINARY_DIR}/report.txt,${meshes}/fandisk.off,${cli_output}|--report [^ ]*report\\.txt: the extension must be \\.json \\(try --help\\)$"

@@ -16,6 +16,8 @@
 #include <CGAL/Polygon_mesh_processing/angle_defects.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/surface_deviation.h>
+#include <CGAL/Polygon_mesh_processing/merge_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/refine_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
@@ -290,6 +292,9 @@ struct Options
   bool radius_in_edges_given = false;
   bool max_deviation_is_relative = false; // --quality without --max-deviation: 1.2 % of the diagonal
   double max_strain = 0.005;
+  bool refine = false;             // make the pieces developable inside (--refine)
+  bool merge = false;              // and merge them into fewer (--merge)
+  double max_angle_defect = 5e-4;
   std::string patches, pieces; // files of the flat pieces, if asked for
   std::string pattern, unit = "mm", sheet; // the cut pattern, if asked for
   double allowance = 0, tab_width = 0, spacing = -1;
@@ -321,6 +326,9 @@ po::options_description visible_options(Options& o)
     ("patches", po::value(&o.patches), "cut the result into pieces that unfold within --max-strain; write them to this PLY file (patch id and colour per face) and the seams to its name with .polylines.txt [segment_developable_patches()]")
     ("pieces", po::value(&o.pieces), "cut as --patches; write the flat pieces to this OBJ file (one group per piece, flat positions as per-corner texture coordinates, in mesh units) [unfold_developable_patches()]")
     ("max-strain", documented_default(&o.max_strain, "0.005"), "largest edge-length strain |l_flat / l_3D - 1| of a piece [maximum_edge_strain]")
+    ("refine", po::bool_switch(&o.refine), "cut the result as --patches, then move its vertices so that every inner vertex of a piece has |angle defect| <= --max-angle-defect, none farther from its input position than --max-deviation (default: the flow's own largest deviation); OUTPUT and the pieces are the refined mesh [refine_developable_patches()]")
+    ("merge", po::bool_switch(&o.merge), "refine as --refine, then merge neighbouring pieces while their union stays developable within the same bounds and flattens within --max-strain: few large pieces [merge_developable_patches()]")
+    ("max-angle-defect", documented_default(&o.max_angle_defect, "0.0005"), "with --refine: the bound on the |angle defect| of the inner vertices of the pieces, radians [maximum_angle_defect]")
     ("pattern", po::value(&o.pattern), "cut as --patches; write the flat pieces as a cut pattern to this SVG or DXF file: numbered pieces, seam marks, nested on sheets [write_cut_pattern()]")
     ("unit", documented_default(&o.unit, "mm"), "the unit of the mesh's coordinates, and of the lengths below: mm, cm, m or in [length_unit_in_millimeters]")
     ("sheet", po::value(&o.sheet), "sheet size WIDTHxHEIGHT, e.g. 600x400; default: one sheet that holds all pieces [sheet_width, sheet_height]")
@@ -362,6 +370,8 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--threads must be >= 0");
   if(!(o.max_strain > 0 && o.max_strain < 1))
     throw std::invalid_argument("--max-strain must be in (0, 1)");
+  if(!(o.max_angle_defect > 0) || !std::isfinite(o.max_angle_defect))
+    throw std::invalid_argument("--max-angle-defect must be > 0");
   if(o.unit != "mm" && o.unit != "cm" && o.unit != "m" && o.unit != "in")
     throw std::invalid_argument("--unit must be mm, cm, m or in");
   check_extension("--patches", o.patches, { ".ply" });
@@ -654,6 +664,11 @@ struct Pieces
   Mesh::Property_map<Mesh::Edge_index, bool> seam;
   Mesh::Property_map<Mesh::Halfedge_index, K::Point_2> uv;
   PMP::Developable_patches_result flat;
+  bool refined = false; // --refine or --merge
+  PMP::Developable_refinement_result refinement;
+  bool merged = false; // --merge
+  std::size_t patches_before_merging = 0;
+  double refinement_seconds = 0;
   std::size_t laid_flat_by_arap = 0;
   double seconds = 0, area = 0;
 
@@ -662,8 +677,10 @@ struct Pieces
   Pieces& operator=(const Pieces&) = delete;
 };
 
-// Segments and unfolds `result` into `pieces`. Returns why this failed, or "".
-std::string cut_into_pieces(const Mesh& result, const Options& o, Pieces& pieces)
+// Segments and unfolds `result` into `pieces`, refined (--refine) within `deviation_bound` of
+// `input` (no bound if not finite: the function's default). Returns why this failed, or "".
+std::string cut_into_pieces(const Mesh& result, const Mesh& input, double deviation_bound, const Options& o,
+                            Pieces& pieces)
 {
   const auto start = std::chrono::steady_clock::now();
   pieces.mesh = result;
@@ -674,6 +691,37 @@ std::string cut_into_pieces(const Mesh& result, const Options& o, Pieces& pieces
     PMP::segment_developable_patches(mesh, pieces.patch, pieces.seam, PMP::parameters::maximum_edge_strain(o.max_strain));
   if(!cut)
     return "cannot cut the result into pieces: " + cut.message;
+  if(o.merge)
+  {
+    const auto refinement_start = std::chrono::steady_clock::now();
+    auto np = PMP::parameters::maximum_angle_defect(o.max_angle_defect).maximum_edge_strain(o.max_strain)
+                .reference_point_map(input.points());
+    const PMP::Developable_merging_result merged =
+      std::isfinite(deviation_bound) && deviation_bound > 0
+        ? PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, np.maximum_deviation(deviation_bound))
+        : PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, np);
+    if(!merged)
+      return "cannot merge the pieces: " + merged.message;
+    pieces.refinement = merged.refinement;
+    pieces.refined = pieces.merged = true;
+    pieces.patches_before_merging = merged.initial_number_of_patches;
+    pieces.refinement_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - refinement_start).count();
+  }
+  else if(o.refine)
+  {
+    const auto refinement_start = std::chrono::steady_clock::now();
+    // The vertices of `result` are those of `input` (the flow keeps the connectivity).
+    auto np = PMP::parameters::maximum_angle_defect(o.max_angle_defect).reference_point_map(input.points());
+    pieces.refinement = std::isfinite(deviation_bound) && deviation_bound > 0
+                          ? PMP::refine_developable_patches(mesh, pieces.patch, np.maximum_deviation(deviation_bound))
+                          : PMP::refine_developable_patches(mesh, pieces.patch, np);
+    if(!pieces.refinement)
+      return "cannot refine the pieces: " + pieces.refinement.message;
+    pieces.refined = true;
+    pieces.refinement_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - refinement_start).count();
+  }
   pieces.uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   pieces.flat = PMP::unfold_developable_patches(mesh, pieces.patch, pieces.uv,
                                                 PMP::parameters::maximum_edge_strain(o.max_strain).edge_is_constrained_map(pieces.seam));
@@ -799,6 +847,14 @@ struct Results
 
 double percent_of(double length, double diagonal) { return diagonal > 0 ? 100 * length / diagonal : 0; }
 
+// The largest distance of a vertex of the output mesh from its input position: the flow's, or the
+// refinement's where it moved the vertices again (--refine).
+double largest_deviation(const Results& r)
+{
+  const double flow = r.approximation.max_deviation_in_mesh_units();
+  return r.pieces != nullptr && r.pieces->refined ? r.pieces->refinement.max_deviation : flow;
+}
+
 std::string defects_line(const char* label, const PMP::Angle_defect_statistics& s)
 {
   if(!s)
@@ -813,7 +869,7 @@ std::string defects_line(const char* label, const PMP::Angle_defect_statistics& 
 std::string summary_text(const Results& r)
 {
   const PMP::Developable_approximation_result& a = r.approximation;
-  const double deviation = a.max_deviation_in_mesh_units();
+  const double deviation = largest_deviation(r);
   std::string text =
     format("Done: %zu iterations in %.2f s (%.4f s per iteration), %s, final cone angle %.2f deg, "
            "largest displacement of the last iteration %.3e (mesh units)\n",
@@ -833,6 +889,17 @@ std::string summary_text(const Results& r)
                    r.deviation.message.c_str());
   text += defects_line("input ", r.input_defects);
   text += defects_line("output", r.output_defects);
+  if(r.pieces != nullptr && r.pieces->refined)
+  {
+    const PMP::Developable_refinement_result& f = r.pieces->refinement;
+    if(r.pieces->merged)
+      text += format("Merging: %zu pieces into %zu\n", r.pieces->patches_before_merging, r.pieces->flat.number_of_patches);
+    text += format("Refinement: %zu inner vertices, largest |angle defect| %.3g -> %.3g (bound %.3g), %zu above the "
+                   "bound; largest deviation from the input %.3e (bound %.3e, %zu vertices at it); %zu steps in %.2f s\n",
+                   f.number_of_inner_vertices, f.initial_max_inner_angle_defect, f.max_inner_angle_defect,
+                   f.maximum_angle_defect, f.number_of_inner_vertices_above_bound, f.max_deviation, f.maximum_deviation,
+                   f.number_of_vertices_at_deviation_bound, f.number_of_iterations, r.pieces->refinement_seconds);
+  }
   if(r.pieces != nullptr)
   {
     const Pieces& p = *r.pieces;
@@ -905,7 +972,7 @@ std::string summary_json(const Results& r)
   };
 
   nlohmann::ordered_json hausdorff = { { "measured", r.hausdorff && bool(r.deviation) },
-                               { "at_most", number(a.max_deviation_in_mesh_units()) } };
+                               { "at_most", number(largest_deviation(r)) } };
   if(r.hausdorff && r.deviation)
   {
     hausdorff["distance"] = number(r.deviation.hausdorff_distance);
@@ -940,6 +1007,22 @@ std::string summary_json(const Results& r)
                          { "rms_edge_strain", number(p.flat.rms_edge_strain) },
                          { "strain_bound", number(r.max_strain) },
                          { "area_share_within_bound", number(p.flat.area_share_within_strain_bound) } };
+    report["pieces"]["refinement"] = nullptr;
+    if(p.refined)
+    {
+      const PMP::Developable_refinement_result& f = p.refinement;
+      report["pieces"]["refinement"] = { { "inner_vertices", f.number_of_inner_vertices },
+                                         { "initial_max_inner_angle_defect", number(f.initial_max_inner_angle_defect) },
+                                         { "max_inner_angle_defect", number(f.max_inner_angle_defect) },
+                                         { "angle_defect_bound", number(f.maximum_angle_defect) },
+                                         { "inner_vertices_above_bound", f.number_of_inner_vertices_above_bound },
+                                         { "max_deviation", number(f.max_deviation) },
+                                         { "deviation_bound", number(f.maximum_deviation) },
+                                         { "vertices_at_deviation_bound", f.number_of_vertices_at_deviation_bound },
+                                         { "steps", f.number_of_iterations },
+                                         { "merged_from", p.merged ? nlohmann::ordered_json(p.patches_before_merging) : nlohmann::ordered_json() },
+                                         { "seconds", number(p.refinement_seconds) } };
+    }
   }
   report["pattern"] = nullptr;
   if(r.has_pattern)
@@ -1084,6 +1167,22 @@ int run(int argc, char* argv[])
     return r.approximation.status == PMP::Developable_approximation_status::INVALID_PARAMETER
              ? fail(r.approximation.message + " (try --help)", exit_usage)
              : fail(o.input + ": " + PMP::to_string(r.approximation.status) + ": " + r.approximation.message);
+  Pieces pieces;
+  if(!o.patches.empty() || !o.pieces.empty() || !o.pattern.empty() || o.refine || o.merge)
+  {
+    // --refine keeps every vertex within the flow's bound, or else within the flow's own largest
+    // deviation, so that the refined mesh is no farther from the input than the flow's result.
+    const double bound = o.max_deviation_is_relative ? 0.012 * r.diagonal
+                         : std::isfinite(o.max_deviation) ? o.max_deviation
+                                                          : r.approximation.max_deviation_in_mesh_units();
+    problem = cut_into_pieces(mesh, original, bound, o, pieces);
+    if(!problem.empty())
+      return fail(problem);
+    r.pieces = &pieces;
+    if(pieces.refined)
+      for(Mesh::Vertex_index v : vertices(mesh))
+        mesh.point(v) = pieces.mesh.point(v);
+  }
   // And those of the result while the outputs are computed and written (`mesh` no longer changes).
   std::future<PMP::Angle_defect_statistics> output_defects =
     std::async(policy, [&mesh] { return PMP::angle_defect_statistics(mesh); });
@@ -1097,14 +1196,6 @@ int run(int argc, char* argv[])
     r.hausdorff = true;
     r.deviation = PMP::surface_deviation(original, mesh);
     r.hausdorff_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - hausdorff_start).count();
-  }
-  Pieces pieces;
-  if(!o.patches.empty() || !o.pieces.empty() || !o.pattern.empty())
-  {
-    problem = cut_into_pieces(mesh, o, pieces);
-    if(!problem.empty())
-      return fail(problem);
-    r.pieces = &pieces;
   }
   if(!o.pattern.empty())
   {

@@ -101,6 +101,15 @@ struct Developable_approximation_named_parameters
   }
   CGAL_DEVELOPABLE_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER)
 #undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MEMBER
+#define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MAP_MEMBER(X, Y, Z)                         \
+  template <typename Map>                                                                  \
+  Developable_approximation_named_parameters<Map, internal::Developable_common::internal_np::X, self> \
+  Z(const Map& map) const                                                                  \
+  {                                                                                        \
+    return Developable_approximation_named_parameters<Map, internal::Developable_common::internal_np::X, self>(map, *this); \
+  }
+  CGAL_DEVELOPABLE_MAP_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MAP_MEMBER)
+#undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MAP_MEMBER
   /// \endcond
 };
 
@@ -121,6 +130,17 @@ namespace parameters {
   }
 CGAL_DEVELOPABLE_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_FREE_FUNCTION)
 #undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_FREE_FUNCTION
+#define CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MAP_FREE_FUNCTION(X, Y, Z)                           \
+  template <typename Map>                                                                           \
+  Polygon_mesh_processing::Developable_approximation_named_parameters<                              \
+    Map, Polygon_mesh_processing::internal::Developable_common::internal_np::X>                     \
+  Z(const Map& map)                                                                                 \
+  {                                                                                                 \
+    return Polygon_mesh_processing::Developable_approximation_named_parameters<                     \
+      Map, Polygon_mesh_processing::internal::Developable_common::internal_np::X>(map);             \
+  }
+CGAL_DEVELOPABLE_MAP_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MAP_FREE_FUNCTION)
+#undef CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MAP_FREE_FUNCTION
 /// \endcond
 
 /*!
@@ -170,5 +190,6 @@ inline auto developable_approximation_quality_parameters(double maximum_deviatio
 } // namespace CGAL
 
 #undef CGAL_DEVELOPABLE_PARAMETERS
+#undef CGAL_DEVELOPABLE_MAP_PARAMETERS
 
 #endif // CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_APPROXIMATION_NAMED_PARAMETERS_H

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Public types: what segment_developable_patches() and unfold_developable_patches() report, per
-// patch and for the whole mesh.
+// Public types: what segment_developable_patches(), unfold_developable_patches(),
+// refine_developable_patches() and merge_developable_patches() report, per patch and for the whole mesh.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_PATCHES_RESULT_H
 #define CGAL_POLYGON_MESH_PROCESSING_DEVELOPABLE_PATCHES_RESULT_H
@@ -130,6 +130,74 @@ struct Developable_patches_result
         return false;
     return bool(*this);
   }
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * What `refine_developable_patches()` returns. An <em>inner vertex</em> is an interior vertex of
+ * the mesh all of whose faces are in one patch, with no user seam at it; its angle defect is
+ * \f$ 2\pi \f$ minus the sum of its face angles, in radians.
+ */
+struct Developable_refinement_result
+{
+  /// `SUCCESS`, or why the input was refused (then the mesh was not modified)
+  Developable_patches_status status = Developable_patches_status::SUCCESS;
+  /// a sentence saying why the input was refused, empty on success
+  std::string message;
+  /// the number of Gauss-Newton steps taken
+  std::size_t number_of_iterations = 0;
+  /// the number of inner vertices
+  std::size_t number_of_inner_vertices = 0;
+  /// the number of inner vertices whose |angle defect| is above the bound after the refinement
+  std::size_t number_of_inner_vertices_above_bound = 0;
+  /// the largest |angle defect| of an inner vertex before the refinement
+  double initial_max_inner_angle_defect = 0;
+  /// the largest |angle defect| of an inner vertex after the refinement
+  double max_inner_angle_defect = 0;
+  /// the bound on the |angle defect| of inner vertices (named parameter `maximum_angle_defect`)
+  double maximum_angle_defect = 0;
+  /// the largest distance of a vertex from its reference position after the refinement
+  double max_deviation = 0;
+  /// the bound on that distance (named parameter `maximum_deviation`)
+  double maximum_deviation = 0;
+  /// the number of moving vertices held at their distance bound
+  std::size_t number_of_vertices_at_deviation_bound = 0;
+  /// the largest |angle defect| of an inner vertex of each patch after the refinement, by patch id
+  /// (0 for a patch without inner vertex)
+  std::vector<double> max_inner_angle_defect_of_patch;
+
+  /// `true` if `status` is `SUCCESS`
+  explicit operator bool() const { return status == Developable_patches_status::SUCCESS; }
+  /// whether the input was accepted and every inner vertex is within the angle-defect bound
+  bool all_within_angle_defect_bound() const
+  {
+    return bool(*this) && number_of_inner_vertices_above_bound == 0;
+  }
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * What `merge_developable_patches()` returns.
+ */
+struct Developable_merging_result
+{
+  /// `SUCCESS`, or why the input was refused (then neither the mesh nor the maps were modified)
+  Developable_patches_status status = Developable_patches_status::SUCCESS;
+  /// a sentence saying why the input was refused, empty on success
+  std::string message;
+  /// the number of patches given (the largest patch id plus one)
+  std::size_t initial_number_of_patches = 0;
+  /// the number of merges done
+  std::size_t number_of_merges = 0;
+  /// the patches of the result, laid flat and measured as by `unfold_developable_patches()`: their
+  /// number, the seam length, the strains and one report per patch
+  Developable_patches_result patches;
+  /// the inner angle defects (per patch too) and the deviation of the result; its
+  /// `number_of_iterations` is that of the first refinement of all patches
+  Developable_refinement_result refinement;
+
+  /// `true` if `status` is `SUCCESS`
+  explicit operator bool() const { return status == Developable_patches_status::SUCCESS; }
 };
 
 } // namespace Polygon_mesh_processing

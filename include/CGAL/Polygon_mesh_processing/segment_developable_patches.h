@@ -133,7 +133,6 @@ Developable_patches_result segment_developable_patches(const TriangleMesh& tmesh
   typedef typename CGAL::internal_np::Lookup_named_param_def<
     CGAL::internal_np::edge_is_constrained_t, NamedParameters,
     Static_boolean_property_map<typename Graph_traits::edge_descriptor, false> >::type User_seam_map;
-  typedef typename boost::property_traits<FacePatchMap>::value_type Patch_id;
   namespace np_tags = internal::Developable_common::internal_np;
   namespace impl = internal::Developable_patches;
 
@@ -157,18 +156,7 @@ Developable_patches_result segment_developable_patches(const TriangleMesh& tmesh
   impl::segment_patches(input, maximum_edge_strain, layouts, patch_of);
   impl::summarize(input, layouts, patch_of, result);
 
-  for(std::size_t f = 0; f < descriptors.faces.size(); ++f)
-    put(face_patch_map, descriptors.faces[f], static_cast<Patch_id>(patch_of[f]));
-  std::vector<char> is_seam(descriptors.edges.size(), 0);
-  for(std::size_t f = 0; f < input.number_of_faces(); ++f)
-    for(int k = 0; k < 3; ++k)
-    {
-      const impl::Index g = input.across[f][k];
-      if(g != impl::no_index && (patch_of[g] != patch_of[f] || input.side_is_cut(impl::Index(f), k)))
-        is_seam[input.edge_of[f][k]] = 1;
-    }
-  for(std::size_t e = 0; e < descriptors.edges.size(); ++e)
-    put(edge_is_seam_map, descriptors.edges[e], is_seam[e] != 0);
+  impl::write_patches_and_seams(input, descriptors, patch_of, face_patch_map, edge_is_seam_map);
   return result;
 }
 

@@ -5,9 +5,9 @@
 // live in their own namespace so that they cannot clash with CGAL's (nor hide `CGAL::internal_np`
 // from the code of CGAL's Polygon_mesh_processing).
 //
-// The list CGAL_DEVELOPABLE_PARAMETERS(X) is read once more by
+// The lists CGAL_DEVELOPABLE_PARAMETERS(X) and CGAL_DEVELOPABLE_MAP_PARAMETERS(X) are read once more by
 // Developable_approximation_named_parameters.h, which makes the member and free functions from it
-// and then undefines it: include this header through that one only.
+// and then undefines them: include this header through that one only.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_NAMED_PARAMETER_TAGS_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_NAMED_PARAMETER_TAGS_H
@@ -33,7 +33,12 @@
   X(sheet_height_t, sheet_height, sheet_height)                                                   \
   X(seam_allowance_t, seam_allowance, seam_allowance)                                             \
   X(glue_tab_width_t, glue_tab_width, glue_tab_width)                                             \
-  X(piece_spacing_t, piece_spacing, piece_spacing)
+  X(piece_spacing_t, piece_spacing, piece_spacing)                                                \
+  X(maximum_angle_defect_t, maximum_angle_defect, maximum_angle_defect)
+
+// The parameters whose value is a property map (any type), in the same form.
+#define CGAL_DEVELOPABLE_MAP_PARAMETERS(X)                                                        \
+  X(reference_point_map_t, reference_point_map, reference_point_map)
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
@@ -43,6 +48,7 @@ namespace internal_np {
 
 #define CGAL_DEVELOPABLE_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_DEVELOPABLE_PARAMETERS(CGAL_DEVELOPABLE_DECLARE_TAG)
+CGAL_DEVELOPABLE_MAP_PARAMETERS(CGAL_DEVELOPABLE_DECLARE_TAG)
 #undef CGAL_DEVELOPABLE_DECLARE_TAG
 
 } // namespace internal_np

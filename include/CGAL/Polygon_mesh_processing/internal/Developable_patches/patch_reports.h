@@ -14,6 +14,8 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout.h>
 
+#include <boost/property_map/property_map.hpp>
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -95,6 +97,27 @@ inline void summarize(const Patch_input& input, const std::vector<Patch_layout>&
       if(g != no_index && g > f && (patch_of[g] != patch_of[f] || input.edge_is_user_seam[input.edge_of[f][k]]))
         result.seam_length += input.edge_length[input.edge_of[f][k]];
     }
+}
+
+// Writes the patch of every face and whether every edge is a seam (its two faces in different
+// patches, or a user seam; not a border).
+template <typename Descriptors, typename FacePatchMap, typename EdgeIsSeamMap>
+void write_patches_and_seams(const Patch_input& input, const Descriptors& descriptors, const std::vector<Index>& patch_of,
+                             FacePatchMap face_patch_map, EdgeIsSeamMap edge_is_seam_map)
+{
+  typedef typename boost::property_traits<FacePatchMap>::value_type Patch_id;
+  for(std::size_t f = 0; f < descriptors.faces.size(); ++f)
+    put(face_patch_map, descriptors.faces[f], static_cast<Patch_id>(patch_of[f]));
+  std::vector<char> is_seam(descriptors.edges.size(), 0);
+  for(std::size_t f = 0; f < input.number_of_faces(); ++f)
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index g = input.across[f][k];
+      if(g != no_index && (patch_of[g] != patch_of[f] || input.side_is_cut(Index(f), k)))
+        is_seam[input.edge_of[f][k]] = 1;
+    }
+  for(std::size_t e = 0; e < descriptors.edges.size(); ++e)
+    put(edge_is_seam_map, descriptors.edges[e], is_seam[e] != 0);
 }
 
 // Corner k of face f is the target of halfedges_of_face[f][k].
