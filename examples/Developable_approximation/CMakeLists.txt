@@ -93,6 +93,12 @@ add_test(NAME cli_merge COMMAND ${cli} --quiet --merge --pieces cli_merge_pieces
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_merge PROPERTIES PASS_REGULAR_EXPRESSION
                      "Merging: [1-9][0-9]+ pieces into [1-9][0-9]?\nRefinement: [^\n]* 0 above the bound[^\n]*\nPieces: [1-9][0-9]? [^\n]*area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_merge\\.off\n")
+# --seams-at-sharp-edges: a part cut along its sharp edges (fandisk at 30 degrees), merged.
+add_test(NAME cli_seams_at_sharp_edges COMMAND ${cli} --quiet --iterations 20 --merge --seams-at-sharp-edges 30
+                                               --patches cli_sharp.ply "${meshes}/fandisk.off" cli_sharp.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_seams_at_sharp_edges PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Merging: [1-9][0-9]* pieces into [1-9][0-9]?\nRefinement: [^\n]*\nPieces: [^\n]*area within the bound 100\\.0%")
 # The cut patterns of the result: SVG with glue tabs (fandisk taken as metres, one sheet that holds
 # all), DXF with an allowance on given sheets; the summary reports them.
 add_test(NAME cli_pattern_svg COMMAND ${cli} --quiet --iterations 5 --pattern cli_pattern.svg --unit m --tabs
@@ -171,6 +177,7 @@ set(cli_failures
   "negative_input_weight|2|--lambda-input,-1,${meshes}/fandisk.off,${cli_output}|input_position_weight"
   "zero_strain|2|--max-strain,0,${meshes}/fandisk.off,${cli_output}|--max-strain"
   "zero_angle_defect|2|--refine,--max-angle-defect,0,${meshes}/fandisk.off,${cli_output}|--max-angle-defect"
+  "sharp_edge_angle_out_of_range|2|--seams-at-sharp-edges,200,${meshes}/fandisk.off,${cli_output}|--seams-at-sharp-edges"
   "patches_not_ply|2|--iterations,100000,--patches,${CMAKE_CURRENT_BINARY_DIR}/patches.txt,${meshes}/fandisk.off,${cli_output}|--patches [^ ]*patches\\.txt: the extension must be \\.ply \\(try --help\\)$"
   "pieces_not_obj|2|--iterations,100000,--pieces,${CMAKE_CURRENT_BINARY_DIR}/pieces.off,${meshes}/fandisk.off,${cli_output}|--pieces [^ ]*pieces\\.off: the extension must be \\.obj \\(try --help\\)$"
   "report_not_json|2|--iterations,100000,--report,${CMAKE_CURRENT_BINARY_DIR}/report.txt,${meshes}/fandisk.off,${cli_output}|--report [^ ]*report\\.txt: the extension must be \\.json \\(try --help\\)$"

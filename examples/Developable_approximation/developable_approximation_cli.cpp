@@ -295,6 +295,7 @@ struct Options
   bool refine = false;             // make the pieces developable inside (--refine)
   bool merge = false;              // and merge them into fewer (--merge)
   double max_angle_defect = 5e-4;
+  double sharp_edge_angle = 0;     // --seams-at-sharp-edges; 0: none
   std::string patches, pieces; // files of the flat pieces, if asked for
   std::string pattern, unit = "mm", sheet; // the cut pattern, if asked for
   double allowance = 0, tab_width = 0, spacing = -1;
@@ -326,6 +327,7 @@ po::options_description visible_options(Options& o)
     ("patches", po::value(&o.patches), "cut the result into pieces that unfold within --max-strain; write them to this PLY file (patch id and colour per face) and the seams to its name with .polylines.txt [segment_developable_patches()]")
     ("pieces", po::value(&o.pieces), "cut as --patches; write the flat pieces to this OBJ file (one group per piece, flat positions as per-corner texture coordinates, in mesh units) [unfold_developable_patches()]")
     ("max-strain", documented_default(&o.max_strain, "0.005"), "largest edge-length strain |l_flat / l_3D - 1| of a piece [maximum_edge_strain]")
+    ("seams-at-sharp-edges", po::value(&o.sharp_edge_angle), "with the pieces: cut along every edge whose faces' normals differ by more than this angle, degrees, e.g. 30 for a mechanical part [sharp_edge_angle]")
     ("refine", po::bool_switch(&o.refine), "cut the result as --patches, then move its vertices so that every inner vertex of a piece has |angle defect| <= --max-angle-defect, none farther from its input position than --max-deviation (default: the flow's own largest deviation); OUTPUT and the pieces are the refined mesh [refine_developable_patches()]")
     ("merge", po::bool_switch(&o.merge), "refine as --refine, then merge neighbouring pieces while their union stays developable within the same bounds and flattens within --max-strain: few large pieces [merge_developable_patches()]")
     ("max-angle-defect", documented_default(&o.max_angle_defect, "0.0005"), "with --refine: the bound on the |angle defect| of the inner vertices of the pieces, radians [maximum_angle_defect]")
@@ -370,6 +372,8 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--threads must be >= 0");
   if(!(o.max_strain > 0 && o.max_strain < 1))
     throw std::invalid_argument("--max-strain must be in (0, 1)");
+  if(given(vm, "seams-at-sharp-edges") && !(o.sharp_edge_angle > 0 && o.sharp_edge_angle < 180))
+    throw std::invalid_argument("--seams-at-sharp-edges must be in (0, 180) degrees");
   if(!(o.max_angle_defect > 0) || !std::isfinite(o.max_angle_defect))
     throw std::invalid_argument("--max-angle-defect must be > 0");
   if(o.unit != "mm" && o.unit != "cm" && o.unit != "m" && o.unit != "in")
@@ -687,8 +691,12 @@ std::string cut_into_pieces(const Mesh& result, const Mesh& input, double deviat
   Mesh& mesh = pieces.mesh;
   pieces.patch = mesh.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
   pieces.seam = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  // The sharp edges become seams once, here: the later steps take them as user seams.
   const PMP::Developable_patches_result cut =
-    PMP::segment_developable_patches(mesh, pieces.patch, pieces.seam, PMP::parameters::maximum_edge_strain(o.max_strain));
+    o.sharp_edge_angle > 0
+      ? PMP::segment_developable_patches(mesh, pieces.patch, pieces.seam,
+                                         PMP::parameters::maximum_edge_strain(o.max_strain).sharp_edge_angle(o.sharp_edge_angle))
+      : PMP::segment_developable_patches(mesh, pieces.patch, pieces.seam, PMP::parameters::maximum_edge_strain(o.max_strain));
   if(!cut)
     return "cannot cut the result into pieces: " + cut.message;
   if(o.merge)
@@ -696,10 +704,13 @@ std::string cut_into_pieces(const Mesh& result, const Mesh& input, double deviat
     const auto refinement_start = std::chrono::steady_clock::now();
     auto np = PMP::parameters::maximum_angle_defect(o.max_angle_defect).maximum_edge_strain(o.max_strain)
                 .reference_point_map(input.points());
+    auto merge = [&](const auto& with) {
+      return std::isfinite(deviation_bound) && deviation_bound > 0
+               ? PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, with.maximum_deviation(deviation_bound))
+               : PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, with);
+    };
     const PMP::Developable_merging_result merged =
-      std::isfinite(deviation_bound) && deviation_bound > 0
-        ? PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, np.maximum_deviation(deviation_bound))
-        : PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, np);
+      o.sharp_edge_angle > 0 ? merge(np.sharp_edge_angle(o.sharp_edge_angle)) : merge(np);
     if(!merged)
       return "cannot merge the pieces: " + merged.message;
     pieces.refinement = merged.refinement;
@@ -713,9 +724,12 @@ std::string cut_into_pieces(const Mesh& result, const Mesh& input, double deviat
     const auto refinement_start = std::chrono::steady_clock::now();
     // The vertices of `result` are those of `input` (the flow keeps the connectivity).
     auto np = PMP::parameters::maximum_angle_defect(o.max_angle_defect).reference_point_map(input.points());
-    pieces.refinement = std::isfinite(deviation_bound) && deviation_bound > 0
-                          ? PMP::refine_developable_patches(mesh, pieces.patch, np.maximum_deviation(deviation_bound))
-                          : PMP::refine_developable_patches(mesh, pieces.patch, np);
+    auto refine = [&](const auto& with) {
+      return std::isfinite(deviation_bound) && deviation_bound > 0
+               ? PMP::refine_developable_patches(mesh, pieces.patch, with.maximum_deviation(deviation_bound))
+               : PMP::refine_developable_patches(mesh, pieces.patch, with);
+    };
+    pieces.refinement = o.sharp_edge_angle > 0 ? refine(np.sharp_edge_angle(o.sharp_edge_angle)) : refine(np);
     if(!pieces.refinement)
       return "cannot refine the pieces: " + pieces.refinement.message;
     pieces.refined = true;

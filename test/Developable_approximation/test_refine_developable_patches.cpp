@@ -18,7 +18,9 @@
 //   rectangle); without the seam, into pieces that are disks (an annulus is not one);
 // - a bumpy blob (not developable) cut by segment_developable_patches(): fewer pieces, every one
 //   within the strain bound, every inner defect within kappa, every vertex within d;
-// - the same result with 1 or 2 threads; bad input refused, the mesh and maps untouched.
+// - the same result with 1 or 2 threads; bad input refused, the mesh and maps untouched;
+// - a cube: without sharp-edge seams its faces merge across its edges (folds) into fewer than 6
+//   pieces; with sharp_edge_angle(30) its 12 edges are seams and its 6 faces the pieces.
 
 #include "developable_test_meshes.h"
 
@@ -28,6 +30,7 @@
 #include <CGAL/Polygon_mesh_processing/refine_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -477,6 +480,62 @@ void merge_refuses_bad_input()
   }
 }
 
+void sharp_edge_seams_on_a_cube()
+{
+  section("a cube: merged across its edges (folds) without sharp-edge seams, its 6 faces with them");
+  for(int sharp = 0; sharp < 2; ++sharp)
+  {
+    Mesh m = make_cube<Point>(1.);
+    auto patch = m.add_property_map<Face, std::size_t>("f:patch", 0).first;
+    auto seam = m.add_property_map<Edge, bool>("e:seam", false).first;
+    const PMP::Developable_patches_result cut =
+      sharp ? PMP::segment_developable_patches(m, patch, seam, CGAL::parameters::sharp_edge_angle(30))
+            : PMP::segment_developable_patches(m, patch, seam);
+    const PMP::Developable_merging_result r =
+      sharp ? PMP::merge_developable_patches(m, patch, seam, CGAL::parameters::sharp_edge_angle(30))
+            : PMP::merge_developable_patches(m, patch, seam);
+    std::cout << "  " << (sharp ? "with" : "without") << " sharp-edge seams: " << cut.number_of_patches << " -> "
+              << r.patches.number_of_patches << " pieces\n";
+    DA_CHECK(bool(cut) && bool(r));
+    DA_CHECK(r.patches.all_within_strain_bound());
+    std::size_t sharp_edges = 0, seams = 0;
+    for(Edge e : edges(m))
+    {
+      const Halfedge h = halfedge(e, m);
+      const auto n0 = CGAL::Polygon_mesh_processing::compute_face_normal(face(h, m), m);
+      const auto n1 = CGAL::Polygon_mesh_processing::compute_face_normal(face(opposite(h, m), m), m);
+      const bool is_sharp = CGAL::approximate_angle(n0, n1) > 30;
+      sharp_edges += is_sharp;
+      seams += seam[e];
+      if(sharp && is_sharp)
+        DA_CHECK(seam[e]);
+    }
+    DA_CHECK_EQ(sharp_edges, std::size_t(12));
+    if(sharp)
+    {
+      DA_CHECK_EQ(cut.number_of_patches, std::size_t(6));
+      DA_CHECK_EQ(r.patches.number_of_patches, std::size_t(6));
+      DA_CHECK_EQ(seams, std::size_t(12));
+    }
+    else
+      DA_CHECK_LT(r.patches.number_of_patches, std::size_t(6)); // pieces folded along cube edges
+    DA_CHECK_EQ(certify_pieces(m, patch, seam, 0.005), r.patches.number_of_patches);
+  }
+  Mesh m = make_cube<Point>(1.);
+  auto patch = m.add_property_map<Face, std::size_t>("f:patch", 0).first;
+  auto seam = m.add_property_map<Edge, bool>("e:seam", false).first;
+  for(double angle : { 0., 180., -5. })
+  {
+    const PMP::Developable_patches_result cut =
+      PMP::segment_developable_patches(m, patch, seam, CGAL::parameters::sharp_edge_angle(angle));
+    std::cout << "  sharp_edge_angle " << angle << ": " << cut.message << "\n";
+    DA_CHECK(cut.status == PMP::Developable_patches_status::INVALID_PARAMETER);
+    const PMP::Developable_merging_result r =
+      PMP::merge_developable_patches(m, patch, seam, CGAL::parameters::sharp_edge_angle(angle));
+    DA_CHECK(r.status == PMP::Developable_patches_status::INVALID_PARAMETER);
+  }
+}
+
 int main()
 {
   spherical_cap_refines_within_the_bounds();
@@ -488,5 +547,6 @@ int main()
   merged_cylinder_strips();
   merged_blob();
   merge_refuses_bad_input();
+  sharp_edge_seams_on_a_cube();
   return exit_code();
 }

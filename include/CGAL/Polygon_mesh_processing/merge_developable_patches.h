@@ -112,6 +112,12 @@ namespace Polygon_mesh_processing {
  *       `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as value type}
  *     \cgalParamDefault{no user seam}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{sharp_edge_angle}
+ *     \cgalParamDescription{makes user seams of the edges whose two faces' normals differ by more
+ *       than this angle, in degrees, as for `segment_developable_patches()`}
+ *     \cgalParamType{`double`, in (0, 180)}
+ *     \cgalParamDefault{no sharp edge is a seam}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
  *     \cgalParamType{a class model of `ReadWritePropertyMap` with

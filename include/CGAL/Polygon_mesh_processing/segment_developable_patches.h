@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/sharp_edge_seams.h>
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/compiled_steps.h>
 #else
@@ -52,7 +53,8 @@ namespace Polygon_mesh_processing {
  * measured, not from the budget: every patch of the result holds it (reported per patch by
  * `Developable_patch_report::within_strain_bound`), except a face of zero area, which is a patch of
  * its own and is reported as not within the bound. Seams never cross a border of the mesh; user
- * seams (named parameter `edge_is_constrained_map`) are always cut.
+ * seams (named parameter `edge_is_constrained_map`), and on request the sharp edges (named parameter
+ * `sharp_edge_angle`), are always cut.
  *
  * The result is deterministic; the unfolding of the same patches by `unfold_developable_patches()`
  * gives the layouts measured here.
@@ -89,6 +91,13 @@ namespace Polygon_mesh_processing {
  *     \cgalParamType{a class model of `ReadablePropertyMap` with
  *       `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as value type}
  *     \cgalParamDefault{no user seam}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{sharp_edge_angle}
+ *     \cgalParamDescription{makes user seams of the edges whose two faces' normals differ by more
+ *       than this angle, in degrees (\cgal's `detect_sharp_edges()`): a part is then cut along its
+ *       sharp edges, into its faces or fewer}
+ *     \cgalParamType{`double`, in (0, 180)}
+ *     \cgalParamDefault{no sharp edge is a seam}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
@@ -149,7 +158,15 @@ Developable_patches_result segment_developable_patches(const TriangleMesh& tmesh
 
   impl::Patch_input input;
   internal::Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
+  double sharp_angle = 0;
+  std::string error;
+  if(!impl::sharp_edge_angle(np, sharp_angle, error))
+  {
+    internal::Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
+    return result;
+  }
   impl::make_patch_input(tmesh, vpm, gt, faces_in_order, user_seams, input, descriptors);
+  impl::add_sharp_edge_seams(tmesh, vpm, gt, sharp_angle, descriptors, input);
 
   std::vector<impl::Patch_layout> layouts;
   std::vector<impl::Index> patch_of;

@@ -34,7 +34,8 @@
   X(seam_allowance_t, seam_allowance, seam_allowance)                                             \
   X(glue_tab_width_t, glue_tab_width, glue_tab_width)                                             \
   X(piece_spacing_t, piece_spacing, piece_spacing)                                                \
-  X(maximum_angle_defect_t, maximum_angle_defect, maximum_angle_defect)
+  X(maximum_angle_defect_t, maximum_angle_defect, maximum_angle_defect)                           \
+  X(sharp_edge_angle_t, sharp_edge_angle, sharp_edge_angle)
 
 // The parameters whose value is a property map (any type), in the same form.
 #define CGAL_DEVELOPABLE_MAP_PARAMETERS(X)                                                        \

@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/refinement_settings.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/sharp_edge_seams.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -89,7 +90,11 @@ bool read_refinement_input(const TriangleMesh& tmesh, const FacePatchMap& face_p
   if(!common::faces_in_index_order(tmesh, np, faces_in_order, error))
     return common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
 
+  double sharp_angle = 0;
+  if(!sharp_edge_angle(np, sharp_angle, error))
+    return common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
   make_patch_input(tmesh, vpm, gt, faces_in_order, user_seams, in.input, in.descriptors);
+  add_sharp_edge_seams(tmesh, vpm, gt, sharp_angle, in.descriptors, in.input);
   if(!read_patch_ids(in.descriptors.faces, face_patch_map, in.patches, error))
     return common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
 
