@@ -248,7 +248,7 @@ void same_points_on_polyhedron_and_threads()
     tbb::global_control threads(tbb::global_control::max_allowed_parallelism, std::size_t(run + 1));
 #endif
     Mesh copy = m;
-    auto copy_patch = copy.property_map<Face, std::size_t>("f:patch").first;
+    auto copy_patch = copy.add_property_map<Face, std::size_t>("f:patch", 0).first; // the copied map (CGAL 6: property_map() returns an optional)
     DA_CHECK(bool(PMP::refine_developable_patches(copy, copy_patch, CGAL::parameters::maximum_deviation(0.05))));
     runs[run] = points_of(copy);
   }
