@@ -456,7 +456,7 @@ void merge_refuses_bad_input()
     const PMP::Developable_merging_result r = PMP::merge_developable_patches(m, patch, seam, np);
     std::cout << "  " << what << ": " << to_string(r.status) << ": " << r.message << "\n";
     DA_CHECK_MSG(r.status == s && !r.message.empty(), what);
-    DA_CHECK(bitwise_equal(points_of(m), edited) || std::isnan(edited[0].x()));
+    DA_CHECK(bitwise_equal(points_of(m), edited)); // bytes: a NaN point compares equal to itself
     std::size_t i = 0;
     for(Face f : faces(m))
       DA_CHECK_EQ(patch[f], ids[i++]);

@@ -226,7 +226,7 @@ private:
       {
         in_union[m_input.faces[f][k]] = 1;
         const Index g = m_input.across[f][k];
-        if(g != no_index && m_patch_of[g] == a && m_faces_of[b].size() > 0 &&
+        if(g != no_index && m_patch_of[g] == a &&
            (std::binary_search(m_faces_of[b].begin(), m_faces_of[b].end(), f) !=
             std::binary_search(m_faces_of[b].begin(), m_faces_of[b].end(), g)))
           ring[m_input.faces[f][k]] = ring[m_input.faces[f][(k + 1) % 3]] = 0;
@@ -250,18 +250,10 @@ private:
     Refinement_settings local = m_settings.refinement;
     local.measure_moving_part_only = m_is_flat[a] && m_is_flat[b];
     local.maximum_iterations = (std::min)(local.maximum_iterations, m_settings.merge_iterations);
-    std::vector<double> defect_before(m_number_of_patches, 0.);
     Refinement_outcome refined;
-    {
-      Refinement_settings measure_only = local;
-      measure_only.maximum_iterations = 0;
-      Patch_refinement before(m_input, m_patch_of, m_number_of_patches, m_reference, fixed, measure_only);
-      Refinement_outcome measured;
-      before.run(measured);
-      defect_before = measured.max_inner_defect_of_patch;
-    }
     Patch_refinement refinement(m_input, m_patch_of, m_number_of_patches, m_reference, fixed, local);
     refinement.run(refined);
+    const std::vector<double>& defect_before = refined.initial_max_inner_defect_of_patch;
     bool holds = refined.max_inner_defect_of_patch[a] <= kappa;
 
     // The new geometry, laid out: the union and every other patch at a moved vertex.

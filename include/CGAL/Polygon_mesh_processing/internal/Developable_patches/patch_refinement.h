@@ -53,7 +53,7 @@ public:
   Patch_refinement(const Patch_input& input, const std::vector<Index>& patch_of, std::size_t number_of_patches,
                    const std::vector<Eigen::Vector3d>& reference, const std::vector<char>& is_fixed,
                    const Refinement_settings& settings)
-    : m_input(input), m_patch_of(patch_of), m_number_of_patches(number_of_patches), m_reference(reference),
+    : m_input(input), m_number_of_patches(number_of_patches), m_reference(reference),
       m_settings(settings)
   {
     const std::size_t nv = input.points.size(), nf = input.faces.size();
@@ -152,8 +152,14 @@ public:
         if(m_inner_patch[v] != no_index)
           measured.push_back(v);
     out.initial_max_inner_defect = 0;
+    out.initial_max_inner_defect_of_patch.assign(m_number_of_patches, 0.);
     for(Index v : measured)
-      out.initial_max_inner_defect = (std::max)(out.initial_max_inner_defect, std::abs(angle_defect(points, v)));
+    {
+      const double k = std::abs(angle_defect(points, v));
+      out.initial_max_inner_defect = (std::max)(out.initial_max_inner_defect, k);
+      double& of_patch = out.initial_max_inner_defect_of_patch[m_inner_patch[v]];
+      of_patch = (std::max)(of_patch, k);
+    }
     // Stop below half the bound: the margin absorbs the rounding of the user's point type.
     const double target = 0.5 * m_settings.maximum_angle_defect;
     double mu = 1e-2;
@@ -386,7 +392,6 @@ private:
   }
 
   const Patch_input& m_input;
-  const std::vector<Index>& m_patch_of;
   std::size_t m_number_of_patches;
   const std::vector<Eigen::Vector3d>& m_reference;
   Refinement_settings m_settings;

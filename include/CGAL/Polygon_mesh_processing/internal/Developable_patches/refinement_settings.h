@@ -39,6 +39,7 @@ struct Refinement_outcome
   double max_inner_defect = 0;
   double max_deviation = 0;               // from the reference positions
   std::vector<double> max_inner_defect_of_patch;
+  std::vector<double> initial_max_inner_defect_of_patch;
 };
 
 } // namespace Developable_patches
