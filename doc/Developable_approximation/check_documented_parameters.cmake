@@ -50,15 +50,18 @@ set(READ_SOURCES_developable_approximation
   "${PMP_DIR}/internal/Developable_approximation/settings.h")
 set(READ_SOURCES_segment_developable_patches
   "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
+  "${PMP_DIR}/internal/Developable_patches/fold_lines.h"
   "${PMP_DIR}/internal/Developable_patches/sharp_edge_seams.h")
 set(READ_SOURCES_unfold_developable_patches
-  "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h")
+  "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
+  "${PMP_DIR}/internal/Developable_patches/fold_lines.h")
 set(READ_SOURCES_refine_developable_patches
   "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
   "${PMP_DIR}/internal/Developable_patches/refinement_input.h"
   "${PMP_DIR}/internal/Developable_patches/sharp_edge_seams.h")
 set(READ_SOURCES_merge_developable_patches
   "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
+  "${PMP_DIR}/internal/Developable_patches/fold_lines.h"
   "${PMP_DIR}/internal/Developable_patches/refinement_input.h"
   "${PMP_DIR}/internal/Developable_patches/sharp_edge_seams.h")
 set(READ_SOURCES_write_cut_pattern

@@ -80,25 +80,37 @@ add_test(NAME cli_pieces COMMAND ${cli} --quiet --iterations 5 --patches cli_pat
                                  "${meshes}/fandisk.off" cli_pieces.off
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_pieces PROPERTIES PASS_REGULAR_EXPRESSION
-                     "area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_pieces\\.off\nWrote [^\n]*cli_patches\\.ply\nWrote [^\n]*cli_patches\\.polylines\\.txt\nWrote [^\n]*cli_pieces\\.obj\n")
+                     "area within the bound 100\\.0%[^\n]*\nFolds: [0-9]+ edges [^\n]*\nWrote [^\n]*cli_pieces\\.off\nWrote [^\n]*cli_patches\\.ply\nWrote [^\n]*cli_patches\\.polylines\\.txt\nWrote [^\n]*cli_pieces\\.obj\n")
 # --refine: the pieces made developable inside, every inner vertex within the angle-defect bound,
 # every piece within the strain bound, the refined mesh written.
 add_test(NAME cli_refine COMMAND ${cli} --quiet --refine --pieces cli_refine_pieces.obj "${meshes}/elephant.off" cli_refine.off
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_refine PROPERTIES PASS_REGULAR_EXPRESSION
-                     "Refinement: [1-9][0-9]* inner vertices, largest \\|angle defect\\| [0-9.e-]+ -> [0-9.e-]+ \\(bound 0\\.0005\\), 0 above the bound[^\n]*\nPieces: [^\n]*area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_refine\\.off\nWrote [^\n]*cli_refine_pieces\\.obj\n")
+                     "Refinement: [1-9][0-9]* inner vertices, largest \\|angle defect\\| [0-9.e-]+ -> [0-9.e-]+ \\(bound 0\\.0005\\), 0 above the bound[^\n]*\nPieces: [^\n]*area within the bound 100\\.0%[^\n]*\nFolds: [^\n]*\nWrote [^\n]*cli_refine\\.off\nWrote [^\n]*cli_refine_pieces\\.obj\n")
 # --merge: few large pieces, each within the strain bound and flat inside.
 add_test(NAME cli_merge COMMAND ${cli} --quiet --merge --pieces cli_merge_pieces.obj --report cli_merge.json
                                 "${meshes}/elephant.off" cli_merge.off
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_merge PROPERTIES PASS_REGULAR_EXPRESSION
-                     "Merging: [1-9][0-9]+ pieces into [1-9][0-9]?\nRefinement: [^\n]* 0 above the bound[^\n]*\nPieces: [1-9][0-9]? [^\n]*area within the bound 100\\.0%[^\n]*\nWrote [^\n]*cli_merge\\.off\n")
-# --seams-at-sharp-edges: a part cut along its sharp edges (fandisk at 30 degrees), merged.
+                     "Merging: [1-9][0-9]+ pieces into [1-9][0-9]? \\(1 run\\)\nRefinement: [^\n]* 0 above the bound[^\n]*\nPieces: [1-9][0-9]? [^\n]*area within the bound 100\\.0%[^\n]*\nFolds: [^\n]*\nWrote [^\n]*cli_merge\\.off\n")
+# --seams-at-sharp-edges: a part cut along its sharp edges (fandisk at 30 degrees), merged: some
+# pieces are glued along sharp edges, which become folds; with --no-folds, none.
 add_test(NAME cli_seams_at_sharp_edges COMMAND ${cli} --quiet --iterations 20 --merge --seams-at-sharp-edges 30
                                                --patches cli_sharp.ply "${meshes}/fandisk.off" cli_sharp.off
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_seams_at_sharp_edges PROPERTIES PASS_REGULAR_EXPRESSION
-                     "Merging: [1-9][0-9]* pieces into [1-9][0-9]?\nRefinement: [^\n]*\nPieces: [^\n]*area within the bound 100\\.0%")
+                     "Merging: [1-9][0-9]* pieces into [1-9][0-9]? [^\n]*\nRefinement: [^\n]*\nPieces: [^\n]*area within the bound 100\\.0%[^\n]*\nFolds: [1-9][0-9]* edges [^\n]*, largest (9[0-9]|1[0-9][0-9])\\.")
+add_test(NAME cli_no_folds COMMAND ${cli} --quiet --iterations 20 --merge --seams-at-sharp-edges 30 --no-folds
+                                   "${meshes}/fandisk.off" cli_no_folds.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_no_folds PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Pieces: [^\n]*area within the bound 100\\.0%[^\n]*\nFolds: 0 edges [^\n]*sharper creases cut\\)\n")
+# --target-pieces: the merging stops at the target (elephant merges to about 30 within the flow's
+# deviation; 60 is reached in the first run).
+add_test(NAME cli_target_pieces COMMAND ${cli} --quiet --target-pieces 60 "${meshes}/elephant.off" cli_target.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_target_pieces PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Merging: [1-9][0-9]+ pieces into 60 \\(1 run\\)\n[^\n]*\nPieces: 60 [^\n]*area within the bound 100\\.0%")
 # The cut patterns of the result: SVG with glue tabs (fandisk taken as metres, one sheet that holds
 # all), DXF with an allowance on given sheets; the summary reports them.
 add_test(NAME cli_pattern_svg COMMAND ${cli} --quiet --iterations 5 --pattern cli_pattern.svg --unit m --tabs
@@ -177,6 +189,8 @@ set(cli_failures
   "negative_input_weight|2|--lambda-input,-1,${meshes}/fandisk.off,${cli_output}|input_position_weight"
   "zero_strain|2|--max-strain,0,${meshes}/fandisk.off,${cli_output}|--max-strain"
   "zero_angle_defect|2|--refine,--max-angle-defect,0,${meshes}/fandisk.off,${cli_output}|--max-angle-defect"
+  "fold_angle_out_of_range|2|--merge,--fold-angle,0,${meshes}/fandisk.off,${cli_output}|--fold-angle"
+  "zero_target_pieces|2|--target-pieces,0,${meshes}/fandisk.off,${cli_output}|--target-pieces"
   "sharp_edge_angle_out_of_range|2|--seams-at-sharp-edges,200,${meshes}/fandisk.off,${cli_output}|--seams-at-sharp-edges"
   "patches_not_ply|2|--iterations,100000,--patches,${CMAKE_CURRENT_BINARY_DIR}/patches.txt,${meshes}/fandisk.off,${cli_output}|--patches [^ ]*patches\\.txt: the extension must be \\.ply \\(try --help\\)$"
   "pieces_not_obj|2|--iterations,100000,--pieces,${CMAKE_CURRENT_BINARY_DIR}/pieces.off,${meshes}/fandisk.off,${cli_output}|--pieces [^ ]*pieces\\.off: the extension must be \\.obj \\(try --help\\)$"

@@ -291,11 +291,15 @@ struct Options
   bool method_given = false; // a parameter of the method, which all then get passed: see approximate()
   bool radius_in_edges_given = false;
   bool max_deviation_is_relative = false; // --quality without --max-deviation: 1.2 % of the diagonal
+  bool deviation_given = false;            // --max-deviation
   double max_strain = 0.005;
   bool refine = false;             // make the pieces developable inside (--refine)
   bool merge = false;              // and merge them into fewer (--merge)
   double max_angle_defect = 5e-4;
   double sharp_edge_angle = 0;     // --seams-at-sharp-edges; 0: none
+  double fold_angle = 30;          // creases sharper than this inside a piece are folds
+  bool no_folds = false;           // cut them instead (--no-folds)
+  long long target_pieces = 0;     // --target-pieces; 0: merge while the bounds allow
   std::string patches, pieces; // files of the flat pieces, if asked for
   std::string pattern, unit = "mm", sheet; // the cut pattern, if asked for
   double allowance = 0, tab_width = 0, spacing = -1;
@@ -328,8 +332,11 @@ po::options_description visible_options(Options& o)
     ("pieces", po::value(&o.pieces), "cut as --patches; write the flat pieces to this OBJ file (one group per piece, flat positions as per-corner texture coordinates, in mesh units) [unfold_developable_patches()]")
     ("max-strain", documented_default(&o.max_strain, "0.005"), "largest edge-length strain |l_flat / l_3D - 1| of a piece [maximum_edge_strain]")
     ("seams-at-sharp-edges", po::value(&o.sharp_edge_angle), "with the pieces: cut along every edge whose faces' normals differ by more than this angle, degrees, e.g. 30 for a mechanical part [sharp_edge_angle]")
+    ("fold-angle", documented_default(&o.fold_angle, "30"), "with the pieces: an edge inside a piece whose faces' normals differ by more than this angle, degrees, is a fold, reported mountain or valley [fold_angle]")
+    ("no-folds", po::bool_switch(&o.no_folds), "with the pieces: cut every edge sharper than --fold-angle instead of folding the piece there [allow_folds]")
     ("refine", po::bool_switch(&o.refine), "cut the result as --patches, then move its vertices so that every inner vertex of a piece has |angle defect| <= --max-angle-defect, none farther from its input position than --max-deviation (default: the flow's own largest deviation); OUTPUT and the pieces are the refined mesh [refine_developable_patches()]")
     ("merge", po::bool_switch(&o.merge), "refine as --refine, then merge neighbouring pieces while their union stays developable within the same bounds and flattens within --max-strain: few large pieces [merge_developable_patches()]")
+    ("target-pieces", po::value(&o.target_pieces), "merge as --merge, and stop at this many pieces; without --max-deviation, the deviation bound starts at 1 % of the bounding-box diagonal and doubles (up to 16 times) until the target is reached [target_number_of_patches]")
     ("max-angle-defect", documented_default(&o.max_angle_defect, "0.0005"), "with --refine: the bound on the |angle defect| of the inner vertices of the pieces, radians [maximum_angle_defect]")
     ("pattern", po::value(&o.pattern), "cut as --patches; write the flat pieces as a cut pattern to this SVG or DXF file: numbered pieces, seam marks, nested on sheets [write_cut_pattern()]")
     ("unit", documented_default(&o.unit, "mm"), "the unit of the mesh's coordinates, and of the lengths below: mm, cm, m or in [length_unit_in_millimeters]")
@@ -368,12 +375,19 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
   positional.add("input", 1).add("output", 1);
   po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
   po::notify(vm);
+  o.deviation_given = given(vm, "max-deviation");
   if(o.threads < 0)
     throw std::invalid_argument("--threads must be >= 0");
   if(!(o.max_strain > 0 && o.max_strain < 1))
     throw std::invalid_argument("--max-strain must be in (0, 1)");
   if(given(vm, "seams-at-sharp-edges") && !(o.sharp_edge_angle > 0 && o.sharp_edge_angle < 180))
     throw std::invalid_argument("--seams-at-sharp-edges must be in (0, 180) degrees");
+  if(!(o.fold_angle > 0 && o.fold_angle < 180))
+    throw std::invalid_argument("--fold-angle must be in (0, 180) degrees");
+  if(given(vm, "target-pieces") && o.target_pieces < 1)
+    throw std::invalid_argument("--target-pieces must be >= 1");
+  if(o.target_pieces > 0)
+    o.merge = true;
   if(!(o.max_angle_defect > 0) || !std::isfinite(o.max_angle_defect))
     throw std::invalid_argument("--max-angle-defect must be > 0");
   if(o.unit != "mm" && o.unit != "cm" && o.unit != "m" && o.unit != "in")
@@ -672,6 +686,8 @@ struct Pieces
   PMP::Developable_refinement_result refinement;
   bool merged = false; // --merge
   std::size_t patches_before_merging = 0;
+  std::size_t merging_runs = 0;
+  std::size_t target = 0; // --target-pieces
   double refinement_seconds = 0;
   std::size_t laid_flat_by_arap = 0;
   double seconds = 0, area = 0;
@@ -691,31 +707,39 @@ std::string cut_into_pieces(const Mesh& result, const Mesh& input, double deviat
   Mesh& mesh = pieces.mesh;
   pieces.patch = mesh.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
   pieces.seam = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
-  // The sharp edges become seams once, here: the later steps take them as user seams.
+  // The sharp edges become seams here; the merging may glue pieces along them into folds.
+  const auto with_sharp_edges = [&](const auto& np, const auto& call) {
+    return o.sharp_edge_angle > 0 ? call(np.sharp_edge_angle(o.sharp_edge_angle)) : call(np);
+  };
+  const auto folds = PMP::parameters::fold_angle(o.fold_angle).allow_folds(!o.no_folds);
   const PMP::Developable_patches_result cut =
-    o.sharp_edge_angle > 0
-      ? PMP::segment_developable_patches(mesh, pieces.patch, pieces.seam,
-                                         PMP::parameters::maximum_edge_strain(o.max_strain).sharp_edge_angle(o.sharp_edge_angle))
-      : PMP::segment_developable_patches(mesh, pieces.patch, pieces.seam, PMP::parameters::maximum_edge_strain(o.max_strain));
+    with_sharp_edges(folds.maximum_edge_strain(o.max_strain), [&](const auto& np) {
+      return PMP::segment_developable_patches(mesh, pieces.patch, pieces.seam, np);
+    });
   if(!cut)
     return "cannot cut the result into pieces: " + cut.message;
   if(o.merge)
   {
     const auto refinement_start = std::chrono::steady_clock::now();
-    auto np = PMP::parameters::maximum_angle_defect(o.max_angle_defect).maximum_edge_strain(o.max_strain)
+    auto np = folds.maximum_angle_defect(o.max_angle_defect).maximum_edge_strain(o.max_strain)
                 .reference_point_map(input.points());
+    // A target without a deviation bound lets the merging widen the bound from its default.
+    const bool bounded = std::isfinite(deviation_bound) && deviation_bound > 0 && !(o.target_pieces > 0 && !o.deviation_given);
     auto merge = [&](const auto& with) {
-      return std::isfinite(deviation_bound) && deviation_bound > 0
-               ? PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, with.maximum_deviation(deviation_bound))
-               : PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, with);
+      return bounded ? PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, with.maximum_deviation(deviation_bound))
+                     : PMP::merge_developable_patches(mesh, pieces.patch, pieces.seam, with);
     };
     const PMP::Developable_merging_result merged =
-      o.sharp_edge_angle > 0 ? merge(np.sharp_edge_angle(o.sharp_edge_angle)) : merge(np);
+      o.target_pieces > 0
+        ? with_sharp_edges(np.target_number_of_patches(std::size_t(o.target_pieces)), merge)
+        : with_sharp_edges(np, merge);
     if(!merged)
       return "cannot merge the pieces: " + merged.message;
     pieces.refinement = merged.refinement;
     pieces.refined = pieces.merged = true;
     pieces.patches_before_merging = merged.initial_number_of_patches;
+    pieces.merging_runs = merged.number_of_runs;
+    pieces.target = std::size_t((std::max)(0LL, o.target_pieces));
     pieces.refinement_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - refinement_start).count();
   }
@@ -729,7 +753,7 @@ std::string cut_into_pieces(const Mesh& result, const Mesh& input, double deviat
                ? PMP::refine_developable_patches(mesh, pieces.patch, with.maximum_deviation(deviation_bound))
                : PMP::refine_developable_patches(mesh, pieces.patch, with);
     };
-    pieces.refinement = o.sharp_edge_angle > 0 ? refine(np.sharp_edge_angle(o.sharp_edge_angle)) : refine(np);
+    pieces.refinement = with_sharp_edges(np, refine);
     if(!pieces.refinement)
       return "cannot refine the pieces: " + pieces.refinement.message;
     pieces.refined = true;
@@ -737,8 +761,9 @@ std::string cut_into_pieces(const Mesh& result, const Mesh& input, double deviat
       std::chrono::duration<double>(std::chrono::steady_clock::now() - refinement_start).count();
   }
   pieces.uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
-  pieces.flat = PMP::unfold_developable_patches(mesh, pieces.patch, pieces.uv,
-                                                PMP::parameters::maximum_edge_strain(o.max_strain).edge_is_constrained_map(pieces.seam));
+  pieces.flat = PMP::unfold_developable_patches(
+    mesh, pieces.patch, pieces.uv,
+    PMP::parameters::maximum_edge_strain(o.max_strain).edge_is_constrained_map(pieces.seam).fold_angle(o.fold_angle));
   if(!pieces.flat)
     return "cannot lay the pieces flat: " + pieces.flat.message;
   for(const auto& r : pieces.flat.patches)
@@ -853,6 +878,7 @@ struct Results
   double hausdorff_seconds = 0;
   const Pieces* pieces = nullptr; // if cut into pieces
   double max_strain = 0;
+  bool no_folds = false; // --no-folds
   bool has_pattern = false;
   PMP::Cut_pattern_result pattern;
   double pattern_seconds = 0;
@@ -907,7 +933,15 @@ std::string summary_text(const Results& r)
   {
     const PMP::Developable_refinement_result& f = r.pieces->refinement;
     if(r.pieces->merged)
-      text += format("Merging: %zu pieces into %zu\n", r.pieces->patches_before_merging, r.pieces->flat.number_of_patches);
+    {
+      const Pieces& p = *r.pieces;
+      const bool missed = p.target > 0 && p.flat.number_of_patches > p.target;
+      text += format("Merging: %zu pieces into %zu (%zu run%s)%s\n", p.patches_before_merging, p.flat.number_of_patches,
+                     p.merging_runs, p.merging_runs == 1 ? "" : "s, the deviation bound doubled",
+                     missed ? format("; the target of %zu pieces is not reached: the bounds allow no more merges",
+                                     p.target).c_str()
+                            : "");
+    }
     text += format("Refinement: %zu inner vertices, largest |angle defect| %.3g -> %.3g (bound %.3g), %zu above the "
                    "bound; largest deviation from the input %.3e (bound %.3e, %zu vertices at it); %zu steps in %.2f s\n",
                    f.number_of_inner_vertices, f.initial_max_inner_angle_defect, f.max_inner_angle_defect,
@@ -922,6 +956,10 @@ std::string summary_text(const Results& r)
                    p.flat.number_of_patches, p.laid_flat_by_arap, p.seconds, p.flat.seam_length,
                    p.flat.seam_length / std::sqrt(p.area), p.flat.max_edge_strain, p.flat.rms_edge_strain, r.max_strain,
                    100 * p.flat.area_share_within_strain_bound);
+    text += format("Folds: %zu edges (%zu mountain, %zu valley), length %.4g, largest %.1f deg (fold angle %.3g deg%s)\n",
+                   p.flat.number_of_fold_edges, p.flat.number_of_mountain_fold_edges,
+                   p.flat.number_of_fold_edges - p.flat.number_of_mountain_fold_edges, p.flat.fold_length,
+                   p.flat.max_fold_angle, p.flat.fold_angle, r.no_folds ? ", sharper creases cut" : "");
   }
   if(r.has_pattern)
   {
@@ -1020,7 +1058,15 @@ std::string summary_json(const Results& r)
                          { "max_edge_strain", number(p.flat.max_edge_strain) },
                          { "rms_edge_strain", number(p.flat.rms_edge_strain) },
                          { "strain_bound", number(r.max_strain) },
-                         { "area_share_within_bound", number(p.flat.area_share_within_strain_bound) } };
+                         { "area_share_within_bound", number(p.flat.area_share_within_strain_bound) },
+                         { "folds",
+                           { { "edges", p.flat.number_of_fold_edges },
+                             { "mountain", p.flat.number_of_mountain_fold_edges },
+                             { "valley", p.flat.number_of_fold_edges - p.flat.number_of_mountain_fold_edges },
+                             { "length", number(p.flat.fold_length) },
+                             { "max_angle", number(p.flat.max_fold_angle) },
+                             { "fold_angle", number(p.flat.fold_angle) },
+                             { "allowed", !r.no_folds } } } };
     report["pieces"]["refinement"] = nullptr;
     if(p.refined)
     {
@@ -1035,6 +1081,7 @@ std::string summary_json(const Results& r)
                                          { "vertices_at_deviation_bound", f.number_of_vertices_at_deviation_bound },
                                          { "steps", f.number_of_iterations },
                                          { "merged_from", p.merged ? nlohmann::ordered_json(p.patches_before_merging) : nlohmann::ordered_json() },
+                                         { "merging_runs", p.merged ? nlohmann::ordered_json(p.merging_runs) : nlohmann::ordered_json() },
                                          { "seconds", number(p.refinement_seconds) } };
     }
   }
@@ -1154,6 +1201,7 @@ int run(int argc, char* argv[])
   Results r;
   r.input = o.input;
   r.max_strain = o.max_strain;
+  r.no_folds = o.no_folds;
   const auto read_start = std::chrono::steady_clock::now();
   Mesh mesh;
   problem = read_input(o.input, mesh, r.repair);

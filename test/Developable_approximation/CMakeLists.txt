@@ -19,7 +19,8 @@ set(DEVELOPABLE_LIBRARY_TESTS
   test_developability_measures
   test_fidelity_controls
   test_developable_patches
-  test_refine_developable_patches)
+  test_refine_developable_patches
+  test_developable_folds)
 set(DEVELOPABLE_HEADER_ONLY_TESTS
   test_named_parameters_and_result
   test_hostile_input

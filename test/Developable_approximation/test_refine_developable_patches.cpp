@@ -20,16 +20,20 @@
 //   within the strain bound, every inner defect within kappa, every vertex within d;
 // - the same result with 1 or 2 threads; bad input refused, the mesh and maps untouched;
 // - a cube: without sharp-edge seams its faces merge across its edges (folds) into fewer than 6
-//   pieces; with sharp_edge_angle(30) its 12 edges are seams and its 6 faces the pieces.
+//   pieces; with sharp_edge_angle(30) (and no folds) its 12 edges are seams and its 6 faces the
+//   pieces;
+// - a target number of pieces: the merging stops there; without a deviation bound, the bound
+//   doubles until the target is reached.
 
 #include "developable_test_meshes.h"
 
-#include "flat_pieces_checker.h"
+#include "certified_pieces.h"
 
 #include <CGAL/Polygon_mesh_processing/merge_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/refine_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -323,21 +327,6 @@ void bad_input_refused()
 typedef Mesh::Edge_index Edge;
 typedef Mesh::Halfedge_index Halfedge;
 
-// Lays the patches of `m` flat and certifies them independently; returns the number of pieces.
-template <typename PatchMap, typename SeamMap>
-std::size_t certify_pieces(Mesh& m, const PatchMap& patch, const SeamMap& seam, double epsilon)
-{
-  auto uv = m.add_property_map<Halfedge, Kernel::Point_2>("h:uv_check").first;
-  const PMP::Developable_patches_result flat =
-    PMP::unfold_developable_patches(m, patch, uv, CGAL::parameters::maximum_edge_strain(epsilon).edge_is_constrained_map(seam));
-  DA_CHECK(bool(flat));
-  const flat_pieces_checker::Flat_pieces_check check = flat_pieces_checker::check_flat_pieces(m, patch, seam, uv);
-  std::cout << "  checker: " << check.summary() << "\n";
-  DA_CHECK_MSG(check.within_strain_bound(epsilon), check.summary());
-  m.remove_property_map(uv);
-  return check.pieces.size();
-}
-
 void merged_cylinder_strips()
 {
   section("a cylinder in 8 strips merges into one piece along a user seam, into disks without it");
@@ -439,6 +428,54 @@ void merged_blob()
   DA_CHECK(bitwise_equal(runs[0], points_of(m)));
 }
 
+void target_number_of_pieces()
+{
+  section("a target number of pieces: the merging stops there; without d, d doubles until it is reached");
+  const Mesh input = to_surface_mesh<Point>(make_blob(3, 0.3));
+  auto merged = [&](const auto& np, Mesh& m) {
+    auto patch = m.add_property_map<Face, std::size_t>("f:patch", 0).first;
+    auto seam = m.add_property_map<Edge, bool>("e:seam", false).first;
+    PMP::segment_developable_patches(m, patch, seam);
+    const PMP::Developable_merging_result r = PMP::merge_developable_patches(m, patch, seam, np);
+    DA_CHECK(bool(r) && r.patches.all_within_strain_bound());
+    DA_CHECK_EQ(certify_pieces(m, patch, seam, 0.005), r.patches.number_of_patches);
+    DA_CHECK_LE(max_distance(points_of(m), points_of(input)), r.refinement.maximum_deviation * (1 + 1e-12));
+    return r;
+  };
+  const double d = 0.05;
+  Mesh free_mesh = input;
+  const PMP::Developable_merging_result free = merged(CGAL::parameters::maximum_deviation(d), free_mesh);
+  const std::size_t between = (free.initial_number_of_patches + free.patches.number_of_patches) / 2;
+  Mesh target_mesh = input;
+  const PMP::Developable_merging_result stopped =
+    merged(CGAL::parameters::maximum_deviation(d).target_number_of_patches(between), target_mesh);
+  Mesh one_mesh = input;
+  const PMP::Developable_merging_result one = merged(CGAL::parameters::maximum_deviation(d).target_number_of_patches(1), one_mesh);
+  Mesh widened_mesh = input;
+  const PMP::Developable_merging_result widened =
+    merged(CGAL::parameters::target_number_of_patches(free.patches.number_of_patches / 2), widened_mesh);
+  std::cout << "  d " << d << ": " << free.initial_number_of_patches << " -> " << free.patches.number_of_patches
+            << "; target " << between << ": " << stopped.patches.number_of_patches << "; target 1: "
+            << one.patches.number_of_patches << "; target " << free.patches.number_of_patches / 2
+            << " without d: " << widened.patches.number_of_patches << " pieces in " << widened.number_of_runs
+            << " runs, d " << widened.refinement.maximum_deviation << "\n";
+  DA_CHECK_GT(between, free.patches.number_of_patches);
+  DA_CHECK_EQ(stopped.patches.number_of_patches, between);
+  DA_CHECK_EQ(stopped.number_of_runs, std::size_t(1));
+  DA_CHECK_EQ(one.patches.number_of_patches, free.patches.number_of_patches); // the bounds stop it first
+  DA_CHECK_EQ(one.number_of_runs, std::size_t(1));
+  DA_CHECK(bitwise_equal(points_of(one_mesh), points_of(free_mesh)));
+  DA_CHECK_GT(widened.number_of_runs, std::size_t(1));
+  DA_CHECK_LE(widened.patches.number_of_patches, free.patches.number_of_patches / 2);
+  // d starts at 1 % of the bounding box diagonal and doubles each run.
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(input);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  DA_CHECK_LE(std::abs(widened.refinement.maximum_deviation -
+                       0.01 * diagonal * std::pow(2., double(widened.number_of_runs - 1))),
+              1e-12 * diagonal);
+}
+
 void merge_refuses_bad_input()
 {
   section("merge: bad input refused, the mesh and the maps untouched");
@@ -468,6 +505,9 @@ void merge_refuses_bad_input()
   run(nothing, CGAL::parameters::maximum_edge_strain(1), Status::INVALID_PARAMETER, "maximum_edge_strain 1");
   run(nothing, CGAL::parameters::maximum_angle_defect(-1), Status::INVALID_PARAMETER, "maximum_angle_defect -1");
   run(nothing, CGAL::parameters::maximum_deviation(0), Status::INVALID_PARAMETER, "maximum_deviation 0");
+  run(nothing, CGAL::parameters::fold_angle(0), Status::INVALID_PARAMETER, "fold_angle 0");
+  run(nothing, CGAL::parameters::target_number_of_patches(0), Status::INVALID_PARAMETER, "target_number_of_patches 0");
+  run(nothing, CGAL::parameters::target_number_of_patches(2.5), Status::INVALID_PARAMETER, "target_number_of_patches 2.5");
   run([](Mesh& m, auto& patch) { patch[*faces(m).begin()] = num_faces(m) + 3; },
       CGAL::parameters::developable_approximation_parameters(), Status::INVALID_PARAMETER, "patch id out of range");
   run([](Mesh& m, auto&) { m.point(*vertices(m).begin()) = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0); },
@@ -492,7 +532,7 @@ void sharp_edge_seams_on_a_cube()
       sharp ? PMP::segment_developable_patches(m, patch, seam, CGAL::parameters::sharp_edge_angle(30))
             : PMP::segment_developable_patches(m, patch, seam);
     const PMP::Developable_merging_result r =
-      sharp ? PMP::merge_developable_patches(m, patch, seam, CGAL::parameters::sharp_edge_angle(30))
+      sharp ? PMP::merge_developable_patches(m, patch, seam, CGAL::parameters::sharp_edge_angle(30).allow_folds(false))
             : PMP::merge_developable_patches(m, patch, seam);
     std::cout << "  " << (sharp ? "with" : "without") << " sharp-edge seams: " << cut.number_of_patches << " -> "
               << r.patches.number_of_patches << " pieces\n";
@@ -547,6 +587,7 @@ int main()
   merged_cylinder_strips();
   merged_blob();
   merge_refuses_bad_input();
+  target_number_of_pieces();
   sharp_edge_seams_on_a_cube();
   return exit_code();
 }

@@ -90,6 +90,8 @@ struct Developable_patch_report
   double outline_length = 0;
   /// how it was laid flat
   Patch_unfolding_method method = Patch_unfolding_method::NONE;
+  /// the number of its fold edges (see `Developable_patches_result::number_of_fold_edges`)
+  std::size_t number_of_fold_edges = 0;
   /// whether the piece can be made from a flat sheet within the strain bound: a disk, no flipped
   /// face, a simple outline, and `max_edge_strain` at most the bound
   bool within_strain_bound = false;
@@ -117,6 +119,18 @@ struct Developable_patches_result
   double area_share_within_strain_bound = 0;
   /// the strain bound the pieces were measured against
   double maximum_edge_strain = 0;
+  /// the fold angle the folds were found with, in degrees (named parameter `fold_angle`)
+  double fold_angle = 30;
+  /// the number of fold edges: edges inside a piece (neither seam nor border) whose two faces'
+  /// normals differ by more than `fold_angle`; the piece is made by folding its flat sheet there
+  std::size_t number_of_fold_edges = 0;
+  /// of them, the mountain folds (the edge is convex seen from the side the face normals point
+  /// to); the others are valley folds
+  std::size_t number_of_mountain_fold_edges = 0;
+  /// the total length of the fold edges, in mesh units
+  double fold_length = 0;
+  /// the largest angle between the normals of the two faces of a fold edge, in degrees
+  double max_fold_angle = 0;
   /// one report per patch, in the order of the patch ids
   std::vector<Developable_patch_report> patches;
 
@@ -189,8 +203,11 @@ struct Developable_merging_result
   std::size_t initial_number_of_patches = 0;
   /// the number of merges done
   std::size_t number_of_merges = 0;
+  /// the number of merging runs: more than one when `target_number_of_patches` was given without
+  /// `maximum_deviation` and the deviation bound was doubled to reach the target
+  std::size_t number_of_runs = 0;
   /// the patches of the result, laid flat and measured as by `unfold_developable_patches()`: their
-  /// number, the seam length, the strains and one report per patch
+  /// number, the seam length, the strains, the folds and one report per patch
   Developable_patches_result patches;
   /// the inner angle defects (per patch too) and the deviation of the result; its
   /// `number_of_iterations` is that of the first refinement of all patches

@@ -10,6 +10,7 @@
 
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_lines.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/merging_settings.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/refinement_input.h>
@@ -113,10 +114,42 @@ namespace Polygon_mesh_processing {
  *     \cgalParamDefault{no user seam}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{sharp_edge_angle}
- *     \cgalParamDescription{makes user seams of the edges whose two faces' normals differ by more
- *       than this angle, in degrees, as for `segment_developable_patches()`}
+ *     \cgalParamDescription{with `allow_folds(false)`: makes user seams of the edges whose two
+ *       faces' normals differ by more than this angle, in degrees. Where folds are allowed, the
+ *       sharp edges that are seams of `face_patch_map` (as `segment_developable_patches()` makes
+ *       them with this parameter) stay seams unless a merge glues their two patches, which it does
+ *       only if the union is developable: then the sharp edge is a fold}
  *     \cgalParamType{`double`, in (0, 180)}
  *     \cgalParamDefault{no sharp edge is a seam}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{allow_folds}
+ *     \cgalParamDescription{whether a piece may hold folds; if `false`, every edge whose faces'
+ *       normals differ by more than `fold_angle` is a user seam}
+ *     \cgalParamType{`bool`}
+ *     \cgalParamDefault{`true`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{fold_angle}
+ *     \cgalParamDescription{an edge inside a piece whose two faces' normals differ by more than this
+ *       angle, in degrees, is a fold: reported (`Developable_patches_result::number_of_fold_edges`)
+ *       and written to `edge_fold_angle_map`}
+ *     \cgalParamType{`double`, in (0, 180)}
+ *     \cgalParamDefault{`30`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_fold_angle_map}
+ *     \cgalParamDescription{receives for every edge its fold angle in degrees: the angle between
+ *       its faces' normals, positive for a mountain fold (convex seen from the side the normals
+ *       point to), negative for a valley fold, and `0` for an edge that is not a fold}
+ *     \cgalParamType{a class model of `WritablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `double` as value type}
+ *     \cgalParamDefault{the fold angles are not written}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{target_number_of_patches}
+ *     \cgalParamDescription{the merging stops once there are this many patches or fewer. Without
+ *       `maximum_deviation`, the deviation bound starts at its default and doubles, up to 16 times
+ *       it, until the target is reached (each try is a merging of its own); with it, the result
+ *       has more patches than the target if the bounds allow no more merges}
+ *     \cgalParamType{`unsigned int`, \f$ \ge 1 \f$}
+ *     \cgalParamDefault{merge while the bounds allow}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
@@ -169,8 +202,27 @@ Developable_merging_result merge_developable_patches(TriangleMesh& tmesh, FacePa
                                            std::to_string(settings.maximum_edge_strain));
     return result;
   }
+  impl::Fold_settings folds;
+  std::string error;
+  if(!impl::fold_settings(np, folds, error))
+  {
+    internal::Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
+    return result;
+  }
+  result.patches.fold_angle = folds.angle;
+  folds.allowed = choose_parameter(get_parameter(np, np_tags::allow_folds), true);
+  const double target = double(choose_parameter(get_parameter(np, np_tags::target_number_of_patches), 0));
+  const bool has_target = !parameters::is_default_parameter<NamedParameters, np_tags::target_number_of_patches_t>::value;
+  if(has_target && !(target >= 1 && target == std::floor(target)))
+  {
+    internal::Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER,
+                                         "named parameter target_number_of_patches must be an integer >= 1, got " +
+                                           std::to_string(target));
+    return result;
+  }
+  settings.target_number_of_patches = has_target ? std::size_t(target) : 0;
   impl::Refinement_input<TriangleMesh> in;
-  if(!impl::read_refinement_input(tmesh, face_patch_map, np, in, result.refinement))
+  if(!impl::read_refinement_input(tmesh, face_patch_map, np, in, result.refinement, &folds))
   {
     result.status = result.refinement.status;
     result.message = result.refinement.message;
@@ -178,9 +230,20 @@ Developable_merging_result merge_developable_patches(TriangleMesh& tmesh, FacePa
   }
   settings.refinement = in.settings;
 
+  // With a target and no deviation bound, the bound doubles until the target is reached: few
+  // pieces bought with distance, at most 16 times the default.
+  const bool may_widen = has_target && parameters::is_default_parameter<NamedParameters, np_tags::maximum_deviation_t>::value;
   impl::Merging_outcome outcome;
-  impl::merge_patches(in.input, in.patches.patch_of, in.patches.faces.size(), in.reference, in.is_fixed, settings,
-                      outcome);
+  for(int run = 0;; ++run)
+  {
+    impl::merge_patches(in.input, in.patches.patch_of, in.patches.faces.size(), in.reference, in.is_fixed, settings,
+                        outcome);
+    result.number_of_runs = std::size_t(run) + 1;
+    if(!may_widen || outcome.layouts.size() <= settings.target_number_of_patches || run == 4)
+      break;
+    settings.refinement.maximum_deviation *= 2;
+  }
+  result.refinement.maximum_deviation = settings.refinement.maximum_deviation;
   result.initial_number_of_patches = outcome.initial_number_of_patches;
   result.number_of_merges = outcome.merges;
   impl::report_refinement(outcome.refinement, result.refinement);
@@ -195,7 +258,10 @@ Developable_merging_result merge_developable_patches(TriangleMesh& tmesh, FacePa
       in.input.edge_length[in.input.edge_of[f][k]] =
         (outcome.points[in.input.faces[f][(k + 1) % 3]] - outcome.points[in.input.faces[f][k]]).norm();
   impl::summarize(in.input, outcome.layouts, outcome.patch_of, result.patches);
+  const std::vector<double> fold_angles = impl::fold_angles(in.input, outcome.patch_of, folds.angle);
+  impl::summarize_folds(in.input, outcome.patch_of, fold_angles, result.patches);
   impl::write_patches_and_seams(in.input, in.descriptors, outcome.patch_of, face_patch_map, edge_is_seam_map);
+  impl::write_fold_angles(np, in.descriptors, fold_angles);
   return result;
 }
 

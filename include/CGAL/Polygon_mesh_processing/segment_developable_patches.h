@@ -9,6 +9,7 @@
 
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_lines.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/sharp_edge_seams.h>
@@ -99,6 +100,27 @@ namespace Polygon_mesh_processing {
  *     \cgalParamType{`double`, in (0, 180)}
  *     \cgalParamDefault{no sharp edge is a seam}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{allow_folds}
+ *     \cgalParamDescription{whether a piece may hold folds; if `false`, every edge whose faces'
+ *       normals differ by more than `fold_angle` is cut, as a sharp edge is}
+ *     \cgalParamType{`bool`}
+ *     \cgalParamDefault{`true`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{fold_angle}
+ *     \cgalParamDescription{an edge inside a piece whose two faces' normals differ by more than this
+ *       angle, in degrees, is a fold: reported (`Developable_patches_result::number_of_fold_edges`)
+ *       and written to `edge_fold_angle_map`}
+ *     \cgalParamType{`double`, in (0, 180)}
+ *     \cgalParamDefault{`30`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_fold_angle_map}
+ *     \cgalParamDescription{receives for every edge its fold angle in degrees: the angle between
+ *       its faces' normals, positive for a mountain fold (convex seen from the side the normals
+ *       point to), negative for a valley fold, and `0` for an edge that is not a fold}
+ *     \cgalParamType{a class model of `WritablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `double` as value type}
+ *     \cgalParamDefault{the fold angles are not written}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
  *     \cgalParamType{a class model of `ReadablePropertyMap` with
@@ -160,18 +182,24 @@ Developable_patches_result segment_developable_patches(const TriangleMesh& tmesh
   internal::Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
   double sharp_angle = 0;
   std::string error;
-  if(!impl::sharp_edge_angle(np, sharp_angle, error))
+  impl::Fold_settings folds;
+  if(!impl::sharp_edge_angle(np, sharp_angle, error) || !impl::fold_settings(np, folds, error))
   {
     internal::Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
     return result;
   }
+  result.fold_angle = folds.angle;
+  folds.allowed = choose_parameter(get_parameter(np, np_tags::allow_folds), true);
   impl::make_patch_input(tmesh, vpm, gt, faces_in_order, user_seams, input, descriptors);
-  impl::add_sharp_edge_seams(tmesh, vpm, gt, sharp_angle, descriptors, input);
+  impl::add_sharp_edge_seams(tmesh, vpm, gt, impl::crease_seam_angle(sharp_angle, folds), descriptors, input);
 
   std::vector<impl::Patch_layout> layouts;
   std::vector<impl::Index> patch_of;
   impl::segment_patches(input, maximum_edge_strain, layouts, patch_of);
   impl::summarize(input, layouts, patch_of, result);
+  const std::vector<double> fold_angles = impl::fold_angles(input, patch_of, folds.angle);
+  impl::summarize_folds(input, patch_of, fold_angles, result);
+  impl::write_fold_angles(np, descriptors, fold_angles);
 
   impl::write_patches_and_seams(input, descriptors, patch_of, face_patch_map, edge_is_seam_map);
   return result;

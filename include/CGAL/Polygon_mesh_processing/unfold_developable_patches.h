@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_lines.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
@@ -84,6 +85,21 @@ namespace Polygon_mesh_processing {
  *       `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as value type}
  *     \cgalParamDefault{no seam inside patches}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{fold_angle}
+ *     \cgalParamDescription{an edge inside a piece whose two faces' normals differ by more than this
+ *       angle, in degrees, is a fold: reported (`Developable_patches_result::number_of_fold_edges`)
+ *       and written to `edge_fold_angle_map`}
+ *     \cgalParamType{`double`, in (0, 180)}
+ *     \cgalParamDefault{`30`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_fold_angle_map}
+ *     \cgalParamDescription{receives for every edge its fold angle in degrees: the angle between
+ *       its faces' normals, positive for a mountain fold (convex seen from the side the normals
+ *       point to), negative for a valley fold, and `0` for an edge that is not a fold}
+ *     \cgalParamType{a class model of `WritablePropertyMap` with
+ *       `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `double` as value type}
+ *     \cgalParamDefault{the fold angles are not written}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
  *     \cgalParamType{a class model of `ReadablePropertyMap` with
@@ -142,11 +158,18 @@ Developable_patches_result unfold_developable_patches(const TriangleMesh& tmesh,
   if(!impl::check_patch_input(tmesh, vpm, gt, maximum_edge_strain, np, faces_in_order, result))
     return result;
 
+  impl::Fold_settings folds;
+  std::string error;
+  if(!impl::fold_settings(np, folds, error))
+  {
+    internal::Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
+    return result;
+  }
+  result.fold_angle = folds.angle;
   impl::Patch_input input;
   internal::Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
   impl::make_patch_input(tmesh, vpm, gt, faces_in_order, seams, input, descriptors);
   impl::Patches_of_faces patches;
-  std::string error;
   if(!impl::read_patch_ids(descriptors.faces, face_patch_map, patches, error))
   {
     internal::Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
@@ -156,6 +179,9 @@ Developable_patches_result unfold_developable_patches(const TriangleMesh& tmesh,
   std::vector<impl::Patch_layout> layouts;
   impl::lay_out_patches(input, maximum_edge_strain, patches.faces, layouts);
   impl::summarize(input, layouts, patches.patch_of, result);
+  const std::vector<double> fold_angles = impl::fold_angles(input, patches.patch_of, folds.angle);
+  impl::summarize_folds(input, patches.patch_of, fold_angles, result);
+  impl::write_fold_angles(np, descriptors, fold_angles);
   impl::write_layouts<HalfedgeUVMap, Point_2>(layouts, descriptors.corner_halfedges, halfedge_uv_map);
   return result;
 }

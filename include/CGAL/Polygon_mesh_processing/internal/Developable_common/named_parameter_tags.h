@@ -35,11 +35,15 @@
   X(glue_tab_width_t, glue_tab_width, glue_tab_width)                                             \
   X(piece_spacing_t, piece_spacing, piece_spacing)                                                \
   X(maximum_angle_defect_t, maximum_angle_defect, maximum_angle_defect)                           \
-  X(sharp_edge_angle_t, sharp_edge_angle, sharp_edge_angle)
+  X(sharp_edge_angle_t, sharp_edge_angle, sharp_edge_angle)                                       \
+  X(allow_folds_t, allow_folds, allow_folds)                                                      \
+  X(fold_angle_t, fold_angle, fold_angle)                                                         \
+  X(target_number_of_patches_t, target_number_of_patches, target_number_of_patches)
 
 // The parameters whose value is a property map (any type), in the same form.
 #define CGAL_DEVELOPABLE_MAP_PARAMETERS(X)                                                        \
-  X(reference_point_map_t, reference_point_map, reference_point_map)
+  X(reference_point_map_t, reference_point_map, reference_point_map)                              \
+  X(edge_fold_angle_map_t, edge_fold_angle_map, edge_fold_angle_map)
 
 namespace CGAL {
 namespace Polygon_mesh_processing {

@@ -33,6 +33,8 @@ struct Merging_settings
   // of the time goes to those that do not. 15 against 50: elephant 30 pieces against 26 in 53 % of
   // the time, fandisk 14 against 13 in 40 %.
   std::size_t merge_iterations = 15;
+  // Merging stops once there are this many patches or fewer (0: merge while the bounds hold).
+  std::size_t target_number_of_patches = 0;
 };
 
 struct Merging_outcome

@@ -161,13 +161,18 @@ private:
 
   // Passes over the pairs of neighbours, the longest shared border relative to the smaller patch
   // first; a patch merges at most once per pass, so that the order of the pairs decides little.
-  // A pair that failed is tried again only after one of its patches changed.
+  // A pair that failed is tried again only after one of its patches changed. Stops at the target
+  // number of patches, if any.
   void merge()
   {
     std::vector<std::size_t> version(m_number_of_patches, 0);
     std::set<std::pair<std::pair<Index, std::size_t>, std::pair<Index, std::size_t> > > failed;
     std::size_t stamp = 0;
-    for(bool merged = true; merged;)
+    std::size_t live = 0;
+    for(const auto& faces : m_faces_of)
+      live += !faces.empty();
+    const auto target_reached = [&] { return live <= m_settings.target_number_of_patches; };
+    for(bool merged = true; merged && !target_reached();)
     {
       merged = false;
       std::vector<double> area(m_number_of_patches, 0.);
@@ -184,6 +189,8 @@ private:
       for(const auto& candidate : candidates)
       {
         const Index a = candidate.second.first, b = candidate.second.second;
+        if(target_reached())
+          break;
         if(changed[a] || changed[b])
           continue;
         const auto key = std::make_pair(std::make_pair(a, version[a]), std::make_pair(b, version[b]));
@@ -198,6 +205,7 @@ private:
             version[p] = ++stamp;
           merged = true;
           ++m_merges;
+          --live;
         }
         else
           failed.insert(key);

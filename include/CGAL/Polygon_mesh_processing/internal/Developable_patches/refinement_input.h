@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_lines.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/refinement_settings.h>
@@ -45,10 +46,13 @@ struct Refinement_input
 };
 
 // Reads and checks everything; returns false with the status and message of `result` set (its
-// bounds too) if the input is refused.
+// bounds too) if the input is refused. With `folds` (the merging), the sharp edges are seams only
+// where folds are not allowed, and so are the creases above the fold angle then: where folds are
+// allowed, the merging may glue two patches along a sharp edge, which becomes a fold.
 template <typename TriangleMesh, typename FacePatchMap, typename NamedParameters>
 bool read_refinement_input(const TriangleMesh& tmesh, const FacePatchMap& face_patch_map, const NamedParameters& np,
-                           Refinement_input<TriangleMesh>& in, Developable_refinement_result& result)
+                           Refinement_input<TriangleMesh>& in, Developable_refinement_result& result,
+                           const Fold_settings* folds = nullptr)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -93,6 +97,8 @@ bool read_refinement_input(const TriangleMesh& tmesh, const FacePatchMap& face_p
   double sharp_angle = 0;
   if(!sharp_edge_angle(np, sharp_angle, error))
     return common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
+  if(folds != nullptr)
+    sharp_angle = folds->allowed ? 0. : crease_seam_angle(sharp_angle, *folds);
   make_patch_input(tmesh, vpm, gt, faces_in_order, user_seams, in.input, in.descriptors);
   add_sharp_edge_seams(tmesh, vpm, gt, sharp_angle, in.descriptors, in.input);
   if(!read_patch_ids(in.descriptors.faces, face_patch_map, in.patches, error))
