@@ -345,7 +345,7 @@ po::options_description visible_options(Options& o)
     ("tabs", po::bool_switch(&o.tabs), "glue tabs on one side of each seam (papercraft), --tab-width wide")
     ("tab-width", po::value(&o.tab_width), "width of the glue tabs; default: 1.5 % of the sheet's shorter side [glue_tab_width]")
     ("spacing", po::value(&o.spacing), "smallest distance between nested pieces; default: 0.5 % of the sheet's shorter side [piece_spacing]")
-    ("hausdorff", po::bool_switch(&o.hausdorff), "measure the Hausdorff distance between input and result (error 1e-4 of the diagonal; on large meshes as long as a few iterations); without it the summary gives its bound, the largest deviation of a vertex [surface_deviation()]")
+    ("hausdorff", po::bool_switch(&o.hausdorff), "measure the Hausdorff distance between input and result (error 1e-4 of the diagonal; on large meshes as long as a few iterations; implied by --merge); without it the summary gives its bound, the largest deviation of a vertex [surface_deviation()]")
     ("report", po::value(&o.report), "also write the results to this JSON file")
     ("threads", documented_default(&o.threads, "0"), "number of threads; 0: all")
     ("quiet,q", po::bool_switch(&o.quiet), "no progress line per iteration");
@@ -388,6 +388,8 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--target-pieces must be >= 1");
   if(o.target_pieces > 0)
     o.merge = true;
+  if(o.merge) // the summary of the pieces states their distance to the input
+    o.hausdorff = true;
   if(!(o.max_angle_defect > 0) || !std::isfinite(o.max_angle_defect))
     throw std::invalid_argument("--max-angle-defect must be > 0");
   if(o.unit != "mm" && o.unit != "cm" && o.unit != "m" && o.unit != "in")

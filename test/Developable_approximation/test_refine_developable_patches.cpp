@@ -23,7 +23,10 @@
 //   pieces; with sharp_edge_angle(30) (and no folds) its 12 edges are seams and its 6 faces the
 //   pieces;
 // - a target number of pieces: the merging stops there; without a deviation bound, the bound
-//   doubles until the target is reached.
+//   doubles until the target is reached;
+// - a plane cut into two along a staircase of mesh edges: the merging's seam smoothing halves the
+//   largest turn of the seam at least, every vertex stays in the plane, within d, the border
+//   fixed; as a user seam, nothing moves.
 
 #include "developable_test_meshes.h"
 
@@ -327,6 +330,14 @@ void bad_input_refused()
 typedef Mesh::Edge_index Edge;
 typedef Mesh::Halfedge_index Halfedge;
 
+Vec centroid(const Mesh& m, Face f)
+{
+  Vec c = Vec::Zero();
+  for(Vertex v : vertices_around_face(halfedge(f, m), m))
+    c += Vec(m.point(v).x(), m.point(v).y(), m.point(v).z()) / 3;
+  return c;
+}
+
 void merged_cylinder_strips()
 {
   section("a cylinder in 8 strips merges into one piece along a user seam, into disks without it");
@@ -339,9 +350,7 @@ void merged_cylinder_strips()
     auto user = m.add_property_map<Edge, bool>("e:user", false).first;
     for(Face f : faces(m))
     {
-      Vec c = Vec::Zero();
-      for(Vertex v : vertices_around_face(halfedge(f, m), m))
-        c += Vec(m.point(v).x(), m.point(v).y(), m.point(v).z());
+      const Vec c = centroid(m, f);
       patch[f] = std::size_t(std::floor((std::atan2(c.y(), c.x()) + pi) / (2 * pi) * 8)) % 8;
     }
     if(with_seam)
@@ -476,6 +485,68 @@ void target_number_of_pieces()
               1e-12 * diagonal);
 }
 
+// The largest turn (degrees) of the seams at the vertices inside them (two seam edges), in 3D.
+template <typename PatchMap>
+double largest_seam_turn(const Mesh& m, const PatchMap& patch)
+{
+  double largest = 0;
+  for(Vertex v : vertices(m))
+  {
+    if(is_border(v, m))
+      continue;
+    std::vector<Vertex> ends;
+    for(auto h : halfedges_around_target(v, m))
+      if(patch[face(h, m)] != patch[face(opposite(h, m), m)])
+        ends.push_back(source(h, m));
+    if(ends.size() == 2)
+      largest = (std::max)(largest, 180 - CGAL::approximate_angle(m.point(ends[0]), m.point(v), m.point(ends[1])));
+  }
+  return largest;
+}
+
+void smoothed_staircase_seam()
+{
+  section("a plane cut along a staircase: the seam is straightened, in the plane, within d; a user seam is not");
+  for(int user_seam = 0; user_seam < 2; ++user_seam)
+  {
+    Mesh m = to_surface_mesh<Point>(make_plane(16));
+    auto patch = m.add_property_map<Face, std::size_t>("f:patch", 0).first;
+    auto seam = m.add_property_map<Edge, bool>("e:seam", false).first;
+    auto user = m.add_property_map<Edge, bool>("e:user", false).first;
+    for(Face f : faces(m))
+    {
+      const Vec c = centroid(m, f);
+      patch[f] = c.x() + c.y() < 0.05 ? 0 : 1; // across the diagonals of the quads: a staircase
+    }
+    if(user_seam)
+      for(Edge e : edges(m))
+        user[e] = !is_border(e, m) && patch[face(halfedge(e, m), m)] != patch[face(opposite(halfedge(e, m), m), m)];
+    const std::vector<Vec> before = points_of(m);
+    const double turn_before = largest_seam_turn(m, patch);
+    const double d = 0.2;
+    const PMP::Developable_merging_result r = PMP::merge_developable_patches(
+      m, patch, seam, CGAL::parameters::maximum_deviation(d).target_number_of_patches(2).edge_is_constrained_map(user));
+    const double turn_after = largest_seam_turn(m, patch);
+    std::cout << "  " << (user_seam ? "user seam" : "seam") << ": largest turn " << turn_before << " -> " << turn_after
+              << " degrees, largest move " << max_distance(points_of(m), before) << "\n";
+    DA_CHECK(bool(r));
+    DA_CHECK_EQ(r.patches.number_of_patches, std::size_t(2));
+    DA_CHECK_GE(turn_before, 89.);
+    if(user_seam)
+      DA_CHECK(bitwise_equal(points_of(m), before));
+    else
+      DA_CHECK_LT(turn_after, 0.5 * turn_before);
+    DA_CHECK_LE(max_distance(points_of(m), before), d);
+    for(Vertex v : vertices(m))
+    {
+      DA_CHECK_LE(std::abs(m.point(v).z()), 1e-12); // moved in the plane
+      if(is_border(v, m))
+        DA_CHECK(m.point(v) == Point(before[v].x(), before[v].y(), before[v].z()));
+    }
+    DA_CHECK_EQ(certify_pieces(m, patch, seam, 0.005), std::size_t(2));
+  }
+}
+
 void merge_refuses_bad_input()
 {
   section("merge: bad input refused, the mesh and the maps untouched");
@@ -588,6 +659,7 @@ int main()
   merged_blob();
   merge_refuses_bad_input();
   target_number_of_pieces();
+  smoothed_staircase_seam();
   sharp_edge_seams_on_a_cube();
   return exit_code();
 }

@@ -50,7 +50,13 @@ namespace Polygon_mesh_processing {
  * if every piece it changes is laid flat, as `unfold_developable_patches()` does, within
  * \f$ \varepsilon \f$ without flip or overlap: the strain guarantee of the segmentation holds for
  * every patch of the result. A patch that the first refinement would take out of the strain bound
- * (its seam vertices move for its neighbours) keeps its vertices. The result is deterministic.
+ * (its seam vertices move for its neighbours) keeps its vertices. Last, the seams are straightened:
+ * a face that sticks into a neighbour (two sides on the same seam) around a flat vertex joins it,
+ * and each vertex inside a seam (between two patches, not on a user seam) moves along the surface
+ * towards the middle of its two seam neighbours, as far as its inner neighbours stay within
+ * \f$ 2\kappa \f$, followed by a refinement, in 4 cycles; this is kept for every patch that
+ * still lays flat within \f$ \varepsilon \f$ and keeps its inner defects within \f$ \kappa \f$
+ * (the others keep their vertices). The result is deterministic.
  *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
  * \tparam FacePatchMap a model of `ReadWritePropertyMap` with
@@ -229,6 +235,7 @@ Developable_merging_result merge_developable_patches(TriangleMesh& tmesh, FacePa
     return result;
   }
   settings.refinement = in.settings;
+  settings.crease_angle_limit = folds.allowed ? 0. : folds.angle;
 
   // With a target and no deviation bound, the bound doubles until the target is reached: few
   // pieces bought with distance, at most 16 times the default.

@@ -35,6 +35,13 @@ struct Merging_settings
   std::size_t merge_iterations = 15;
   // Merging stops once there are this many patches or fewer (0: merge while the bounds hold).
   std::size_t target_number_of_patches = 0;
+  // Where folds are not allowed: no edge inside a patch may have its faces' normals differ by more
+  // than this, in degrees (0: no limit).
+  double crease_angle_limit = 0;
+  // The seams of the result are smoothed (seam_smoothing.h) in cycles of rounds of tangential
+  // moves, each cycle followed by a refinement of all patches; 0 cycles: none.
+  int seam_smoothing_cycles = 4;
+  int seam_smoothing_rounds = 5;
 };
 
 struct Merging_outcome

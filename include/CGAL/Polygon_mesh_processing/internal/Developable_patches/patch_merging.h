@@ -12,11 +12,13 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_MERGING_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_MERGING_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_lines.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/merging_settings.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout_builder.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_refinement.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/seam_smoothing.h>
 
 #include <algorithm>
 #include <cmath>
@@ -38,20 +40,8 @@ public:
                 const std::vector<Eigen::Vector3d>& reference, const std::vector<char>& is_fixed,
                 const Merging_settings& settings)
     : m_input(input), m_patch_of(patch_of), m_number_of_patches(number_of_patches), m_reference(reference),
-      m_is_fixed(is_fixed), m_settings(settings)
+      m_is_fixed(is_fixed), m_settings(settings), m_adjacency(input)
   {
-    const std::size_t nv = input.points.size();
-    m_face_offset.assign(nv + 1, 0);
-    for(const auto& t : input.faces)
-      for(Index v : t)
-        ++m_face_offset[v + 1];
-    for(std::size_t v = 0; v < nv; ++v)
-      m_face_offset[v + 1] += m_face_offset[v];
-    m_faces_at.resize(m_face_offset.back());
-    std::vector<Index> next(m_face_offset.begin(), m_face_offset.end() - 1);
-    for(Index f = 0; f < input.faces.size(); ++f)
-      for(Index v : input.faces[f])
-        m_faces_at[next[v]++] = f;
   }
 
   void run(Merging_outcome& out)
@@ -62,6 +52,8 @@ public:
       m_faces_of[m_patch_of[f]].push_back(f);
     refine_all(out);
     merge();
+    absorb_small_patches();
+    smooth_seams();
     finish(out);
   }
 
@@ -134,9 +126,9 @@ private:
   void move_vertex(Index v, const Eigen::Vector3d& p)
   {
     m_input.points[v] = p;
-    for(Index c = m_face_offset[v]; c < m_face_offset[v + 1]; ++c)
+    for(Index c = m_adjacency.offset[v]; c < m_adjacency.offset[v + 1]; ++c)
     {
-      const Index f = m_faces_at[c];
+      const Index f = m_adjacency.faces_at[c];
       for(int k = 0; k < 3; ++k)
         m_input.edge_length[m_input.edge_of[f][k]] =
           (m_input.points[m_input.faces[f][(k + 1) % 3]] - m_input.points[m_input.faces[f][k]]).norm();
@@ -213,6 +205,57 @@ private:
     }
   }
 
+  // A patch under 1 % of the area or a sliver (perimeter^2 / (4 pi area) over 8) that no merge took
+  // tries its two longest-bordering neighbours once more, with twice the rings and twice the steps
+  // of a merge: a piece nobody wants to cut. It stays where that fails too (the bounds force it).
+  void absorb_small_patches()
+  {
+    const int rings = m_settings.rings;
+    const std::size_t iterations = m_settings.merge_iterations;
+    m_settings.rings = 2 * rings;
+    m_settings.merge_iterations = 2 * iterations;
+    std::vector<double> area(m_number_of_patches, 0.);
+    double total = 0;
+    for(Index f = 0; f < m_patch_of.size(); ++f)
+    {
+      area[m_patch_of[f]] += m_input.area(f);
+      total += m_input.area(f);
+    }
+    const auto shared = shared_borders();
+    std::size_t live = 0;
+    for(const auto& faces : m_faces_of)
+      live += !faces.empty();
+    for(Index p = 0; p < m_number_of_patches; ++p)
+    {
+      if(live <= m_settings.target_number_of_patches)
+        break;
+      const double perimeter = m_layouts[p].measures.outline_length;
+      if(m_faces_of[p].empty() ||
+         !(area[p] < 0.01 * total || perimeter * perimeter > 8 * 4 * CGAL_PI * area[p]))
+        continue;
+      std::vector<std::pair<double, Index> > neighbours; // longest shared border first
+      for(const auto& pair : shared)
+        if(pair.first.first == p || pair.first.second == p)
+          neighbours.push_back({ -pair.second, pair.first.first == p ? pair.first.second : pair.first.first });
+      std::sort(neighbours.begin(), neighbours.end());
+      for(std::size_t i = 0; i < neighbours.size() && i < 2; ++i)
+      {
+        const Index q = neighbours[i].second;
+        if(m_faces_of[q].empty())
+          continue; // merged into another one in this pass
+        std::set<Index> touched;
+        if(try_merge(q, p, touched))
+        {
+          ++m_merges;
+          --live;
+          break;
+        }
+      }
+    }
+    m_settings.rings = rings;
+    m_settings.merge_iterations = iterations;
+  }
+
   // Merges b into a if the refined union and its neighbours hold the bounds, and gives the
   // neighbours whose vertices moved; else changes nothing.
   bool try_merge(Index a, Index b, std::set<Index>& touched)
@@ -273,9 +316,9 @@ private:
         {
           moved.emplace_back(v, m_input.points[v]);
           move_vertex(v, refined.points[v]);
-          for(Index c = m_face_offset[v]; c < m_face_offset[v + 1]; ++c)
-            if(m_patch_of[m_faces_at[c]] != a)
-              touched.insert(m_patch_of[m_faces_at[c]]);
+          for(Index c = m_adjacency.offset[v]; c < m_adjacency.offset[v + 1]; ++c)
+            if(m_patch_of[m_adjacency.faces_at[c]] != a)
+              touched.insert(m_patch_of[m_adjacency.faces_at[c]]);
         }
     }
     const Patch_layout_builder builder(m_input, epsilon);
@@ -284,7 +327,7 @@ private:
     if(holds)
     {
       builder.lay_out(united, united_layout);
-      holds = united_layout.measures.makeable(epsilon);
+      holds = united_layout.measures.makeable(epsilon) && creases_within_limit(united);
     }
     for(auto p = touched.begin(); holds && p != touched.end(); ++p)
     {
@@ -294,7 +337,7 @@ private:
         break;
       neighbour_layouts.emplace_back(*p, Patch_layout());
       builder.lay_out(m_faces_of[*p], neighbour_layouts.back().second);
-      holds = neighbour_layouts.back().second.measures.makeable(epsilon) ||
+      holds = (neighbour_layouts.back().second.measures.makeable(epsilon) && creases_within_limit(m_faces_of[*p])) ||
               !m_layouts[*p].measures.makeable(epsilon);
     }
     if(!holds)
@@ -313,6 +356,125 @@ private:
     for(auto& nl : neighbour_layouts)
       m_layouts[nl.first] = nl.second;
     return true;
+  }
+
+  // Straightens the seams of the result (seam_smoothing.h), then refines every patch again. Kept
+  // only where every patch still holds what it held: lays flat within the strain bound if it did,
+  // and no inner defect above kappa or its former largest. A patch that does not gets its vertices
+  // held, and the smoothing starts again from the merged result without them.
+  void smooth_seams()
+  {
+    if(m_settings.seam_smoothing_cycles <= 0 || m_settings.seam_smoothing_rounds <= 0)
+      return;
+    const double kappa = m_settings.refinement.maximum_angle_defect;
+    const double epsilon = m_settings.maximum_edge_strain;
+    Refinement_outcome before;
+    Patch_refinement measure(m_input, m_patch_of, m_number_of_patches, m_reference, m_is_fixed, no_steps());
+    measure.run(before);
+    const Patch_input merged_input = m_input;
+    const std::vector<Index> merged_patch_of = m_patch_of;
+    const Faces_at_vertices& adjacency = m_adjacency;
+    std::vector<char> held = m_is_fixed;
+    for(int attempt = 0; attempt < 4; ++attempt)
+    {
+      // Each smoothing moves a seam vertex only as far as its inner neighbours stay within
+      // 2 kappa; the refinement brings them back within kappa, and the seams can move on.
+      for(int cycle = 0; cycle < m_settings.seam_smoothing_cycles; ++cycle)
+      {
+        for(int pass = 0; pass < 3; ++pass)
+        {
+          if(remove_seam_teeth(m_input, adjacency, held, kappa, m_patch_of) == 0)
+            break;
+        }
+        Patch_input smoothed = m_input;
+        for(int round = 0; round < m_settings.seam_smoothing_rounds; ++round)
+          smooth_seam_vertices(smoothed, adjacency, m_patch_of, m_reference, held, m_settings.refinement.maximum_deviation,
+                               kappa);
+        set_points(smoothed.points);
+        Refinement_settings local = m_settings.refinement;
+        local.measure_moving_part_only = true;
+        local.maximum_iterations = (std::min)(local.maximum_iterations, m_settings.merge_iterations);
+        Refinement_outcome refined;
+        Patch_refinement refinement(m_input, m_patch_of, m_number_of_patches, m_reference, away_from_seams(held), local);
+        refinement.run(refined);
+        set_points(refined.points);
+      }
+      Refinement_outcome after; // every inner vertex, not only those of the last refinement
+      Patch_refinement measure_after(m_input, m_patch_of, m_number_of_patches, m_reference, m_is_fixed, no_steps());
+      measure_after.run(after);
+
+      std::vector<std::vector<Index> > faces_of(m_number_of_patches);
+      for(Index f = 0; f < m_patch_of.size(); ++f)
+        faces_of[m_patch_of[f]].push_back(f);
+      const Patch_layout_builder builder(m_input, epsilon);
+      std::vector<Patch_layout> layouts(m_number_of_patches);
+      bool all_hold = true;
+      for(std::size_t p = 0; p < m_number_of_patches; ++p)
+      {
+        if(faces_of[p].empty())
+          continue;
+        builder.lay_out(faces_of[p], layouts[p]);
+        const bool was_makeable = !m_faces_of[p].empty() && m_layouts[p].measures.makeable(epsilon);
+        if((was_makeable && !(layouts[p].measures.makeable(epsilon) && creases_within_limit(faces_of[p]))) ||
+           after.max_inner_defect_of_patch[p] > (std::max)(kappa, before.max_inner_defect_of_patch[p]))
+        {
+          all_hold = false;
+          for(Index f : faces_of[p])
+            for(Index v : m_input.faces[f])
+              held[v] = 1;
+          for(Index f : m_faces_of[p]) // its faces before the teeth moved
+            for(Index v : m_input.faces[f])
+              held[v] = 1;
+        }
+      }
+      if(all_hold)
+      {
+        m_faces_of.swap(faces_of);
+        m_layouts.swap(layouts);
+        return;
+      }
+      m_input = merged_input;
+      m_patch_of = merged_patch_of;
+    }
+  }
+
+  // Whether no edge between two of `faces` (one patch) is a crease above the limit, if any.
+  bool creases_within_limit(const std::vector<Index>& faces) const
+  {
+    if(!(m_settings.crease_angle_limit > 0))
+      return true;
+    for(Index f : faces)
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index g = m_input.across[f][k];
+        if(g != no_index && m_patch_of[g] == m_patch_of[f] && !m_input.side_is_cut(f, k) &&
+           std::abs(signed_dihedral_angle(m_input, f, k)) > m_settings.crease_angle_limit)
+          return false;
+      }
+    return true;
+  }
+
+  // `held`, and the vertices farther than 3 rings from the seams: only the neighbours of moved seam
+  // vertices need to move.
+  std::vector<char> away_from_seams(const std::vector<char>& held) const
+  {
+    const std::size_t nv = m_input.points.size();
+    std::vector<int> ring(nv, -1);
+    for(Index f = 0; f < m_patch_of.size(); ++f)
+      for(int k = 0; k < 3; ++k)
+        if(is_movable_seam(m_input, m_patch_of, f, k))
+          ring[m_input.faces[f][k]] = ring[m_input.faces[f][(k + 1) % 3]] = 0;
+    for(int r = 1; r <= 3; ++r)
+      for(const auto& t : m_input.faces)
+        if(ring[t[0]] == r - 1 || ring[t[1]] == r - 1 || ring[t[2]] == r - 1)
+          for(Index v : t)
+            if(ring[v] < 0)
+              ring[v] = r;
+    std::vector<char> fixed(held);
+    for(Index v = 0; v < nv; ++v)
+      if(ring[v] < 0)
+        fixed[v] = 1;
+    return fixed;
   }
 
   Refinement_settings no_steps() const
@@ -351,7 +513,7 @@ private:
   const std::vector<Eigen::Vector3d>& m_reference;
   const std::vector<char>& m_is_fixed;
   Merging_settings m_settings;
-  std::vector<Index> m_face_offset, m_faces_at; // the faces at each vertex
+  Faces_at_vertices m_adjacency;
   std::vector<std::vector<Index> > m_faces_of;   // per patch, sorted
   std::vector<Patch_layout> m_layouts;          // per patch
   std::vector<char> m_is_flat;                  // per patch: every inner defect within kappa
