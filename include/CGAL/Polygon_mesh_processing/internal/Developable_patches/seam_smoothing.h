@@ -60,8 +60,6 @@ inline bool is_movable_seam(const Patch_input& input, const std::vector<Index>& 
   return g != no_index && patch_of[g] != patch_of[f] && !input.edge_is_user_seam[input.edge_of[f][k]];
 }
 
-// Moves the teeth of the seams to the patch they stick into, where the vertex that becomes inner is
-// within `maximum_angle_defect` already, except faces at a held vertex; returns how many moved. A pass looks at every face once, in order (deterministic).
 // 2 pi minus the angles at v of its faces, on the points of `input`.
 inline double angle_defect_at(const Patch_input& input, const Faces_at_vertices& adjacency, Index v)
 {
@@ -77,6 +75,9 @@ inline double angle_defect_at(const Patch_input& input, const Faces_at_vertices&
   return 2 * CGAL_PI - angles;
 }
 
+// Moves the teeth of the seams to the patch they stick into, where the vertex that becomes inner is
+// within `maximum_angle_defect` already, except faces at a held vertex; returns how many moved. A
+// pass looks at every face once, in order (deterministic).
 inline std::size_t remove_seam_teeth(const Patch_input& input, const Faces_at_vertices& adjacency,
                                      const std::vector<char>& is_held, double maximum_angle_defect,
                                      std::vector<Index>& patch_of)
