@@ -100,6 +100,23 @@ inline std::vector<double> fold_angles(const Patch_input& input, const std::vect
   return angles;
 }
 
+// Whether no edge between two of `faces` (one patch) is a crease above `limit` degrees (0: none).
+inline bool creases_within(const Patch_input& input, const std::vector<Index>& patch_of, const std::vector<Index>& faces,
+                           double limit)
+{
+  if(!(limit > 0))
+    return true;
+  for(Index f : faces)
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index g = input.across[f][k];
+      if(g != no_index && patch_of[g] == patch_of[f] && !input.side_is_cut(f, k) &&
+         std::abs(signed_dihedral_angle(input, f, k)) > limit)
+        return false;
+    }
+  return true;
+}
+
 // The totals of the folds into `result` and its per-patch reports (their `number_of_fold_edges`).
 inline void summarize_folds(const Patch_input& input, const std::vector<Index>& patch_of,
                             const std::vector<double>& angles, Developable_patches_result& result)

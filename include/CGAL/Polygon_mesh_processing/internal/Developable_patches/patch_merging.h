@@ -395,7 +395,8 @@ private:
         local.measure_moving_part_only = true;
         local.maximum_iterations = (std::min)(local.maximum_iterations, m_settings.merge_iterations);
         Refinement_outcome refined;
-        Patch_refinement refinement(m_input, m_patch_of, m_number_of_patches, m_reference, away_from_seams(held), local);
+        Patch_refinement refinement(m_input, m_patch_of, m_number_of_patches, m_reference,
+                                    vertices_away_from_seams(m_input, m_patch_of, held, 3), local);
         refinement.run(refined);
         set_points(refined.points);
       }
@@ -438,43 +439,9 @@ private:
     }
   }
 
-  // Whether no edge between two of `faces` (one patch) is a crease above the limit, if any.
   bool creases_within_limit(const std::vector<Index>& faces) const
   {
-    if(!(m_settings.crease_angle_limit > 0))
-      return true;
-    for(Index f : faces)
-      for(int k = 0; k < 3; ++k)
-      {
-        const Index g = m_input.across[f][k];
-        if(g != no_index && m_patch_of[g] == m_patch_of[f] && !m_input.side_is_cut(f, k) &&
-           std::abs(signed_dihedral_angle(m_input, f, k)) > m_settings.crease_angle_limit)
-          return false;
-      }
-    return true;
-  }
-
-  // `held`, and the vertices farther than 3 rings from the seams: only the neighbours of moved seam
-  // vertices need to move.
-  std::vector<char> away_from_seams(const std::vector<char>& held) const
-  {
-    const std::size_t nv = m_input.points.size();
-    std::vector<int> ring(nv, -1);
-    for(Index f = 0; f < m_patch_of.size(); ++f)
-      for(int k = 0; k < 3; ++k)
-        if(is_movable_seam(m_input, m_patch_of, f, k))
-          ring[m_input.faces[f][k]] = ring[m_input.faces[f][(k + 1) % 3]] = 0;
-    for(int r = 1; r <= 3; ++r)
-      for(const auto& t : m_input.faces)
-        if(ring[t[0]] == r - 1 || ring[t[1]] == r - 1 || ring[t[2]] == r - 1)
-          for(Index v : t)
-            if(ring[v] < 0)
-              ring[v] = r;
-    std::vector<char> fixed(held);
-    for(Index v = 0; v < nv; ++v)
-      if(ring[v] < 0)
-        fixed[v] = 1;
-    return fixed;
+    return creases_within(m_input, m_patch_of, faces, m_settings.crease_angle_limit);
   }
 
   Refinement_settings no_steps() const

@@ -230,6 +230,30 @@ inline std::size_t smooth_seam_vertices(Patch_input& input, const Faces_at_verti
   return moved;
 }
 
+// `held`, and the vertices farther than `rings` rings from the seams: only the neighbours of moved
+// seam vertices need to move.
+inline std::vector<char> vertices_away_from_seams(const Patch_input& input, const std::vector<Index>& patch_of,
+                                                  const std::vector<char>& held, int rings)
+{
+  const std::size_t nv = input.points.size();
+  std::vector<int> ring(nv, -1);
+  for(Index f = 0; f < patch_of.size(); ++f)
+    for(int k = 0; k < 3; ++k)
+      if(is_movable_seam(input, patch_of, f, k))
+        ring[input.faces[f][k]] = ring[input.faces[f][(k + 1) % 3]] = 0;
+  for(int r = 1; r <= rings; ++r)
+    for(const auto& t : input.faces)
+      if(ring[t[0]] == r - 1 || ring[t[1]] == r - 1 || ring[t[2]] == r - 1)
+        for(Index v : t)
+          if(ring[v] < 0)
+            ring[v] = r;
+  std::vector<char> fixed(held);
+  for(Index v = 0; v < nv; ++v)
+    if(ring[v] < 0)
+      fixed[v] = 1;
+  return fixed;
+}
+
 } // namespace Developable_patches
 } // namespace internal
 } // namespace Polygon_mesh_processing
