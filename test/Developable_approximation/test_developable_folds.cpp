@@ -9,9 +9,10 @@
 //   plane turned by 50 degrees about that ruling: the same, at the angle between the planes of the
 //   two strips that meet at the ruling;
 // - a cube: segment_developable_patches() with sharp_edge_angle(30) gives its 6 faces;
-//   merge_developable_patches() with allow_folds(false) keeps them; with folds allowed it glues
-//   faces along cube edges, each a mountain fold of 90 degrees, into fewer pieces; without sharp
-//   edges, allow_folds(false) cuts the 12 edges;
+//   merge_developable_patches() with allow_folds(false) keeps them; with folds allowed it makes a
+//   net: one piece of area 6 whose seams are a spanning tree of the 8 corners (its cuts round the
+//   cones), the 5 other cube edges mountain folds of 90 degrees; without sharp edges,
+//   allow_folds(false) cuts the 12 edges;
 // - unfold_developable_patches() and merge_developable_patches() report the folds the
 //   segmentation reports, and edge_fold_angle_map gets them;
 // - a fold angle out of (0, 180): a status and a message, the mesh and maps untouched.
@@ -223,10 +224,31 @@ void cube_folds()
     DA_CHECK_EQ(seams + folds, std::size_t(12));
     DA_CHECK_EQ(r.patches.number_of_fold_edges, folds);
     DA_CHECK_EQ(r.patches.number_of_mountain_fold_edges, folds);
-    if(allowed)
-      DA_CHECK_LT(r.patches.number_of_patches, std::size_t(6));
-    else
+    if(!allowed)
+    {
       DA_CHECK_EQ(r.patches.number_of_patches, std::size_t(6));
+      continue;
+    }
+    // A net: one piece; its seams a tree through the 8 corners (7 edges, connected, so that the
+    // closed cube opens into a disk), the 5 other cube edges folds.
+    DA_CHECK_EQ(r.patches.number_of_patches, std::size_t(1));
+    DA_CHECK_EQ(seams, std::size_t(7));
+    DA_CHECK_EQ(folds, std::size_t(5));
+    std::vector<std::size_t> parent(num_vertices(m));
+    for(std::size_t v = 0; v < parent.size(); ++v)
+      parent[v] = v;
+    const std::function<std::size_t(std::size_t)> root = [&](std::size_t v) { return parent[v] == v ? v : root(parent[v]); };
+    std::size_t joined = 0;
+    for(Edge e : edges(m))
+      if(seam[e])
+      {
+        const std::size_t a = root(std::size_t(source(halfedge(e, m), m))), b = root(std::size_t(target(halfedge(e, m), m)));
+        DA_CHECK(a != b); // no cycle
+        parent[a] = b;
+        ++joined;
+      }
+    DA_CHECK_EQ(joined, num_vertices(m) - 1); // 7 joins of 8 corners: a spanning tree
+    DA_CHECK_LE(std::abs(r.patches.patches[0].area - 6.), 1e-9);
   }
   // Without sharp edges, allow_folds(false) cuts every crease above the fold angle.
   Mesh m = make_cube<Point>(1.);

@@ -15,7 +15,8 @@
 // And of merge_developable_patches(), with every piece certified by flat_pieces_checker.h from the
 // output maps of unfold_developable_patches() alone:
 // - a cylinder cut into 8 strips, opened by a user seam, merges into one piece (an exact
-//   rectangle); without the seam, into pieces that are disks (an annulus is not one);
+//   rectangle); without the seam, into one piece too, opened along a ruling (the last merge glues
+//   one run of the shared border and keeps the other a seam: an annulus is never a piece);
 // - a bumpy blob (not developable) cut by segment_developable_patches(): fewer pieces, every one
 //   within the strain bound, every inner defect within kappa, every vertex within d;
 // - the same result with 1 or 2 threads; bad input refused, the mesh and maps untouched;
@@ -340,7 +341,7 @@ Vec centroid(const Mesh& m, Face f)
 
 void merged_cylinder_strips()
 {
-  section("a cylinder in 8 strips merges into one piece along a user seam, into disks without it");
+  section("a cylinder in 8 strips merges into one piece, opened along the user seam, or along a ruling without it");
   for(int with_seam = 1; with_seam >= 0; --with_seam)
   {
     const Soup cylinder = make_cylinder(48, 12);
@@ -367,10 +368,19 @@ void merged_cylinder_strips()
               << r.patches.number_of_patches << " pieces, " << r.number_of_merges << " merges\n";
     DA_CHECK(bool(r));
     DA_CHECK_EQ(r.initial_number_of_patches, std::size_t(8));
-    if(with_seam)
-      DA_CHECK_EQ(r.patches.number_of_patches, std::size_t(1));
-    else
-      DA_CHECK_EQ(r.patches.number_of_patches, std::size_t(2));
+    // Without a user seam, the last merge meets its partner on both sides: glued along one run of
+    // their shared border, the other stays a seam inside the piece, a ruling of the cylinder.
+    DA_CHECK_EQ(r.patches.number_of_patches, std::size_t(1));
+    std::size_t seams = 0;
+    for(Edge e : edges(m))
+      if(seam[e])
+      {
+        const Point& a = m.point(source(halfedge(e, m), m));
+        const Point& b = m.point(target(halfedge(e, m), m));
+        DA_CHECK(a.x() == b.x() && a.y() == b.y()); // along the axis
+        ++seams;
+      }
+    DA_CHECK_GT(seams, std::size_t(0));
     DA_CHECK(r.patches.all_within_strain_bound());
     DA_CHECK(bitwise_equal(points_of(m), before)); // developable already: nothing moves
     for(Edge e : edges(m))
@@ -460,12 +470,13 @@ void target_number_of_pieces()
     merged(CGAL::parameters::maximum_deviation(d).target_number_of_patches(between), target_mesh);
   Mesh one_mesh = input;
   const PMP::Developable_merging_result one = merged(CGAL::parameters::maximum_deviation(d).target_number_of_patches(1), one_mesh);
+  // Fewer than the bound d allows: reached by widening d.
+  const std::size_t fewer = free.patches.number_of_patches - 1;
   Mesh widened_mesh = input;
-  const PMP::Developable_merging_result widened =
-    merged(CGAL::parameters::target_number_of_patches(free.patches.number_of_patches / 2), widened_mesh);
+  const PMP::Developable_merging_result widened = merged(CGAL::parameters::target_number_of_patches(fewer), widened_mesh);
   std::cout << "  d " << d << ": " << free.initial_number_of_patches << " -> " << free.patches.number_of_patches
             << "; target " << between << ": " << stopped.patches.number_of_patches << "; target 1: "
-            << one.patches.number_of_patches << "; target " << free.patches.number_of_patches / 2
+            << one.patches.number_of_patches << "; target " << fewer
             << " without d: " << widened.patches.number_of_patches << " pieces in " << widened.number_of_runs
             << " runs, d " << widened.refinement.maximum_deviation << "\n";
   DA_CHECK_GT(between, free.patches.number_of_patches);
@@ -475,7 +486,8 @@ void target_number_of_pieces()
   DA_CHECK_EQ(one.number_of_runs, std::size_t(1));
   DA_CHECK(bitwise_equal(points_of(one_mesh), points_of(free_mesh)));
   DA_CHECK_GT(widened.number_of_runs, std::size_t(1));
-  DA_CHECK_LE(widened.patches.number_of_patches, free.patches.number_of_patches / 2);
+  DA_CHECK_GT(free.patches.number_of_patches, std::size_t(1));
+  DA_CHECK_LE(widened.patches.number_of_patches, fewer);
   // d starts at 1 % of the bounding box diagonal and doubles each run.
   const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(input);
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +

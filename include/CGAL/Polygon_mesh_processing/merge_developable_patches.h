@@ -49,7 +49,15 @@ namespace Polygon_mesh_processing {
  * moves the vertices of the union within 6 rings of the seam that disappears. A merge is kept only
  * if every piece it changes is laid flat, as `unfold_developable_patches()` does, within
  * \f$ \varepsilon \f$ without flip or overlap: the strain guarantee of the segmentation holds for
- * every patch of the result. A patch that the first refinement would take out of the strain bound
+ * every patch of the result. Two patches that share their border in several runs (their union would
+ * be a ring) are glued along the longest run only; the other runs stay seams inside the piece, as
+ * the line that opens a cylinder. A vertex whose angle defect is at least `fold_angle` (a cone: a
+ * cube's corner, a cone's apex) can never be flat inside a piece; where the glued run would close
+ * its umbrella, the piece goes round it with a slit along the run from the cone to the piece's
+ * border (the shortest such path; on a closing loop, one arc through all the cones), which the cone
+ * opens by its defect in the flat: a cube becomes one net, never a zero-width cut. Such seams inside
+ * a piece are written to `edge_is_seam_map` like the others, and `unfold_developable_patches()`
+ * opens them. A patch that the first refinement would take out of the strain bound
  * (its seam vertices move for its neighbours) keeps its vertices. Last, the seams are straightened:
  * a face that sticks into a neighbour (two sides on the same seam) around a flat vertex joins it,
  * and each vertex inside a seam (between two patches, not on a user seam) moves along the surface
@@ -137,7 +145,8 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNBegin{fold_angle}
  *     \cgalParamDescription{an edge inside a piece whose two faces' normals differ by more than this
  *       angle, in degrees, is a fold: reported (`Developable_patches_result::number_of_fold_edges`)
- *       and written to `edge_fold_angle_map`}
+ *       and written to `edge_fold_angle_map`; a vertex whose angle defect is at least this angle
+ *       is a cone that a piece may go round with a slit}
  *     \cgalParamType{`double`, in (0, 180)}
  *     \cgalParamDefault{`30`}
  *   \cgalParamNEnd
@@ -236,6 +245,7 @@ Developable_merging_result merge_developable_patches(TriangleMesh& tmesh, FacePa
   }
   settings.refinement = in.settings;
   settings.crease_angle_limit = folds.allowed ? 0. : folds.angle;
+  settings.minimum_cone_defect = folds.angle * CGAL_PI / 180;
 
   // With a target and no deviation bound, the bound doubles until the target is reached: few
   // pieces bought with distance, at most 16 times the default.
@@ -258,8 +268,10 @@ Developable_merging_result merge_developable_patches(TriangleMesh& tmesh, FacePa
   result.refinement.initial_max_inner_angle_defect = outcome.initial_max_inner_defect;
 
   impl::write_moved_points(tmesh, np, in, outcome.points);
-  // The seams and lengths of the result, on its geometry.
+  // The seams (with the slits round cones) and lengths of the result, on its geometry.
   in.input.points = outcome.points;
+  in.input.edge_is_user_seam = outcome.edge_is_cut;
+  impl::make_wedges(in.input);
   for(std::size_t f = 0; f < in.input.number_of_faces(); ++f)
     for(int k = 0; k < 3; ++k)
       in.input.edge_length[in.input.edge_of[f][k]] =

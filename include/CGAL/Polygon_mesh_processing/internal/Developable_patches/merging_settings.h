@@ -38,6 +38,9 @@ struct Merging_settings
   // Where folds are not allowed: no edge inside a patch may have its faces' normals differ by more
   // than this, in degrees (0: no limit).
   double crease_angle_limit = 0;
+  // A vertex whose angle defect is at least this (radians) is a cone that a piece may reach round,
+  // opened by a slit (cone_slits.h; 0: never).
+  double minimum_cone_defect = 0;
   // The seams of the result are smoothed (seam_smoothing.h) in cycles of rounds of tangential
   // moves, each cycle followed by a refinement of all patches; 0 cycles: none.
   int seam_smoothing_cycles = 4;
@@ -49,6 +52,7 @@ struct Merging_outcome
   std::vector<Index> patch_of;          // per face, ids 0 .. layouts.size() - 1
   std::vector<Patch_layout> layouts;    // per patch
   std::vector<Eigen::Vector3d> points;  // the refined points
+  std::vector<char> edge_is_cut;        // per edge: a user seam or a slit round a cone
   Refinement_outcome refinement;        // the defects and deviations of the result
   std::size_t initial_number_of_patches = 0;
   std::size_t merges = 0;

@@ -19,6 +19,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_layout_builder.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_refinement.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/seam_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/union_cuts.h>
 
 #include <algorithm>
 #include <cmath>
@@ -267,6 +268,10 @@ private:
     std::vector<Index> united = m_faces_of[a];
     united.insert(united.end(), m_faces_of[b].begin(), m_faces_of[b].end());
     std::sort(united.begin(), united.end());
+    // All runs of the former seam but the longest, and slits from the cones it would close.
+    const std::vector<Index> cuts =
+      cuts_kept_in_union(m_input, m_adjacency, m_patch_of, a, m_faces_of[b], m_settings.minimum_cone_defect);
+    set_cut(cuts, 1);
 
     // The vertices that may move: those of the union within `rings` rings of the former seam.
     const std::size_t nv = m_input.points.size();
@@ -346,6 +351,7 @@ private:
         move_vertex(it->first, it->second);
       for(Index f : m_faces_of[b])
         m_patch_of[f] = b;
+      set_cut(cuts, 0);
       return false;
     }
     m_is_flat[a] = 1; // every inner vertex of the union was measured within kappa
@@ -439,6 +445,15 @@ private:
     }
   }
 
+  void set_cut(const std::vector<Index>& edges, char cut)
+  {
+    if(edges.empty())
+      return;
+    for(Index e : edges)
+      m_input.edge_is_user_seam[e] = cut;
+    make_wedges(m_input);
+  }
+
   bool creases_within_limit(const std::vector<Index>& faces) const
   {
     return creases_within(m_input, m_patch_of, faces, m_settings.crease_angle_limit);
@@ -472,6 +487,7 @@ private:
     Patch_refinement measure(m_input, out.patch_of, next, m_reference, m_is_fixed, no_steps());
     measure.run(out.refinement);
     out.points = m_input.points;
+    out.edge_is_cut = m_input.edge_is_user_seam;
   }
 
   Patch_input m_input; // its points and edge lengths follow the refinement

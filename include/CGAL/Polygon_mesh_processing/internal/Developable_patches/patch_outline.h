@@ -12,6 +12,8 @@
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -33,11 +35,12 @@ struct Outline_side
   int side;
 };
 
-// A patch's local numbering: its vertices (wedges) and per face the local indices of its corners.
+// A patch's local numbering: its vertices (fans of its corners at a mesh vertex) and per face the
+// local indices of its corners.
 struct Local_patch
 {
   std::vector<Index> faces;    // global face indices, the first is the root of the layout
-  std::vector<Index> vertices; // wedge of each local vertex, in order of first appearance
+  std::vector<Index> vertices; // a wedge at the mesh vertex of each local vertex, in order of first appearance
   std::vector<std::array<Index, 3> > corners;
   std::vector<std::pair<Index, Index> > sorted_faces; // (global face, local face), sorted
 
@@ -93,46 +96,57 @@ inline void order_from_middle(const Patch_input& input, std::vector<Index>& face
   std::rotate(faces.begin(), faces.begin() + std::ptrdiff_t(root), faces.begin() + std::ptrdiff_t(root) + 1);
 }
 
-// Numbers the patch of the faces `patch_faces` locally. Local vertices come in order of first
-// appearance in the faces (not by wedge number), so that the numbering, and the layout, depend
-// only on the set of faces: the wedges of a disk are the same whether the other patches' seams
-// are known (unfolding) or not (segmentation).
+// Numbers the patch of the faces `patch_faces` locally. A local vertex is a fan of the patch's
+// corners at one vertex, joined across the sides inside the patch that are not cut: a vertex the
+// patch passes twice (its fans apart, separated by other patches or by a cut) is two local
+// vertices, as it is two points of the flat piece. Local vertices come in order of first
+// appearance in the faces, so that the numbering, and the layout, depend only on the set of faces
+// (the same in segmentation and unfolding).
 inline void number_locally(const Patch_input& input, const std::vector<Index>& patch_faces, Local_patch& patch)
 {
   patch.faces = patch_faces;
   order_from_middle(input, patch.faces);
-  std::vector<std::pair<Index, Index> > first_seen; // (wedge, first corner position)
-  for(std::size_t i = 0; i < patch.faces.size(); ++i)
-    for(int k = 0; k < 3; ++k)
-      first_seen.emplace_back(input.corner_wedge[patch.faces[i]][k], Index(3 * i + k));
-  std::sort(first_seen.begin(), first_seen.end());
-  first_seen.erase(std::unique(first_seen.begin(), first_seen.end(),
-                               [](const std::pair<Index, Index>& a, const std::pair<Index, Index>& b) { return a.first == b.first; }),
-                   first_seen.end());
-  std::vector<std::pair<Index, Index> > by_position(first_seen.size());
-  for(std::size_t j = 0; j < first_seen.size(); ++j)
-    by_position[j] = { first_seen[j].second, first_seen[j].first };
-  std::sort(by_position.begin(), by_position.end());
-  patch.vertices.resize(by_position.size());
-  std::vector<std::pair<Index, Index> > local_of_wedge(by_position.size());
-  for(std::size_t j = 0; j < by_position.size(); ++j)
-  {
-    patch.vertices[j] = by_position[j].second;
-    local_of_wedge[j] = { by_position[j].second, Index(j) };
-  }
-  std::sort(local_of_wedge.begin(), local_of_wedge.end());
-  patch.corners.resize(patch.faces.size());
-  for(std::size_t i = 0; i < patch.faces.size(); ++i)
-    for(int k = 0; k < 3; ++k)
-    {
-      const Index w = input.corner_wedge[patch.faces[i]][k];
-      patch.corners[i][k] = std::lower_bound(local_of_wedge.begin(), local_of_wedge.end(),
-                                             std::make_pair(w, Index(0)))->second;
-    }
-  patch.sorted_faces.resize(patch.faces.size());
-  for(std::size_t i = 0; i < patch.faces.size(); ++i)
+  const std::size_t nf = patch.faces.size();
+  patch.sorted_faces.resize(nf);
+  for(std::size_t i = 0; i < nf; ++i)
     patch.sorted_faces[i] = { patch.faces[i], Index(i) };
   std::sort(patch.sorted_faces.begin(), patch.sorted_faces.end());
+
+  boost::disjoint_sets_with_storage<> fans(3 * nf);
+  for(std::size_t i = 0; i < nf; ++i)
+  {
+    const Index f = patch.faces[i];
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index j = patch.across_in_patch(input, f, k);
+      if(j == no_index || j < Index(i))
+        continue; // seen from the other side, or not inside the patch
+      const Index g = patch.faces[j];
+      for(int end = 0; end < 2; ++end)
+      {
+        const Index v = input.faces[f][(k + end) % 3];
+        for(int c = 0; c < 3; ++c)
+          if(input.faces[g][c] == v)
+            fans.union_set(3 * i + (k + end) % 3, 3 * std::size_t(j) + c);
+      }
+    }
+  }
+  // Numbered in the order of their first corner, whichever corner the union-find keeps as the
+  // representative of a set; each remembers the wedge of that corner (for its mesh vertex).
+  std::vector<Index> local_of_root(3 * nf, no_index);
+  patch.vertices.clear();
+  patch.corners.resize(nf);
+  for(std::size_t i = 0; i < nf; ++i)
+    for(int k = 0; k < 3; ++k)
+    {
+      const std::size_t root = fans.find_set(3 * i + k);
+      if(local_of_root[root] == no_index)
+      {
+        local_of_root[root] = Index(patch.vertices.size());
+        patch.vertices.push_back(input.corner_wedge[patch.faces[i]][k]);
+      }
+      patch.corners[i][k] = local_of_root[root];
+    }
 }
 
 // Whether the faces of the patch are connected through its inner edges.
