@@ -7,7 +7,8 @@
 // iterations of the flow (its time per iteration on the same mesh, in the same run).
 // Then the few large pieces of merge_developable_patches() on the cut of the approximation, with
 // the flow's own largest deviation as the bound d and the input as reference: pieces, pieces under
-// 1 % of the area, slivers (perimeter^2 / (4 pi area) over 8), the largest inner angle defect, the
+// 1 % of the area, slivers (perimeter^2 / (4 pi area) over 8), pieces with a seam inside them (a
+// ring opened along a line, a slit round a cone), the largest inner angle defect, the
 // Hausdorff distance to the input (the flow's, then the merged pieces'), every piece within the
 // strain bound as unfold_developable_patches() measures it, and the time of cut + merge against
 // the flow's. With --pareto, the merged pieces for the bounds d = 1/4, 1/2, 1 and 2 times the
@@ -36,6 +37,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <set>
 
 using namespace benchmark_support;
 
@@ -146,6 +148,7 @@ struct Merged_figures
   PMP::Developable_patches_result flat; // the unfolding of the merged pieces
   Outline_figures outlines;
   std::size_t small = 0, slivers = 0;
+  std::size_t pieces_cut_inside = 0; // a seam between two of its own faces: a ring opened, a slit round a cone
   std::size_t sharp_edges = 0, sharp_edges_cut_nor_folded = 0; // with sharp-edge seams
   double seconds = 0, hausdorff_percent = 0;
 };
@@ -193,6 +196,12 @@ Merged_figures merge_pieces(Mesh mesh, const Mesh& input, double d, double bound
     f.small += r.area < 0.01 * total;
     f.slivers += r.outline_length * r.outline_length > 8 * 4 * CGAL_PI * r.area;
   }
+  std::set<std::size_t> cut_inside;
+  for(Mesh::Edge_index e : edges(mesh))
+    if(seam[e] && !is_border(e, mesh) &&
+       patch[face(halfedge(e, mesh), mesh)] == patch[face(opposite(halfedge(e, mesh), mesh), mesh)])
+      cut_inside.insert(patch[face(halfedge(e, mesh), mesh)]);
+  f.pieces_cut_inside = cut_inside.size();
   f.outlines = outline_figures(mesh, patch, seam, uv);
   f.hausdorff_percent = PMP::surface_deviation(mesh, input).hausdorff_percent();
   return f;
@@ -200,15 +209,16 @@ Merged_figures merge_pieces(Mesh mesh, const Mesh& input, double d, double bound
 
 void print_merged_header()
 {
-  std::printf("  %-13s %7s %7s %8s %10s %10s %8s %7s %8s %8s %7s %8s %9s\n", "", "pieces", "<1% A", "slivers", "inner |K|",
-              "Hausdorff", "within", "folds", "turn>10", "refl>10", "turns", "s", "/ flow");
+  std::printf("  %-13s %7s %7s %8s %7s %10s %10s %8s %7s %8s %8s %7s %8s %9s\n", "", "pieces", "<1% A", "slivers", "cut in",
+              "inner |K|", "Hausdorff", "within", "folds", "turn>10", "refl>10", "turns", "s", "/ flow");
 }
 
 void print_merged(const char* what, const Merged_figures& f, double flow_seconds)
 {
   const double vertices = double((std::max)(std::size_t(1), f.outlines.vertices));
-  std::printf("  %-13s %7zu %7zu %8zu %10.2e %9.3f%% %8s %7zu %7.1f%% %7.1f%% %7.2f %8.2f %8.1fx\n", what,
-              f.merged.patches.number_of_patches, f.small, f.slivers, f.merged.refinement.max_inner_angle_defect,
+  std::printf("  %-13s %7zu %7zu %8zu %7zu %10.2e %9.3f%% %8s %7zu %7.1f%% %7.1f%% %7.2f %8.2f %8.1fx\n", what,
+              f.merged.patches.number_of_patches, f.small, f.slivers, f.pieces_cut_inside,
+              f.merged.refinement.max_inner_angle_defect,
               f.hausdorff_percent, f.flat.all_within_strain_bound() ? "all" : "NOT ALL",
               f.merged.patches.number_of_fold_edges, 100 * double(f.outlines.turning) / vertices,
               100 * double(f.outlines.reflex) / vertices, f.outlines.median_turns, f.seconds, f.seconds / flow_seconds);

@@ -52,8 +52,12 @@ public:
     for(Index f = 0; f < m_patch_of.size(); ++f)
       m_faces_of[m_patch_of[f]].push_back(f);
     refine_all(out);
-    merge();
+    merge(false);
     absorb_small_patches();
+    // Last, the pairs that only a cut inside the union lets merge (union_cuts.h): tried after the
+    // others, so that a ring or a slit never takes a neighbour that a plain merge would have taken
+    // (first, they gave bull 85 pieces against 75, drill 9 against 7).
+    merge(true);
     smooth_seams();
     finish(out);
   }
@@ -155,8 +159,8 @@ private:
   // Passes over the pairs of neighbours, the longest shared border relative to the smaller patch
   // first; a patch merges at most once per pass, so that the order of the pairs decides little.
   // A pair that failed is tried again only after one of its patches changed. Stops at the target
-  // number of patches, if any.
-  void merge()
+  // number of patches, if any. `with_cuts`: only the pairs whose union needs a cut inside it.
+  void merge(bool with_cuts)
   {
     std::vector<std::size_t> version(m_number_of_patches, 0);
     std::set<std::pair<std::pair<Index, std::size_t>, std::pair<Index, std::size_t> > > failed;
@@ -190,7 +194,7 @@ private:
         if(failed.count(key))
           continue;
         std::set<Index> touched;
-        if(try_merge(a, b, touched))
+        if(try_merge(a, b, touched, with_cuts))
         {
           changed[a] = changed[b] = 1;
           version[a] = ++stamp;
@@ -245,7 +249,7 @@ private:
         if(m_faces_of[q].empty())
           continue; // merged into another one in this pass
         std::set<Index> touched;
-        if(try_merge(q, p, touched))
+        if(try_merge(q, p, touched, false))
         {
           ++m_merges;
           --live;
@@ -258,8 +262,9 @@ private:
   }
 
   // Merges b into a if the refined union and its neighbours hold the bounds, and gives the
-  // neighbours whose vertices moved; else changes nothing.
-  bool try_merge(Index a, Index b, std::set<Index>& touched)
+  // neighbours whose vertices moved; else changes nothing. `with_cuts`: only if the union needs a
+  // cut inside it (union_cuts.h), with that cut; else only if it needs none.
+  bool try_merge(Index a, Index b, std::set<Index>& touched, bool with_cuts)
   {
     const double kappa = m_settings.refinement.maximum_angle_defect;
     const double epsilon = m_settings.maximum_edge_strain;
@@ -269,8 +274,15 @@ private:
     united.insert(united.end(), m_faces_of[b].begin(), m_faces_of[b].end());
     std::sort(united.begin(), united.end());
     // All runs of the former seam but the longest, and slits from the cones it would close.
-    const std::vector<Index> cuts =
-      cuts_kept_in_union(m_input, m_adjacency, m_patch_of, a, m_faces_of[b], m_settings.minimum_cone_defect);
+    const std::vector<Index> cuts = with_cuts ? cuts_kept_in_union(m_input, m_adjacency, m_patch_of, a, m_faces_of[b],
+                                                                   m_settings.minimum_cone_defect)
+                                              : std::vector<Index>();
+    if(with_cuts && cuts.empty())
+    {
+      for(Index f : m_faces_of[b])
+        m_patch_of[f] = b;
+      return false; // tried without cuts already
+    }
     set_cut(cuts, 1);
 
     // The vertices that may move: those of the union within `rings` rings of the former seam.
