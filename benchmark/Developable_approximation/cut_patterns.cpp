@@ -3,7 +3,7 @@
 // is 300 mm. Three patterns per mesh: SVG with 5 mm glue tabs on A3 sheets (papercraft), DXF with a
 // 3 mm seam allowance on 600 x 400 mm sheets (a cutter), DXF of the bare outlines on 600 x 400 mm.
 // Per pattern: pieces, sheets, material utilisation (the pieces' cut area over the sheets' area),
-// seam marks, tabs, and the time of write_cut_pattern() (outlines, labels, allowance or tabs,
+// seam marks, tabs, the fold lines drawn inside the pieces (mountain, valley), and the time of write_cut_pattern() (outlines, labels, allowance or tabs,
 // nesting, writing), also in iterations of the flow on the same mesh in the same run.
 // Usage: cut_patterns [--size MM] [--out FOLDER] [MESH ...]
 //   Meshes default to bunny and fandisk of ../shared/data (when there) and CGAL's elephant. The
@@ -42,8 +42,8 @@ int main(int argc, char* argv[])
   std::filesystem::create_directories(folder, error);
   std::printf("Cut patterns of the pieces after the flow (strain bound 0.5 %%), each mesh %.0f mm across, written to %s\n",
               size, std::filesystem::absolute(folder).string().c_str());
-  std::printf("  %-28s %7s %7s %9s %7s %7s %9s %9s\n", "", "pieces", "sheets", "material", "marks", "tabs", "write s",
-              "in iter.");
+  std::printf("  %-28s %7s %7s %9s %7s %7s %9s %9s %9s %9s\n", "", "pieces", "sheets", "material", "marks", "tabs",
+              "mountain", "valley", "write s", "in iter.");
   for(const std::string& file : files)
   {
     Mesh mesh;
@@ -88,8 +88,9 @@ int main(int argc, char* argv[])
         std::printf("  %-28s refused: %s\n", c.name, r.message.c_str());
         continue;
       }
-      std::printf("  %-28s %7zu %7zu %8.1f%% %7zu %7zu %9.2f %9.1f\n", c.name, r.number_of_pieces, r.number_of_sheets,
-                  100 * r.material_utilisation, r.number_of_seam_marks, r.number_of_tabs, seconds, seconds / per_iteration);
+      std::printf("  %-28s %7zu %7zu %8.1f%% %7zu %7zu %9zu %9zu %9.2f %9.1f\n", c.name, r.number_of_pieces,
+                  r.number_of_sheets, 100 * r.material_utilisation, r.number_of_seam_marks, r.number_of_tabs,
+                  r.number_of_mountain_fold_lines, r.number_of_valley_fold_lines, seconds, seconds / per_iteration);
     }
   }
   return 0;

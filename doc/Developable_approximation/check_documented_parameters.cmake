@@ -51,10 +51,12 @@ set(READ_SOURCES_developable_approximation
 set(READ_SOURCES_segment_developable_patches
   "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
   "${PMP_DIR}/internal/Developable_patches/fold_lines.h"
+  "${PMP_DIR}/internal/Developable_patches/fold_settings.h"
   "${PMP_DIR}/internal/Developable_patches/sharp_edge_seams.h")
 set(READ_SOURCES_unfold_developable_patches
   "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
-  "${PMP_DIR}/internal/Developable_patches/fold_lines.h")
+  "${PMP_DIR}/internal/Developable_patches/fold_lines.h"
+  "${PMP_DIR}/internal/Developable_patches/fold_settings.h")
 set(READ_SOURCES_refine_developable_patches
   "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
   "${PMP_DIR}/internal/Developable_patches/refinement_input.h"
@@ -62,10 +64,12 @@ set(READ_SOURCES_refine_developable_patches
 set(READ_SOURCES_merge_developable_patches
   "${PMP_DIR}/internal/Developable_common/indexed_triangle_mesh.h"
   "${PMP_DIR}/internal/Developable_patches/fold_lines.h"
+  "${PMP_DIR}/internal/Developable_patches/fold_settings.h"
   "${PMP_DIR}/internal/Developable_patches/refinement_input.h"
   "${PMP_DIR}/internal/Developable_patches/sharp_edge_seams.h")
 set(READ_SOURCES_write_cut_pattern
-  "${PMP_DIR}/internal/Cut_pattern/pattern_options.h")
+  "${PMP_DIR}/internal/Cut_pattern/pattern_options.h"
+  "${PMP_DIR}/internal/Developable_patches/fold_settings.h")
 
 # CGAL's tags and the names of their parameters (the member functions of CGAL's parameter packs).
 set(CGAL_TAG_vertex_point vertex_point_map)

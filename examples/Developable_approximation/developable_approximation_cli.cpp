@@ -332,7 +332,7 @@ po::options_description visible_options(Options& o)
     ("pieces", po::value(&o.pieces), "cut as --patches; write the flat pieces to this OBJ file (one group per piece, flat positions as per-corner texture coordinates, in mesh units) [unfold_developable_patches()]")
     ("max-strain", documented_default(&o.max_strain, "0.005"), "largest edge-length strain |l_flat / l_3D - 1| of a piece [maximum_edge_strain]")
     ("seams-at-sharp-edges", po::value(&o.sharp_edge_angle), "with the pieces: cut along every edge whose faces' normals differ by more than this angle, degrees, e.g. 30 for a mechanical part [sharp_edge_angle]")
-    ("fold-angle", documented_default(&o.fold_angle, "30"), "with the pieces: an edge inside a piece whose faces' normals differ by more than this angle, degrees, is a fold, reported mountain or valley [fold_angle]")
+    ("fold-angle", documented_default(&o.fold_angle, "30"), "with the pieces: an edge inside a piece whose faces' normals differ by more than this angle, degrees, is a fold, reported mountain or valley and drawn in the pattern [fold_angle]")
     ("no-folds", po::bool_switch(&o.no_folds), "with the pieces: cut every edge sharper than --fold-angle instead of folding the piece there [allow_folds]")
     ("refine", po::bool_switch(&o.refine), "cut the result as --patches, then move its vertices so that every inner vertex of a piece has |angle defect| <= --max-angle-defect, none farther from its input position than --max-deviation (default: the flow's own largest deviation); OUTPUT and the pieces are the refined mesh [refine_developable_patches()]")
     ("merge", po::bool_switch(&o.merge), "refine as --refine, then merge neighbouring pieces while their union stays developable within the same bounds and flattens within --max-strain: few large pieces [merge_developable_patches()]")
@@ -860,7 +860,8 @@ PMP::Cut_pattern_result write_pattern(const fs::path& file, const Pieces& pieces
                 : o.sheet_width > 0 ? 0.015 * (std::min)(o.sheet_width, o.sheet_height)
                                     : 0.01 * std::sqrt(pieces.area);
   auto np = PMP::parameters::length_unit_in_millimeters(unit_in_mm).sheet_width(o.sheet_width).sheet_height(o.sheet_height)
-              .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(pieces.seam);
+              .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(pieces.seam)
+              .fold_angle(o.fold_angle);
   return o.spacing >= 0 ? PMP::write_cut_pattern(file.string(), pieces.mesh, pieces.patch, pieces.uv, np.piece_spacing(o.spacing))
                         : PMP::write_cut_pattern(file.string(), pieces.mesh, pieces.patch, pieces.uv, np);
 }
@@ -967,9 +968,10 @@ std::string summary_text(const Results& r)
   {
     const PMP::Cut_pattern_result& w = r.pattern;
     text += format("Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s, material used %.1f%%, %zu seam marks, "
-                   "%zu tabs, in %.2f s\n",
+                   "%zu tabs, %zu mountain and %zu valley fold lines, in %.2f s\n",
                    w.number_of_pieces, w.number_of_sheets, w.sheet_width, w.sheet_height, w.unit.c_str(),
-                   100 * w.material_utilisation, w.number_of_seam_marks, w.number_of_tabs, r.pattern_seconds);
+                   100 * w.material_utilisation, w.number_of_seam_marks, w.number_of_tabs,
+                   w.number_of_mountain_fold_lines, w.number_of_valley_fold_lines, r.pattern_seconds);
   }
   for(const fs::path& file : r.written)
     text += "Wrote " + fs::absolute(file).string() + "\n";
@@ -1099,6 +1101,8 @@ std::string summary_json(const Results& r)
                           { "material_utilisation", number(w.material_utilisation) },
                           { "seam_marks", w.number_of_seam_marks },
                           { "tabs", w.number_of_tabs },
+                          { "mountain_fold_lines", w.number_of_mountain_fold_lines },
+                          { "valley_fold_lines", w.number_of_valley_fold_lines },
                           { "seconds", number(r.pattern_seconds) } };
   }
   nlohmann::ordered_json written = nlohmann::ordered_json::array();

@@ -7,6 +7,8 @@
 #   {"units": $INSUNITS,
 #    "closed_cut_outlines": [{"area": signed shoelace area, "vertices": n}, ...],
 #    "fold_lines": number of polylines on layer FOLD,
+#    "folds": {"MOUNTAIN": {"lines", "segments", "length"}, "VALLEY": {...}}: the open polylines
+#             of those layers, their segments and their total length,
 #    "labels": [TEXT strings on layer LABEL],
 #    "sheets": [{"x0", "y0", "x1", "y1"}: bounding box of each closed polyline on layer SHEET]}
 # Outlines and sheets are the closed LWPOLYLINE and POLYLINE entities of the layers CUT and
@@ -66,6 +68,7 @@ def main(argv):
         "units": doc.header.get("$INSUNITS", 0),
         "closed_cut_outlines": [],
         "fold_lines": 0,
+        "folds": {kind: {"lines": 0, "segments": 0, "length": 0.0} for kind in ("MOUNTAIN", "VALLEY")},
         "labels": [],
         "sheets": [],
     }
@@ -77,6 +80,13 @@ def main(argv):
             points = vertices_of(entity)
             if layer == "FOLD":
                 result["fold_lines"] += 1
+            elif layer in ("MOUNTAIN", "VALLEY"):
+                folds = result["folds"][layer]
+                folds["lines"] += 1
+                folds["segments"] += len(points) - 1
+                folds["length"] += sum(((points[i + 1][0] - points[i][0]) ** 2 +
+                                        (points[i + 1][1] - points[i][1]) ** 2) ** 0.5
+                                       for i in range(len(points) - 1))
             elif entity.is_closed and layer == "CUT":
                 result["closed_cut_outlines"].append(
                     {"area": shoelace_area(points), "vertices": len(points)})

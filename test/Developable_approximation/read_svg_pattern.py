@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Reads a cut pattern written as SVG, the way a user's tools would, and prints what it holds as
 JSON: the document unit, the closed outlines of the CUT layer with their areas (in the document's
-view-box unit, which is the pattern's unit), and whether rsvg-convert (librsvg, the renderer of
+view-box unit, which is the pattern's unit), the open polylines of the MOUNTAIN and VALLEY layers
+(how many, their segments, their total length), the texts of LABEL, and whether rsvg-convert (librsvg, the renderer of
 GNOME and of many converters) renders it to a PNG that is not blank.
 
 Usage: read_svg_pattern.py FILE.svg [RENDERED.png]
@@ -74,6 +75,7 @@ def main():
     root = ET.parse(path).getroot()
     unit = re.sub(r"[-0-9.e]", "", root.get("width"))
     outlines, fold_lines, labels = [], 0, []
+    folds = {kind: {"lines": 0, "segments": 0, "length": 0.0} for kind in ("MOUNTAIN", "VALLEY")}
     for group in root.iter(SVG + "g"):
         if group.get("id") == "CUT":
             for p in group.iter(SVG + "path"):
@@ -82,6 +84,15 @@ def main():
                 outlines.append({"area": -shoelace(points), "vertices": len(points)})
         elif group.get("id") == "FOLD":
             fold_lines += len(list(group.iter(SVG + "polyline")))
+        elif group.get("id") in folds:
+            kind = folds[group.get("id")]
+            for line in group.iter(SVG + "polyline"):
+                points = [tuple(map(float, p.split(","))) for p in line.get("points").split()]
+                kind["lines"] += 1
+                kind["segments"] += len(points) - 1
+                kind["length"] += sum(((points[i + 1][0] - points[i][0]) ** 2 +
+                                       (points[i + 1][1] - points[i][1]) ** 2) ** 0.5
+                                      for i in range(len(points) - 1))
         elif group.get("id") == "LABEL":
             labels += [t.text for t in group.iter(SVG + "text")]
     png_path = sys.argv[2] if len(sys.argv) > 2 else path + ".png"
@@ -89,7 +100,7 @@ def main():
                     "-o", png_path, path], check=True)
     with open(png_path, "rb") as f:
         blank = png_is_blank(f.read())
-    print(json.dumps({"unit": unit, "closed_cut_outlines": outlines, "fold_lines": fold_lines,
+    print(json.dumps({"unit": unit, "closed_cut_outlines": outlines, "fold_lines": fold_lines, "folds": folds,
                       "labels": labels, "rendered_blank": blank}))
 
 

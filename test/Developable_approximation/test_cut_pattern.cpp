@@ -9,12 +9,15 @@
 // pieces do not overlap (CGAL's exact predicates on their edges) and lie inside their sheets; an
 // existing file is replaced; bad input (parameters out of range, in mesh units or once converted to
 // the file's unit, invalid meshes, patch ids out of range, pieces that are not disks, a sheet
-// smaller than a piece) is refused with its status and no file.
+// smaller than a piece) is refused with its status and no file. Folds: a cube merged into one net
+// (merge_developable_patches()) has its 5 folded edges, and only those, on the MOUNTAIN layer of
+// both files, at their length, each fold line with "90°" beside it; none above its fold angle.
 //
 // Usage: test_cut_pattern PYTHON READ_DXF_SCRIPT READ_SVG_SCRIPT (PYTHON: Debian's, with ezdxf)
 
 #include "developable_test_meshes.h"
 
+#include <CGAL/Polygon_mesh_processing/merge_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
@@ -106,6 +109,7 @@ using developable_test::section;
 using developable_test::exit_code;
 using developable_test::make_icosphere;
 using developable_test::to_surface_mesh;
+using developable_test::make_cube;
 
 void check_labels(const std::vector<std::string>& labels, const PMP::Cut_pattern_result& r, const std::string& what)
 {
@@ -234,7 +238,7 @@ void test_nesting_has_no_overlap()
   Pieces p = cut(to_surface_mesh<Point>(make_icosphere(3)), 0.005);
   std::vector<CP::Flat_piece> pieces;
   PMP::Cut_pattern_result extracted;
-  DA_CHECK(CP::extract_flat_pieces(p.mesh, p.patch, p.uv, p.seam, p.mesh.points(), Kernel(), 100., pieces, extracted));
+  DA_CHECK(CP::extract_flat_pieces(p.mesh, p.patch, p.uv, p.seam, p.mesh.points(), Kernel(), 100., 30., pieces, extracted));
   for(double tab : { 0., 4. })
   {
     CP::Pattern_options options;
@@ -384,6 +388,71 @@ void test_refusals()
 
 } // namespace
 
+// {"lines": L, "segments": S, "length": X} of layer `kind` in the readers' JSON.
+bool fold_figures(const std::string& json, const std::string& kind, std::size_t& lines, std::size_t& segments,
+                  double& length)
+{
+  const std::regex figures("\"" + kind + "\": \\{\"lines\": ([0-9]+), \"segments\": ([0-9]+), \"length\": ([0-9.eE+-]+)\\}");
+  std::smatch match;
+  if(!std::regex_search(json, match, figures))
+    return false;
+  lines = std::stoul(match[1]);
+  segments = std::stoul(match[2]);
+  length = std::stod(match[3]);
+  return true;
+}
+
+void test_fold_lines()
+{
+  section("fold lines: a cube's net, its 5 folds mountain at 90 degrees, read back from SVG and DXF");
+  Mesh m = make_cube<Point>(1.);
+  auto patch = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch", 0).first;
+  auto seam = m.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  auto uv = m.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+  PMP::segment_developable_patches(m, patch, seam, PMP::parameters::sharp_edge_angle(30));
+  const PMP::Developable_merging_result merged =
+    PMP::merge_developable_patches(m, patch, seam, PMP::parameters::sharp_edge_angle(30));
+  DA_CHECK(bool(merged));
+  DA_CHECK_EQ(merged.patches.number_of_patches, std::size_t(1));
+  DA_CHECK_EQ(merged.patches.number_of_fold_edges, std::size_t(5));
+  DA_CHECK(bool(PMP::unfold_developable_patches(m, patch, uv, PMP::parameters::edge_is_constrained_map(seam))));
+  for(const std::string file : { "pattern_cube.svg", "pattern_cube.dxf" })
+  {
+    // 1 mesh unit = 100 mm: each fold is 100 mm long in the file.
+    const PMP::Cut_pattern_result r = PMP::write_cut_pattern(
+      file, m, patch, uv, PMP::parameters::length_unit_in_millimeters(100).edge_is_constrained_map(seam));
+    DA_CHECK_MSG(bool(r), file + " written: " + r.message);
+    std::cout << "  " << file << ": " << r.number_of_mountain_fold_lines << " mountain, "
+              << r.number_of_valley_fold_lines << " valley fold lines\n";
+    DA_CHECK(r.number_of_mountain_fold_lines >= 1 && r.number_of_mountain_fold_lines <= 5);
+    DA_CHECK_EQ(r.number_of_valley_fold_lines, std::size_t(0));
+    DA_CHECK_EQ(r.pieces.at(0).number_of_mountain_fold_lines, r.number_of_mountain_fold_lines);
+    const std::string json = run_reader(file.back() == 'g' ? svg_script : dxf_script, file);
+    DA_CHECK_MSG(!json.empty(), "read back: " + file);
+    std::size_t lines = 0, segments = 0;
+    double length = 0;
+    DA_CHECK(fold_figures(json, "MOUNTAIN", lines, segments, length));
+    DA_CHECK_EQ(lines, r.number_of_mountain_fold_lines);
+    DA_CHECK_EQ(segments, std::size_t(5)); // one segment per folded edge
+    DA_CHECK_LE(std::abs(length - 500), 1e-6);
+    DA_CHECK(fold_figures(json, "VALLEY", lines, segments, length));
+    DA_CHECK_EQ(lines, std::size_t(0));
+    std::size_t angle_labels = 0;
+    for(const std::string& label : labels_of(json))
+      angle_labels += label == "90\\u00b0";
+    DA_CHECK_EQ(angle_labels, r.number_of_mountain_fold_lines);
+  }
+  // A fold angle above the cube's: no fold line; out of range: refused, no file.
+  const PMP::Cut_pattern_result blunt = PMP::write_cut_pattern(
+    "pattern_cube_blunt.svg", m, patch, uv, PMP::parameters::fold_angle(100).edge_is_constrained_map(seam));
+  DA_CHECK(bool(blunt) && blunt.number_of_mountain_fold_lines == 0 && blunt.number_of_valley_fold_lines == 0);
+  std::remove("pattern_cube_bad.svg");
+  const PMP::Cut_pattern_result bad = PMP::write_cut_pattern(
+    "pattern_cube_bad.svg", m, patch, uv, PMP::parameters::fold_angle(0).edge_is_constrained_map(seam));
+  DA_CHECK(bad.status == PMP::Cut_pattern_status::INVALID_PARAMETER && !file_exists("pattern_cube_bad.svg"));
+  std::cout << "  fold_angle 0: " << bad.message << "\n";
+}
+
 int main(int argc, char* argv[])
 {
   if(argc != 4)
@@ -399,5 +468,6 @@ int main(int argc, char* argv[])
   test_nesting_has_no_overlap();
   test_existing_file_is_replaced();
   test_refusals();
+  test_fold_lines();
   return exit_code();
 }

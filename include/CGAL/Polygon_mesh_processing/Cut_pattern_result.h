@@ -72,6 +72,8 @@ struct Cut_pattern_piece_report
   double cut_area = 0;
   /// the number of its seam runs that carry a glue tab
   std::size_t number_of_tabs = 0;
+  /// the number of its fold lines (each a polyline along one crease), mountain and valley
+  std::size_t number_of_mountain_fold_lines = 0, number_of_valley_fold_lines = 0;
 };
 
 /*!
@@ -97,6 +99,8 @@ struct Cut_pattern_result
   std::size_t number_of_seam_marks = 0;
   /// the number of glue tabs
   std::size_t number_of_tabs = 0;
+  /// the number of fold lines drawn (mountain and valley), each with its angle written beside it
+  std::size_t number_of_mountain_fold_lines = 0, number_of_valley_fold_lines = 0;
   /// the sum of the pieces' cut areas over the area of the sheets used
   double material_utilisation = 0;
   /// one report per piece, in patch order

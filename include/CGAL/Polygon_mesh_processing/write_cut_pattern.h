@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_options.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_settings.h>
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/compiled_steps.h>
 #else
@@ -40,11 +41,17 @@ namespace Polygon_mesh_processing {
  *
  * The pieces are the patches of `face_patch_map` laid flat by `halfedge_uv_map`, as filled by
  * `segment_developable_patches()` and `unfold_developable_patches()`; each must be a topological
- * disk whose flat outline is a simple polygon (which these functions guarantee). The file has four
+ * disk whose flat outline is a simple polygon (which these functions guarantee). The file has six
  * layers:
  * - `CUT`: one closed polygon per piece, where the sheet is cut: the outline, or the outline grown
  *   by `seam_allowance`, or the outline with glue tabs;
  * - `FOLD`: where a glue tab folds, or, with an allowance, the outline (the line to sew or glue on);
+ * - `MOUNTAIN` and `VALLEY`: the folds inside the pieces, the edges whose two faces' normals differ
+ *   by more than `fold_angle` (as the pieces functions report them), one polyline per crease, seen
+ *   from the printed side (the outside of the surface: a mountain fold is convex there), mountain
+ *   dash-dot and valley dashed, as papercraft patterns draw them; the fold's angle (the largest
+ *   along the crease, between the normals: 90 degrees for a cube's edge) is written beside it in
+ *   `LABEL`;
  * - `LABEL`: the piece's number (its patch id) in its middle, and on each seam a letter code, the
  *   same on the two pieces that meet there, placed inside each piece along the seam, sized to it;
  * - `SHEET`: the sheets, side by side, on which the pieces are nested without overlap.
@@ -109,6 +116,12 @@ namespace Polygon_mesh_processing {
  *     \cgalParamType{`double`, \f$ \ge 0 \f$}
  *     \cgalParamDefault{0.5 % of the sheet's shorter side}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{fold_angle}
+ *     \cgalParamDescription{an edge inside a piece whose two faces' normals differ by more than
+ *       this angle, in degrees, is drawn as a fold}
+ *     \cgalParamType{`double`, in (0, 180)}
+ *     \cgalParamDefault{`30`}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map}
  *     \cgalParamDescription{the seams cut inside patches (the `edge_is_seam_map` filled by
  *       `segment_developable_patches()`); edges between two patches are cut in any case}
@@ -164,6 +177,13 @@ Cut_pattern_result write_cut_pattern(const std::string& filename, const Triangle
   const Seam_map seams = choose_parameter<Seam_map>(get_parameter(np, CGAL::internal_np::edge_is_constrained));
 
   Cut_pattern_result result;
+  internal::Developable_patches::Fold_settings folds;
+  std::string fold_error;
+  if(!internal::Developable_patches::fold_settings(np, folds, fold_error))
+  {
+    common::refuse(result, Cut_pattern_status::INVALID_PARAMETER, fold_error);
+    return result;
+  }
   const impl::Pattern_parameters given = impl::pattern_parameters(np);
   impl::Pattern_format format;
   impl::Pattern_options options;
@@ -172,7 +192,8 @@ Cut_pattern_result write_cut_pattern(const std::string& filename, const Triangle
      !common::check_mesh<common::Faces_accepted::TRIANGLES>(tmesh, vpm, gt, "mesh", result))
     return result;
   std::vector<impl::Flat_piece> pieces;
-  if(!impl::extract_flat_pieces(tmesh, face_patch_map, halfedge_uv_map, seams, vpm, gt, scale, pieces, result))
+  if(!impl::extract_flat_pieces(tmesh, face_patch_map, halfedge_uv_map, seams, vpm, gt, scale, folds.angle, pieces,
+                                 result))
     return result;
   impl::default_spacing_without_sheet(given, pieces, options);
   impl::make_and_write_pattern(pieces, options, format, filename, result);

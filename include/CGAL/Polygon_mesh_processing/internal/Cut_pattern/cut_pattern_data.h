@@ -38,7 +38,10 @@ struct Pattern_piece
   std::size_t sheet = 0;          // the sheet it is nested on (0-based)
   Polyline_2d cut_line;           // closed, counterclockwise: where the sheet is cut
   std::vector<Polyline_2d> fold_lines; // open: where a tab folds, or the seam line inside an allowance
-  std::vector<Pattern_text> labels;    // the piece number first, then the seam marks
+  // Open: the folds inside the piece (fold_marks.h), seen from the printed side, the outside of the
+  // surface: a mountain fold is convex there, a valley fold concave.
+  std::vector<Polyline_2d> mountain_folds, valley_folds;
+  std::vector<Pattern_text> labels;    // the piece number first, then the seam marks, then the fold angles
   double area_3d = 0;             // area of the 3D piece
   double outline_area = 0;        // area of the flat outline (without allowance and tabs)
 };

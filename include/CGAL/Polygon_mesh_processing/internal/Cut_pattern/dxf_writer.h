@@ -2,9 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Writes a cut pattern as an ASCII DXF file with dxflib (the DXF library of LibreCAD and QCAD),
-// for cutting plotters, laser cutters and CAD programs. Four layers, each of its own colour:
+// for cutting plotters, laser cutters and CAD programs. Six layers, each of its own colour:
 //   CUT   each piece's cut line as one closed LWPOLYLINE (red);
-//   FOLD  each fold line as an open LWPOLYLINE, dashed (blue);
+//   FOLD  each score line of a tab or allowance as an open LWPOLYLINE, dashed (blue);
+//   MOUNTAIN, VALLEY the folds inside the pieces, one open LWPOLYLINE per crease, dash-dot
+//         (magenta) and dashed (cyan) as the papercraft conventions draw them;
 //   LABEL each label as a TEXT centred on its position (green);
 //   SHEET each sheet as a closed rectangle (grey), sheet k at x = k (sheet_width + sheet_gap).
 // The header sets $INSUNITS and $MEASUREMENT from the pattern's unit, so that a program opening
@@ -214,7 +216,7 @@ struct Dxf_drawing
 {
   int insunits = 0, measurement = 1; // $INSUNITS code, $MEASUREMENT (0 imperial, 1 metric)
   double millimetre = 1;             // in the file's unit: the fold dashes are a few mm long
-  std::vector<Polyline_2d> cut_lines, fold_lines;
+  std::vector<Polyline_2d> cut_lines, fold_lines, mountain_folds, valley_folds;
   std::vector<Dxf_text> texts;
   double x_min = 0, y_min = 0, x_max = 0, y_max = 0;
   bool has_extent = false;
@@ -277,13 +279,19 @@ inline std::string add_piece(const Pattern& pattern, std::size_t i, Dxf_drawing&
     return name + " has a cut line of fewer than 3 vertices";
   if(!drawing.add(piece.cut_line, dx, drawing.cut_lines))
     return name + " has a cut line coordinate that is not finite";
-  for(const Polyline_2d& fold : piece.fold_lines)
-  {
-    if(fold.size() < 2)
-      return name + " has a fold line of fewer than 2 vertices";
-    if(!drawing.add(fold, dx, drawing.fold_lines))
-      return name + " has a fold line coordinate that is not finite";
-  }
+  const std::pair<const std::vector<Polyline_2d>*, std::vector<Polyline_2d>*> kinds[] = {
+    { &piece.fold_lines, &drawing.fold_lines },
+    { &piece.mountain_folds, &drawing.mountain_folds },
+    { &piece.valley_folds, &drawing.valley_folds }
+  };
+  for(const auto& kind : kinds)
+    for(const Polyline_2d& fold : *kind.first)
+    {
+      if(fold.size() < 2)
+        return name + " has a fold line of fewer than 2 vertices";
+      if(!drawing.add(fold, dx, *kind.second))
+        return name + " has a fold line coordinate that is not finite";
+    }
   for(const Pattern_text& label : piece.labels)
   {
     if(label.text.empty())
@@ -358,11 +366,13 @@ inline void write_tables(DL_Dxf& dxf, Dxf_text_writer& dw, double millimetre)
   dw.sectionTables();
   dxf.writeVPort(dw);
   double dashes[2] = { 4 * millimetre, -2 * millimetre }; // a dash, then a gap
-  dw.tableLinetypes(4);
+  double dash_dot[4] = { 6 * millimetre, -2 * millimetre, 0., -2 * millimetre }; // a dash, a gap, a dot, a gap
+  dw.tableLinetypes(5);
   dxf.writeLinetype(dw, DL_LinetypeData("BYBLOCK", "BYBLOCK", 0, 0, 0.0));
   dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "BYLAYER", 0, 0, 0.0));
   dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
   dxf.writeLinetype(dw, DL_LinetypeData("DASHED", "Dashed __ __ __", 0, 2, 6 * millimetre, dashes));
+  dxf.writeLinetype(dw, DL_LinetypeData("DASHDOT", "Dash dot __ . __ . __", 0, 4, 10 * millimetre, dash_dot));
   dw.tableEnd();
 
   struct Layer
@@ -374,6 +384,8 @@ inline void write_tables(DL_Dxf& dxf, Dxf_text_writer& dw, double millimetre)
   const Layer layers[] = { { "0", DL_Codes::white, "CONTINUOUS" },
                            { "CUT", DL_Codes::red, "CONTINUOUS" },
                            { "FOLD", DL_Codes::blue, "DASHED" },
+                           { "MOUNTAIN", DL_Codes::magenta, "DASHDOT" },
+                           { "VALLEY", DL_Codes::cyan, "DASHED" },
                            { "LABEL", DL_Codes::green, "CONTINUOUS" },
                            { "SHEET", DL_Codes::gray, "CONTINUOUS" } };
   dw.tableLayers(static_cast<int>(sizeof(layers) / sizeof(layers[0])));
@@ -431,6 +443,10 @@ inline void write_entities(DL_Dxf& dxf, Dxf_text_writer& dw, const Pattern& patt
   // The dash pattern runs on across the vertices of a fold line drawn in many short segments.
   for(const Polyline_2d& line : drawing.fold_lines)
     polyline(line, "FOLD", continuous_linetype);
+  for(const Polyline_2d& line : drawing.mountain_folds)
+    polyline(line, "MOUNTAIN", continuous_linetype);
+  for(const Polyline_2d& line : drawing.valley_folds)
+    polyline(line, "VALLEY", continuous_linetype);
   // Horizontal alignment 1 (centre) and vertical 2 (middle): the alignment point, which then
   // places the text, is the centre of the text. dxflib takes the angle in radians.
   for(const Dxf_text& text : drawing.texts)

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Puts a cut pattern together from the flat pieces: cut line (outline, allowance or tabs), fold
-// lines, labels, then nests the cut lines on sheets and moves everything of a piece with it.
+// lines (of tabs and allowances, and the folds inside the pieces), labels, then nests the cut lines on sheets and moves everything of a piece with it.
 // Labels and tabs are made before nesting, in the piece's own frame, and turn with it.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_ASSEMBLY_H
@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_lines.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/fold_marks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_options.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/piece_marks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/sheet_nesting.h>
@@ -101,6 +102,11 @@ inline bool make_pattern_piece(const Flat_piece& piece, const std::vector<Seam_r
   out.labels.push_back(piece_number_label(piece.outline, piece.patch));
   for(const Seam_run& run : runs)
     out.labels.push_back(seam_mark_label(piece.outline, run, out.labels.front().height));
+  for(const Fold_line& line : fold_lines_of(piece))
+  {
+    (line.mountain ? out.mountain_folds : out.valley_folds).push_back(line.points);
+    out.labels.push_back(fold_angle_label(line, out.labels.front().height));
+  }
   return true;
 }
 
@@ -140,8 +146,9 @@ inline void place_pieces(const Nesting_result& nesting, const std::vector<std::v
     const Point_2d& shift = nesting.translation[k];
     piece.sheet = nesting.sheet[k];
     piece.cut_line = place(piece.cut_line, rotation, shift);
-    for(Polyline_2d& fold : piece.fold_lines)
-      fold = place(fold, rotation, shift);
+    for(std::vector<Polyline_2d>* lines : { &piece.fold_lines, &piece.mountain_folds, &piece.valley_folds })
+      for(Polyline_2d& fold : *lines)
+        fold = place(fold, rotation, shift);
     for(Pattern_text& label : piece.labels)
     {
       label.position = place(Polyline_2d(1, label.position), rotation, shift).front();
@@ -156,6 +163,10 @@ inline void place_pieces(const Nesting_result& nesting, const std::vector<std::v
     for(double w : tab_width[k])
       report.number_of_tabs += w > 0;
     result.number_of_tabs += report.number_of_tabs;
+    report.number_of_mountain_fold_lines = piece.mountain_folds.size();
+    report.number_of_valley_fold_lines = piece.valley_folds.size();
+    result.number_of_mountain_fold_lines += report.number_of_mountain_fold_lines;
+    result.number_of_valley_fold_lines += report.number_of_valley_fold_lines;
     result.pieces.push_back(report);
   }
 }

@@ -4,7 +4,7 @@
 // Writes a cut pattern as SVG at true scale, always in millimetres: the document's width and height
 // are in mm and one unit of its view box is one millimetre, whatever the pattern's unit (SVG has no
 // metre, and renderers such as librsvg fail on fonts a thousandth of a unit high). One group per
-// layer, named as the DXF layers (CUT, FOLD, LABEL, SHEET) and marked as layers for Inkscape:
+// layer, named as the DXF layers (CUT, FOLD, MOUNTAIN, VALLEY, LABEL, SHEET) and marked as layers for Inkscape:
 // cutters and plotters select by layer. The y axis is flipped (SVG's points down), so that the
 // pieces are not mirrored.
 //
@@ -101,12 +101,14 @@ inline void write_cut_layer(std::ostringstream& svg, const Pattern& pattern, con
   svg << "</g>\n";
 }
 
-inline void write_fold_layer(std::ostringstream& svg, const Pattern& pattern, const Svg_frame& frame, double line)
+// The fold lines of one kind (`lines` selects them from a piece) in a layer of their own.
+template <typename Lines>
+void write_fold_layer(std::ostringstream& svg, const Pattern& pattern, const Svg_frame& frame, const char* name,
+                      const std::string& style, Lines lines)
 {
-  open_layer(svg, "FOLD", "fill=\"none\" stroke=\"#0050d0\" stroke-width=\"" + svg_number(line) +
-                            "\" stroke-dasharray=\"" + svg_number(4 * line) + ',' + svg_number(2 * line) + "\"");
+  open_layer(svg, name, "fill=\"none\" " + style);
   for(const Pattern_piece& piece : pattern.pieces)
-    for(const Polyline_2d& fold : piece.fold_lines)
+    for(const Polyline_2d& fold : lines(piece))
     {
       svg << "  <polyline points=\"";
       for(std::size_t i = 0; i < fold.size(); ++i)
@@ -152,7 +154,20 @@ inline bool write_pattern_svg(const Pattern& pattern, const std::string& filenam
       << frame.mm * width << ' ' << frame.mm * frame.height << "\">\n";
   write_sheet_layer(svg, pattern, frame, sheets, line);
   write_cut_layer(svg, pattern, frame, line);
-  write_fold_layer(svg, pattern, frame, line);
+  // Tab and allowance score lines dashed (blue); the papercraft conventions for the folds inside
+  // the pieces: mountain dash-dot (brown), valley dashed (green), a little thicker.
+  const std::string score_width = "stroke-width=\"" + svg_number(line) + "\" ";
+  const std::string fold_width = "stroke-width=\"" + svg_number(1.5 * line) + "\" ";
+  write_fold_layer(svg, pattern, frame, "FOLD",
+                   "stroke=\"#0050d0\" " + score_width + "stroke-dasharray=\"" + svg_number(4 * line) + ',' + svg_number(2 * line) + "\"",
+                   [](const Pattern_piece& p) -> const std::vector<Polyline_2d>& { return p.fold_lines; });
+  write_fold_layer(svg, pattern, frame, "MOUNTAIN",
+                   "stroke=\"#a05000\" " + fold_width + "stroke-dasharray=\"" + svg_number(6 * line) + ',' +
+                     svg_number(2 * line) + ',' + svg_number(line) + ',' + svg_number(2 * line) + "\"",
+                   [](const Pattern_piece& p) -> const std::vector<Polyline_2d>& { return p.mountain_folds; });
+  write_fold_layer(svg, pattern, frame, "VALLEY",
+                   "stroke=\"#008040\" " + fold_width + "stroke-dasharray=\"" + svg_number(4 * line) + ',' + svg_number(2 * line) + "\"",
+                   [](const Pattern_piece& p) -> const std::vector<Polyline_2d>& { return p.valley_folds; });
   write_label_layer(svg, pattern, frame);
   svg << "</svg>\n";
   if(!frame.finite)

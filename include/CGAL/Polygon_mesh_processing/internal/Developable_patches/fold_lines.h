@@ -11,6 +11,7 @@
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/named_parameter_tags.h>
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_settings.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -28,25 +29,6 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_patches {
-
-struct Fold_settings
-{
-  bool allowed = true;
-  double angle = 30; // degrees between the normals of the two faces
-};
-
-// The named parameter `fold_angle`; false, with `error`, if it is not in (0, 180) degrees. (The
-// functions that cut read `allow_folds` themselves: the unfolding only reports folds.)
-template <typename NamedParameters>
-bool fold_settings(const NamedParameters& np, Fold_settings& settings, std::string& error)
-{
-  namespace np_tags = Developable_common::internal_np;
-  settings.angle = parameters::choose_parameter(parameters::get_parameter(np, np_tags::fold_angle), 30.);
-  if(settings.angle > 0 && settings.angle < 180)
-    return true;
-  error = "named parameter fold_angle must be in (0, 180) degrees, got " + std::to_string(settings.angle);
-  return false;
-}
 
 // The angle (degrees) above which an edge must be a seam: a sharp edge (`sharp_angle`, 0 for none)
 // and, where folds are not allowed, a crease above the fold angle. 0: no such edge.
