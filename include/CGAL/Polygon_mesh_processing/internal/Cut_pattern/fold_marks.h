@@ -113,8 +113,6 @@ inline std::vector<Fold_line> fold_lines_of(const Flat_piece& piece)
 // and to the piece's number as the seam marks are.
 inline Pattern_text fold_angle_label(const Fold_line& line, double piece_label_height)
 {
-  Pattern_text label;
-  label.text = std::to_string(int(std::lround(line.angle))) + "\xC2\xB0";
   double walked = 0;
   std::size_t i = 0;
   while(i + 2 < line.points.size() && walked + distance(line.points[i], line.points[i + 1]) < line.length / 2)
@@ -124,12 +122,10 @@ inline Pattern_text fold_angle_label(const Fold_line& line, double piece_label_h
   const double l = distance(a, b);
   const double t = l > 0 ? (std::min)(1., (std::max)(0., (line.length / 2 - walked) / l)) : 0.;
   const Point_2d direction = { { l > 0 ? (b[0] - a[0]) / l : 1., l > 0 ? (b[1] - a[1]) / l : 0. } };
-  label.height = (std::min)(0.3 * piece_label_height, line.length / (0.7 * 4 + 1.5));
   const Point_2d middle = { { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) } };
-  // Beside the line (to its left), so that the text does not sit on the dashes.
-  label.position = { { middle[0] - 0.9 * label.height * direction[1], middle[1] + 0.9 * label.height * direction[0] } };
-  label.angle = upright(std::atan2(direction[1], direction[0]));
-  return label;
+  // Beside the line, so that the text does not sit on the dashes.
+  return label_along(std::to_string(int(std::lround(line.angle))) + "\xC2\xB0", middle, direction, line.length,
+                     piece_label_height, 0.9);
 }
 
 } // namespace Cut_pattern

@@ -180,19 +180,27 @@ inline Pattern_text piece_number_label(const Polyline_2d& outline, std::size_t n
   return label;
 }
 
-// A seam code at the middle of its run, just inside the piece, along the run.
-inline Pattern_text seam_mark_label(const Polyline_2d& outline, const Seam_run& run, double piece_label_height)
+// `text` along a line of `length` through `point` in the unit `direction`, `offset` cap heights to
+// its left: small beside the piece number, and short enough to stay along its line.
+inline Pattern_text label_along(const std::string& text, const Point_2d& point, const Point_2d& direction,
+                                double length, double piece_label_height, double offset)
 {
   Pattern_text label;
-  label.text = seam_code(run.mark);
-  Point_2d point, direction;
-  point_along(outline, run, run.length / 2, point, direction);
-  // Small beside the piece number, and short enough to stay along its run.
-  label.height = (std::min)(0.3 * piece_label_height, run.length / (0.7 * double(label.text.size()) + 1.5));
-  const Point_2d inward = { -direction[1], direction[0] }; // left of a counterclockwise outline
-  label.position = { point[0] + 1.2 * label.height * inward[0], point[1] + 1.2 * label.height * inward[1] };
+  label.text = text;
+  label.height = (std::min)(0.3 * piece_label_height, length / (0.7 * double(text.size()) + 1.5));
+  const Point_2d left = { -direction[1], direction[0] };
+  label.position = { point[0] + offset * label.height * left[0], point[1] + offset * label.height * left[1] };
   label.angle = upright(std::atan2(direction[1], direction[0]));
   return label;
+}
+
+// A seam code at the middle of its run, just inside the piece (left of a counterclockwise
+// outline), along the run.
+inline Pattern_text seam_mark_label(const Polyline_2d& outline, const Seam_run& run, double piece_label_height)
+{
+  Point_2d point, direction;
+  point_along(outline, run, run.length / 2, point, direction);
+  return label_along(seam_code(run.mark), point, direction, run.length, piece_label_height, 1.2);
 }
 
 } // namespace Cut_pattern
