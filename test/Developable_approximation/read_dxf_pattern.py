@@ -13,8 +13,8 @@
 #    "sheets": [{"x0", "y0", "x1", "y1"}: bounding box of each closed polyline on layer SHEET]}
 # Outlines and sheets are the closed LWPOLYLINE and POLYLINE entities of the layers CUT and
 # SHEET, in file order; labels have their \U+XXXX escapes decoded. ezdxf's auditor runs first:
-# any error it finds (the fixes it makes are only reported on stderr) fails the script, as does
-# any read error: exit status 1; 2 for a bad usage or a Python without ezdxf (Debian's
+# any error it finds or anything it has to fix fails the script, as does any read error: exit
+# status 1; 2 for a bad usage or a Python without ezdxf (Debian's
 # python3-ezdxf installs it for /usr/bin/python3 only).
 #
 # Usage: read_dxf_pattern.py FILE.dxf
@@ -56,9 +56,10 @@ def main(argv):
         print("read_dxf_pattern.py: cannot read %s: %s" % (path, e), file=sys.stderr)
         return 1
     auditor = doc.audit()
-    if auditor.fixes:  # dxflib writes the OBJECTS section without owner handles
+    if auditor.fixes:
         print("read_dxf_pattern.py: the audit fixed %d things, the first: %s"
               % (len(auditor.fixes), auditor.fixes[0].message), file=sys.stderr)
+        return 1
     if auditor.has_errors:
         for e in auditor.errors:
             print("read_dxf_pattern.py: audit error: %s" % e.message, file=sys.stderr)

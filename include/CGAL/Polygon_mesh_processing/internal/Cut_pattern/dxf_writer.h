@@ -94,10 +94,11 @@ public:
   }
 
   // dxflib writes $HANDSEED as FFFF before it knows how many handles it will give out; DXF wants
-  // it above every handle in the file, so raise it if the file needed more.
+  // it above every handle in the file, so raise it if the file needed more. And it writes the
+  // objects without their owners, which readers repair (ezdxf's auditor: 13 fixes per file).
   std::string finished_text() const
   {
-    std::string text = m_text;
+    std::string text = with_object_owners(m_text);
     const unsigned long seed = (std::max)(getNextHandle(), m_largest_handle + 1);
     if(m_handseed_position != std::string::npos && seed > 0xFFFF)
     {
@@ -110,6 +111,51 @@ public:
   }
 
 private:
+  // Gives every object of the OBJECTS section its owner (group 330, right after its handle): the
+  // dictionary that lists it (group 350), wherever in the section that dictionary is.
+  static std::string with_object_owners(const std::string& text)
+  {
+    const std::string start = "  0\nSECTION\n  2\nOBJECTS\n";
+    const std::size_t begin = text.find(start);
+    if(begin == std::string::npos)
+      return text;
+    const std::size_t end = text.find("  0\nENDSEC\n", begin);
+    if(end == std::string::npos)
+      return text;
+    std::vector<std::pair<std::string, std::string> > groups; // (code, value), as written
+    for(std::size_t at = begin + start.size(); at < end;)
+    {
+      const std::size_t code_end = text.find('\n', at), value_end = text.find('\n', code_end + 1);
+      groups.emplace_back(text.substr(at, code_end - at), text.substr(code_end + 1, value_end - code_end - 1));
+      at = value_end + 1;
+    }
+    std::vector<std::pair<std::string, std::string> > owner_of; // (object, dictionary)
+    std::string current;
+    for(std::size_t i = 0; i < groups.size(); ++i)
+    {
+      const int code = std::atoi(groups[i].first.c_str());
+      if(code == 5 && i > 0 && std::atoi(groups[i - 1].first.c_str()) == 0)
+        current = groups[i].second;
+      else if(code == 350)
+        owner_of.emplace_back(groups[i].second, current);
+    }
+    std::string objects;
+    for(std::size_t i = 0; i < groups.size(); ++i)
+    {
+      objects += groups[i].first + '\n' + groups[i].second + '\n';
+      if(std::atoi(groups[i].first.c_str()) != 5 || i == 0 || std::atoi(groups[i - 1].first.c_str()) != 0)
+        continue;
+      const bool has_owner = i + 1 < groups.size() && std::atoi(groups[i + 1].first.c_str()) == 330;
+      for(const auto& o : owner_of)
+        if(!has_owner && o.first == groups[i].second)
+        {
+          objects += group_code_text(330) + o.second + '\n';
+          break;
+        }
+    }
+    return text.substr(0, begin + start.size()) + objects + text.substr(end);
+  }
+
   // Group codes right-aligned in three columns, as dxflib and AutoCAD write them.
   static std::string group_code_text(int gc)
   {
