@@ -140,22 +140,6 @@ private:
     }
   }
 
-  // The shared border length of each pair of neighbouring patches (a < b).
-  std::map<std::pair<Index, Index>, double> shared_borders() const
-  {
-    std::map<std::pair<Index, Index>, double> shared;
-    for(Index f = 0; f < m_patch_of.size(); ++f)
-      for(int k = 0; k < 3; ++k)
-      {
-        const Index g = m_input.across[f][k];
-        if(g == no_index || m_patch_of[g] == m_patch_of[f] || m_input.edge_is_user_seam[m_input.edge_of[f][k]])
-          continue;
-        if(m_patch_of[f] < m_patch_of[g])
-          shared[{ m_patch_of[f], m_patch_of[g] }] += m_input.edge_length[m_input.edge_of[f][k]];
-      }
-    return shared;
-  }
-
   // Passes over the pairs of neighbours, the longest shared border relative to the smaller patch
   // first; a patch merges at most once per pass, so that the order of the pairs decides little.
   // A pair that failed is tried again only after one of its patches changed. Stops at the target
@@ -176,7 +160,7 @@ private:
       for(Index f = 0; f < m_patch_of.size(); ++f)
         area[m_patch_of[f]] += m_input.area(f);
       std::vector<std::pair<double, std::pair<Index, Index> > > candidates;
-      for(const auto& pair : shared_borders())
+      for(const auto& pair : shared_borders(m_input, m_patch_of))
       {
         const double smaller = (std::min)(area[pair.first.first], area[pair.first.second]);
         candidates.push_back({ -pair.second / std::sqrt((std::max)(smaller, 1e-300)), pair.first });
@@ -226,7 +210,7 @@ private:
       area[m_patch_of[f]] += m_input.area(f);
       total += m_input.area(f);
     }
-    const auto shared = shared_borders();
+    const auto shared = shared_borders(m_input, m_patch_of);
     std::size_t live = 0;
     for(const auto& faces : m_faces_of)
       live += !faces.empty();
@@ -283,7 +267,7 @@ private:
         m_patch_of[f] = b;
       return false; // tried without cuts already
     }
-    set_cut(cuts, 1);
+    set_cuts(m_input, cuts, 1);
 
     // The vertices that may move: those of the union within `rings` rings of the former seam.
     const std::size_t nv = m_input.points.size();
@@ -363,7 +347,7 @@ private:
         move_vertex(it->first, it->second);
       for(Index f : m_faces_of[b])
         m_patch_of[f] = b;
-      set_cut(cuts, 0);
+      set_cuts(m_input, cuts, 0);
       return false;
     }
     m_is_flat[a] = 1; // every inner vertex of the union was measured within kappa
@@ -455,15 +439,6 @@ private:
       m_input = merged_input;
       m_patch_of = merged_patch_of;
     }
-  }
-
-  void set_cut(const std::vector<Index>& edges, char cut)
-  {
-    if(edges.empty())
-      return;
-    for(Index e : edges)
-      m_input.edge_is_user_seam[e] = cut;
-    make_wedges(m_input);
   }
 
   bool creases_within_limit(const std::vector<Index>& faces) const

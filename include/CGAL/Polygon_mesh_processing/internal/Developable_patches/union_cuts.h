@@ -13,7 +13,8 @@
 //   the run to a vertex that stays on the border remains cut. Only a cone whose defect is positive
 //   and at least the fold angle gets one: the slit then opens by at least that angle in the flat,
 //   never a zero-width cut; a saddle (negative defect) cut open would overlap itself.
-// The merge keeps the union only if it still lays flat within the bounds (patch_merging.h).
+// The merge keeps the union only if it still lays flat within the bounds (patch_merging.h). Here
+// too: setting the cuts, and the shared borders a merge would glue.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_UNION_CUTS_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_UNION_CUTS_H
@@ -22,6 +23,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/seam_smoothing.h>
 
 #include <algorithm>
+#include <map>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -233,6 +235,33 @@ inline std::vector<Index> cuts_kept_in_union(const Patch_input& input, const Fac
       cuts.push_back(seam_edges[i].first);
   std::sort(cuts.begin(), cuts.end());
   return cuts;
+}
+
+// Cuts (1) or glues (0) `edges`, and numbers the wedges again.
+inline void set_cuts(Patch_input& input, const std::vector<Index>& edges, char cut)
+{
+  if(edges.empty())
+    return;
+  for(Index e : edges)
+    input.edge_is_user_seam[e] = cut;
+  make_wedges(input);
+}
+
+// The shared border length of each pair of neighbouring patches (a < b), cuts left out: what a
+// merge would glue.
+inline std::map<std::pair<Index, Index>, double> shared_borders(const Patch_input& input, const std::vector<Index>& patch_of)
+{
+  std::map<std::pair<Index, Index>, double> shared;
+  for(Index f = 0; f < patch_of.size(); ++f)
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index g = input.across[f][k];
+      if(g == no_index || patch_of[g] == patch_of[f] || input.edge_is_user_seam[input.edge_of[f][k]])
+        continue;
+      if(patch_of[f] < patch_of[g])
+        shared[{ patch_of[f], patch_of[g] }] += input.edge_length[input.edge_of[f][k]];
+    }
+  return shared;
 }
 
 } // namespace Developable_patches
