@@ -303,6 +303,8 @@ struct Options
   std::string patches, pieces; // files of the flat pieces, if asked for
   std::string pattern, unit = "mm", sheet; // the cut pattern, if asked for
   double allowance = 0, tab_width = 0, spacing = -1;
+  double margin = -1, text_height = -1; // -1: the library's defaults
+  double size = 0;                      // --size: the model's largest extent in the pattern; 0: true size
   bool tabs = false;
   double sheet_width = 0, sheet_height = 0;
   std::string input, output;
@@ -345,6 +347,9 @@ po::options_description visible_options(Options& o)
     ("tabs", po::bool_switch(&o.tabs), "glue tabs on one side of each seam (papercraft), --tab-width wide")
     ("tab-width", po::value(&o.tab_width), "width of the glue tabs; default: 1.5 % of the sheet's shorter side [glue_tab_width]")
     ("spacing", po::value(&o.spacing), "smallest distance between nested pieces; default: 0.5 % of the sheet's shorter side [piece_spacing]")
+    ("margin", po::value(&o.margin), "smallest distance between a piece and the sheet's edge; default: the spacing [sheet_margin]")
+    ("text-height", po::value(&o.text_height), "smallest cap height of the pattern's texts; default: 2 mm [minimum_text_height]")
+    ("size", po::value(&o.size), "scale the pattern so that the model's largest bounding-box side is this long, in --unit; the lengths above are then in the scaled model's --unit too; default: true size")
     ("hausdorff", po::bool_switch(&o.hausdorff), "measure the Hausdorff distance between input and result (error 1e-4 of the diagonal; on large meshes as long as a few iterations; implied by --merge); without it the summary gives its bound, the largest deviation of a vertex [surface_deviation()]")
     ("report", po::value(&o.report), "also write the results to this JSON file")
     ("threads", documented_default(&o.threads, "0"), "number of threads; 0: all")
@@ -425,6 +430,12 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--tabs and --allowance exclude each other");
   if(given(vm, "spacing") && (!(o.spacing >= 0) || !std::isfinite(o.spacing)))
     throw std::invalid_argument("--spacing must be >= 0");
+  if(given(vm, "margin") && (!(o.margin >= 0) || !std::isfinite(o.margin)))
+    throw std::invalid_argument("--margin must be >= 0");
+  if(given(vm, "text-height") && (!(o.text_height > 0) || !std::isfinite(o.text_height)))
+    throw std::invalid_argument("--text-height must be > 0");
+  if(given(vm, "size") && (!(o.size > 0) || !std::isfinite(o.size)))
+    throw std::invalid_argument("--size must be > 0");
   const char* const method_options[] = { "min-angle", "start-angle", "decay", "radius", "radius-edges",
                                          "sigma", "lambda-pos", "lambda-fair", "threshold", "lambda-input",
                                          "max-deviation", "quality" };
@@ -854,16 +865,49 @@ std::string write_pieces(const fs::path& file, const Pieces& pieces, const std::
 PMP::Cut_pattern_result write_pattern(const fs::path& file, const Pieces& pieces, const Options& o)
 {
   const double unit_in_mm = o.unit == "mm" ? 1. : o.unit == "cm" ? 10. : o.unit == "m" ? 1000. : 25.4;
+  // --size: the pieces scaled (a copy: the other outputs keep the model's size), so that the
+  // lengths, given in the scaled model's unit, apply as they are.
+  const Mesh* mesh = &pieces.mesh;
+  Mesh scaled;
+  double factor = 1;
+  if(o.size > 0)
+  {
+    scaled = pieces.mesh;
+    const CGAL::Bbox_3 box = PMP::bbox(scaled);
+    const double extent = (std::max)({ box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin() });
+    factor = o.size / extent;
+    if(!(extent > 0) || !std::isfinite(factor))
+      throw std::invalid_argument("--size: the model has no extent to scale");
+    for(Mesh::Vertex_index v : scaled.vertices())
+      scaled.point(v) = K::Point_3(factor * scaled.point(v).x(), factor * scaled.point(v).y(), factor * scaled.point(v).z());
+    auto scaled_uv = scaled.property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+    for(Mesh::Halfedge_index h : scaled.halfedges())
+      scaled_uv[h] = K::Point_2(factor * scaled_uv[h].x(), factor * scaled_uv[h].y());
+    mesh = &scaled;
+  }
   double tab_width = 0;
   if(o.tabs)
     tab_width = o.tab_width > 0 ? o.tab_width
                 : o.sheet_width > 0 ? 0.015 * (std::min)(o.sheet_width, o.sheet_height)
-                                    : 0.01 * std::sqrt(pieces.area);
+                                    : 0.01 * factor * std::sqrt(pieces.area);
+  const auto patch = mesh->property_map<Mesh::Face_index, int>("f:patch").first;
+  const auto seam = mesh->property_map<Mesh::Edge_index, bool>("e:seam").first;
+  const auto uv = mesh->property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  // The library's defaults where an option is not given: a parameter given as -1 is refused.
+  const double spacing = o.spacing, margin = o.margin, text_height = o.text_height;
   auto np = PMP::parameters::length_unit_in_millimeters(unit_in_mm).sheet_width(o.sheet_width).sheet_height(o.sheet_height)
-              .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(pieces.seam)
+              .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(seam)
               .fold_angle(o.fold_angle);
-  return o.spacing >= 0 ? PMP::write_cut_pattern(file.string(), pieces.mesh, pieces.patch, pieces.uv, np.piece_spacing(o.spacing))
-                        : PMP::write_cut_pattern(file.string(), pieces.mesh, pieces.patch, pieces.uv, np);
+  auto write = [&](const auto& parameters) {
+    return PMP::write_cut_pattern(file.string(), *mesh, patch, uv, parameters);
+  };
+  auto with_text = [&](const auto& parameters) {
+    return text_height > 0 ? write(parameters.minimum_text_height(text_height)) : write(parameters);
+  };
+  auto with_margin = [&](const auto& parameters) {
+    return margin >= 0 ? with_text(parameters.sheet_margin(margin)) : with_text(parameters);
+  };
+  return spacing >= 0 ? with_margin(np.piece_spacing(spacing)) : with_margin(np);
 }
 
 // What the run found: the summary on stdout and the report (--report) both say it.
@@ -967,11 +1011,14 @@ std::string summary_text(const Results& r)
   if(r.has_pattern)
   {
     const PMP::Cut_pattern_result& w = r.pattern;
-    text += format("Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s, material used %.1f%%, %zu seam marks, "
-                   "%zu tabs, %zu mountain and %zu valley fold lines, in %.2f s\n",
+    text += format("Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s (at least %zu by area), material used "
+                   "%.1f%% (full sheets %.1f%%), %zu seam marks, %zu tabs, %zu mountain and %zu valley fold lines, "
+                   "texts >= %.3g %s (%zu moved with a leader, %zu crowded), in %.2f s\n",
                    w.number_of_pieces, w.number_of_sheets, w.sheet_width, w.sheet_height, w.unit.c_str(),
-                   100 * w.material_utilisation, w.number_of_seam_marks, w.number_of_tabs,
-                   w.number_of_mountain_fold_lines, w.number_of_valley_fold_lines, r.pattern_seconds);
+                   w.sheets_lower_bound, 100 * w.material_utilisation, 100 * w.full_sheet_utilisation,
+                   w.number_of_seam_marks, w.number_of_tabs, w.number_of_mountain_fold_lines,
+                   w.number_of_valley_fold_lines, w.smallest_text_height, w.unit.c_str(), w.number_of_leaders,
+                   w.number_of_crowded_marks, r.pattern_seconds);
   }
   for(const fs::path& file : r.written)
     text += "Wrote " + fs::absolute(file).string() + "\n";
@@ -1098,7 +1145,12 @@ std::string summary_json(const Results& r)
                           { "sheet_width", number(w.sheet_width) },
                           { "sheet_height", number(w.sheet_height) },
                           { "unit", w.unit },
+                          { "sheets_lower_bound", w.sheets_lower_bound },
                           { "material_utilisation", number(w.material_utilisation) },
+                          { "full_sheet_utilisation", number(w.full_sheet_utilisation) },
+                          { "smallest_text_height", number(w.smallest_text_height) },
+                          { "leaders", w.number_of_leaders },
+                          { "crowded_marks", w.number_of_crowded_marks },
                           { "seam_marks", w.number_of_seam_marks },
                           { "tabs", w.number_of_tabs },
                           { "mountain_fold_lines", w.number_of_mountain_fold_lines },

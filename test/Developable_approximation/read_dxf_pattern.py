@@ -10,6 +10,12 @@
 #    "folds": {"MOUNTAIN": {"lines", "segments", "length"}, "VALLEY": {...}}: the open polylines
 #             of those layers, their segments and their total length,
 #    "labels": [TEXT strings on layer LABEL],
+#    "texts": [{"text", "x", "y", "height", "angle"}: each TEXT of layer LABEL, its alignment point
+#              (the writer centres the text on it), cap height and rotation in degrees],
+#    "cut_polygons": [[[x, y], ...], ...]: the closed polylines of layer CUT, in file order,
+#    "fold_polylines": [[[x, y], ...], ...]: the polylines of layer FOLD (with an allowance, the
+#                      closed outlines of the pieces),
+#    "leaders": [[[x, y], ...], ...]: the open polylines of layer LABEL,
 #    "sheets": [{"x0", "y0", "x1", "y1"}: bounding box of each closed polyline on layer SHEET]}
 # Outlines and sheets are the closed LWPOLYLINE and POLYLINE entities of the layers CUT and
 # SHEET, in file order; labels have their \U+XXXX escapes decoded. ezdxf's auditor runs first:
@@ -71,6 +77,10 @@ def main(argv):
         "fold_lines": 0,
         "folds": {kind: {"lines": 0, "segments": 0, "length": 0.0} for kind in ("MOUNTAIN", "VALLEY")},
         "labels": [],
+        "texts": [],
+        "cut_polygons": [],
+        "fold_polylines": [],
+        "leaders": [],
         "sheets": [],
     }
     for entity in doc.modelspace():
@@ -81,6 +91,9 @@ def main(argv):
             points = vertices_of(entity)
             if layer == "FOLD":
                 result["fold_lines"] += 1
+                result["fold_polylines"].append(points + (points[:1] if entity.is_closed else []))
+            elif layer == "LABEL":
+                result["leaders"].append(points)
             elif layer in ("MOUNTAIN", "VALLEY"):
                 folds = result["folds"][layer]
                 folds["lines"] += 1
@@ -91,6 +104,7 @@ def main(argv):
             elif entity.is_closed and layer == "CUT":
                 result["closed_cut_outlines"].append(
                     {"area": shoelace_area(points), "vertices": len(points)})
+                result["cut_polygons"].append(points)
             elif entity.is_closed and layer == "SHEET" and points:
                 xs, ys = [p[0] for p in points], [p[1] for p in points]
                 result["sheets"].append(
@@ -100,6 +114,10 @@ def main(argv):
             # Before R2007 a character outside the code page is written \U+XXXX (what CAD
             # programs display decoded); ezdxf.readfile leaves it as is.
             result["labels"].append(ezdxf.decode_dxf_unicode(text))
+            if kind == "TEXT":
+                at = entity.dxf.align_point if entity.dxf.hasattr("align_point") else entity.dxf.insert
+                result["texts"].append({"text": result["labels"][-1], "x": at.x, "y": at.y,
+                                        "height": entity.dxf.height, "angle": entity.dxf.rotation})
     json.dump(result, sys.stdout)
     print()
     return 0

@@ -26,9 +26,13 @@
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <array>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -453,6 +457,192 @@ void test_fold_lines()
   std::cout << "  fold_angle 0: " << bad.message << "\n";
 }
 
+
+typedef std::vector<std::array<double, 2> > Points;
+
+Points points_of(const nlohmann::json& list)
+{
+  Points points;
+  for(const auto& p : list)
+    points.push_back({ { p[0].get<double>(), p[1].get<double>() } });
+  return points;
+}
+
+double distance_to_segment(const std::array<double, 2>& p, const std::array<double, 2>& a, const std::array<double, 2>& b)
+{
+  const double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? (std::max)(0., (std::min)(1., ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2)) : 0.;
+  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+double distance_to_polylines(const std::array<double, 2>& p, const std::vector<Points>& lines)
+{
+  double nearest = 1e300;
+  for(const Points& line : lines)
+    for(std::size_t i = 0; i + 1 < line.size(); ++i)
+      nearest = (std::min)(nearest, distance_to_segment(p, line[i], line[i + 1]));
+  return nearest;
+}
+
+// The box of a text as the manual states it: one cap height per character plus 0.2 wide, 1.6
+// tall, centred on its alignment point, turned by its rotation.
+CGAL::Polygon_2<Kernel> text_box_of(const nlohmann::json& text)
+{
+  const std::string s = text["text"];
+  std::size_t characters = 0;
+  for(unsigned char c : s)
+    characters += (c & 0xC0) != 0x80;
+  const double h = text["height"], angle = text["angle"].get<double>() * CGAL_PI / 180;
+  const double w = h * double(characters) + 0.2 * h, t = 1.6 * h;
+  const double ux = std::cos(angle), uy = std::sin(angle), x = text["x"], y = text["y"];
+  CGAL::Polygon_2<Kernel> box;
+  for(const auto& corner : { std::make_pair(-1., -1.), std::make_pair(1., -1.), std::make_pair(1., 1.), std::make_pair(-1., 1.) })
+    box.push_back(Kernel::Point_2(x + corner.first * w / 2 * ux - corner.second * t / 2 * uy,
+                                  y + corner.first * w / 2 * uy + corner.second * t / 2 * ux));
+  return box;
+}
+
+bool box_crosses(const CGAL::Polygon_2<Kernel>& box, const std::vector<Points>& lines)
+{
+  const CGAL::Bbox_2 b = box.bbox();
+  for(const Points& line : lines)
+    for(std::size_t i = 0; i + 1 < line.size(); ++i)
+    {
+      const Kernel::Segment_2 s(Kernel::Point_2(line[i][0], line[i][1]), Kernel::Point_2(line[i + 1][0], line[i + 1][1]));
+      if(!CGAL::do_overlap(b, s.bbox()))
+        continue;
+      for(auto e = box.edges_begin(); e != box.edges_end(); ++e)
+        if(CGAL::do_intersect(*e, s))
+          return true;
+    }
+  return false;
+}
+
+// The shop details, read back with ezdxf: the round allowance's reach, the sheet's margin, texts
+// at least the minimum height, none overlapping another or crossing a cut line or an outline.
+void test_marks_allowance_and_margin()
+{
+  section("readable marks, round allowance within 1.005 of itself, margin to the sheet's edge (ezdxf)");
+  Pieces p = cut(to_surface_mesh<Point>(make_icosphere(3)), 0.005);
+  for(auto v : vertices(p.mesh)) // a sphere 300 mm across, in mm
+    p.mesh.point(v) = Point(150 * p.mesh.point(v).x(), 150 * p.mesh.point(v).y(), 150 * p.mesh.point(v).z());
+  for(auto h : halfedges(p.mesh))
+    p.uv[h] = Kernel::Point_2(150 * p.uv[h].x(), 150 * p.uv[h].y());
+  const double allowance = 3, margin = 8;
+  const PMP::Cut_pattern_result r = PMP::write_cut_pattern(
+    "pattern_marks.dxf", p.mesh, p.patch, p.uv,
+    PMP::parameters::sheet_width(600).sheet_height(400).seam_allowance(allowance).sheet_margin(margin).edge_is_constrained_map(p.seam));
+  DA_CHECK_MSG(bool(r), "written: " + r.message);
+  const std::string read = run_reader(dxf_script, "pattern_marks.dxf");
+  DA_CHECK_MSG(!read.empty(), "read_dxf_pattern.py (ezdxf, with its auditor) read the file");
+  if(read.empty())
+    return;
+  const nlohmann::json json = nlohmann::json::parse(read);
+  std::vector<Points> cuts, outlines, lines;
+  for(const auto& c : json["cut_polygons"])
+  {
+    cuts.push_back(points_of(c));
+    cuts.back().push_back(cuts.back().front());
+  }
+  for(const auto& f : json["fold_polylines"])
+    outlines.push_back(points_of(f));
+  lines = cuts;
+  lines.insert(lines.end(), outlines.begin(), outlines.end());
+  DA_CHECK_MSG(cuts.size() == r.number_of_pieces && outlines.size() == r.number_of_pieces,
+               std::to_string(cuts.size()) + " cut lines and " + std::to_string(outlines.size()) + " seam lines for " +
+                 std::to_string(r.number_of_pieces) + " pieces");
+
+  // The allowance: every vertex of a cut line (and the middle of every side) is at least the
+  // allowance and at most 1.005 allowances from the nearest outline.
+  double nearest = 1e300, farthest = 0;
+  for(const Points& cut_line : cuts)
+    for(std::size_t i = 0; i + 1 < cut_line.size(); ++i)
+    {
+      const std::array<double, 2> middle = { { (cut_line[i][0] + cut_line[i + 1][0]) / 2, (cut_line[i][1] + cut_line[i + 1][1]) / 2 } };
+      const double at_vertex = distance_to_polylines(cut_line[i], outlines);
+      farthest = (std::max)(farthest, at_vertex);
+      nearest = (std::min)({ nearest, at_vertex, distance_to_polylines(middle, outlines) });
+    }
+  DA_CHECK_MSG(nearest >= allowance * (1 - 1e-6) && farthest <= 1.005 * allowance * (1 + 1e-6),
+               "the cut lines lie " + std::to_string(nearest) + " to " + std::to_string(farthest) +
+                 " mm from the outlines (allowance 3 mm, bound 3.015 mm)");
+
+  // The margin: every cut line vertex at least `margin` inside its sheet.
+  double closest_to_edge = 1e300;
+  for(const Points& cut_line : cuts)
+    for(const auto& q : cut_line)
+      for(const auto& sheet : json["sheets"])
+        if(q[0] >= sheet["x0"].get<double>() && q[0] <= sheet["x1"].get<double>())
+          closest_to_edge = (std::min)({ closest_to_edge, q[0] - sheet["x0"].get<double>(), sheet["x1"].get<double>() - q[0],
+                                         q[1] - sheet["y0"].get<double>(), sheet["y1"].get<double>() - q[1] });
+  DA_CHECK_MSG(closest_to_edge >= margin * (1 - 1e-6),
+               "the nearest cut line is " + std::to_string(closest_to_edge) + " mm from a sheet's edge (margin 8 mm)");
+
+  // The texts: none under 2 mm (the default), numbers at most 10 mm; no two boxes meet, none
+  // crosses a cut line or an outline.
+  double smallest = 1e300, largest_number = 0;
+  std::vector<CGAL::Polygon_2<Kernel> > boxes;
+  std::size_t crossing = 0;
+  for(const auto& text : json["texts"])
+  {
+    const double h = text["height"];
+    smallest = (std::min)(smallest, h);
+    if(std::isdigit(static_cast<unsigned char>(text["text"].get<std::string>()[0])) &&
+       text["text"].get<std::string>().find("\xC2\xB0") == std::string::npos)
+      largest_number = (std::max)(largest_number, h);
+    boxes.push_back(text_box_of(text));
+    crossing += box_crosses(boxes.back(), lines);
+  }
+  std::size_t overlapping = 0;
+  for(std::size_t i = 0; i < boxes.size(); ++i)
+    for(std::size_t j = i + 1; j < boxes.size(); ++j)
+      overlapping += CGAL::do_overlap(boxes[i].bbox(), boxes[j].bbox()) && polygons_intersect(boxes[i], boxes[j]);
+  DA_CHECK_MSG(smallest >= 2 - 1e-9 && std::abs(r.smallest_text_height - smallest) < 1e-9,
+               "smallest text " + std::to_string(smallest) + " mm (reported " + std::to_string(r.smallest_text_height) +
+                 ", minimum 2 mm)");
+  DA_CHECK_MSG(largest_number <= 10 + 1e-9, "largest piece number " + std::to_string(largest_number) + " mm (at most 10 mm)");
+  DA_CHECK_MSG(r.number_of_crowded_marks == 0, std::to_string(r.number_of_crowded_marks) + " crowded marks, " +
+                                                 std::to_string(r.number_of_leaders) + " with leaders, of " +
+                                                 std::to_string(boxes.size()) + " texts");
+  DA_CHECK_MSG(overlapping == 0 && crossing == 0, std::to_string(overlapping) + " pairs of texts overlap, " +
+                                                    std::to_string(crossing) + " texts cross a cut line or an outline");
+  DA_CHECK_MSG(json["leaders"].size() == r.number_of_leaders,
+               std::to_string(json["leaders"].size()) + " leader lines for " + std::to_string(r.number_of_leaders) + " moved texts");
+  DA_CHECK_MSG(r.sheets_lower_bound >= 1 && r.sheets_lower_bound <= r.number_of_sheets &&
+                 r.full_sheet_utilisation > 0 && r.full_sheet_utilisation <= 1,
+               std::to_string(r.number_of_sheets) + " sheets, at least " + std::to_string(r.sheets_lower_bound) +
+                 " by area, full sheets used " + std::to_string(r.full_sheet_utilisation));
+  check_labels(labels_of(read), r, "DXF with marks");
+}
+
+// Without a sheet, the one sheet holds a long thin piece lying across its box (it was sized by
+// the box's sides, which the turned piece exceeds).
+void test_default_sheet_holds_a_thin_piece()
+{
+  section("the default sheet holds a long thin piece laid diagonally");
+  Mesh strip;
+  std::vector<Mesh::Vertex_index> side_a, side_b;
+  const double length = 1000, width = 5;
+  for(int i = 0; i <= 40; ++i)
+  {
+    const double t = length * i / 40 / std::sqrt(2.);
+    side_a.push_back(strip.add_vertex(Point(t - width / 2 / std::sqrt(2.), t + width / 2 / std::sqrt(2.), 0)));
+    side_b.push_back(strip.add_vertex(Point(t + width / 2 / std::sqrt(2.), t - width / 2 / std::sqrt(2.), 0)));
+  }
+  for(std::size_t i = 0; i + 1 < side_a.size(); ++i)
+  {
+    strip.add_face(side_b[i], side_b[i + 1], side_a[i + 1]);
+    strip.add_face(side_b[i], side_a[i + 1], side_a[i]);
+  }
+  auto patch = strip.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
+  auto uv = strip.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first;
+  for(auto h : halfedges(strip))
+    uv[h] = Kernel::Point_2(strip.point(target(h, strip)).x(), strip.point(target(h, strip)).y());
+  const PMP::Cut_pattern_result r = PMP::write_cut_pattern("thin_piece.svg", strip, patch, uv);
+  DA_CHECK_MSG(bool(r) && r.number_of_sheets == 1,
+               "written on one sheet of " + std::to_string(r.sheet_width) + " mm: " + r.message);
+}
+
 int main(int argc, char* argv[])
 {
   if(argc != 4)
@@ -469,5 +659,7 @@ int main(int argc, char* argv[])
   test_existing_file_is_replaced();
   test_refusals();
   test_fold_lines();
+  test_marks_allowance_and_margin();
+  test_default_sheet_holds_a_thin_piece();
   return exit_code();
 }

@@ -101,8 +101,21 @@ struct Cut_pattern_result
   std::size_t number_of_tabs = 0;
   /// the number of fold lines drawn (mountain and valley), each with its angle written beside it
   std::size_t number_of_mountain_fold_lines = 0, number_of_valley_fold_lines = 0;
+  /// the smallest cap height of a text of the pattern (at least `minimum_text_height`)
+  double smallest_text_height = 0;
+  /// the number of seam codes and fold angles that had to move away from their line, each joined
+  /// to it by a leader line
+  std::size_t number_of_leaders = 0;
+  /// the number of marks that found no room inside their piece clear of the other marks and the
+  /// fold lines (the piece is too small for them at `minimum_text_height`): they overlap something
+  std::size_t number_of_crowded_marks = 0;
   /// the sum of the pieces' cut areas over the area of the sheets used
   double material_utilisation = 0;
+  /// the same over the full sheets, every sheet but the last (with one sheet, `material_utilisation`)
+  double full_sheet_utilisation = 0;
+  /// the fewest sheets the pieces' cut areas could cover: their sum over a sheet's area, rounded
+  /// up (no nesting uses fewer sheets)
+  std::size_t sheets_lower_bound = 0;
   /// one report per piece, in patch order
   std::vector<Cut_pattern_piece_report> pieces;
   /// `true` if `status` is `SUCCESS`

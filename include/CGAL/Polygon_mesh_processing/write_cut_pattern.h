@@ -53,11 +53,16 @@ namespace Polygon_mesh_processing {
  *   along the crease, between the normals: 90 degrees for a cube's edge) is written beside it in
  *   `LABEL`;
  * - `LABEL`: the piece's number (its patch id) in its middle, and on each seam a letter code, the
- *   same on the two pieces that meet there, placed inside each piece along the seam, sized to it;
+ *   same on the two pieces that meet there, placed inside each piece along the seam. No text is
+ *   smaller than `minimum_text_height`; each lies inside its piece, off the fold lines and the
+ *   other texts (a text is taken as a box 1.0 cap height wide per character plus 0.2, and 1.6 cap
+ *   heights tall); a code or angle that finds no room beside its line goes further inside the
+ *   piece, joined to its line by a leader line. Marks that find no room at all (a piece too small
+ *   for them) are counted in `Cut_pattern_result::number_of_crowded_marks`;
  * - `SHEET`: the sheets, side by side, on which the pieces are nested without overlap.
  *
- * Nesting places the pieces, largest first, at the lowest and then leftmost free place of the
- * first sheet where they fit, turned to their minimum-area bounding rectangle or a quarter turn
+ * Nesting keeps the pieces `sheet_margin` off the sheet's edges and places them, largest first, at
+ * the lowest and then leftmost free place of the first sheet where they fit, turned to their minimum-area bounding rectangle or a quarter turn
  * of it; it never mirrors a piece. Pieces are kept at least `piece_spacing` apart (the test is
  * conservative, on a fine grid, so pieces never overlap). Glue tabs have 45-degree ends and go on
  * one of the two pieces of each seam, where they do not overlap the piece itself.
@@ -101,7 +106,9 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  *   \cgalParamNBegin{seam_allowance}
  *     \cgalParamDescription{a uniform margin added around each piece for sewing or gluing, in mesh
- *       units (the exterior offset of CGAL's straight skeleton); `0`: none}
+ *       units: a round offset (the Minkowski sum with a 32-gon circumscribed about the disk of
+ *       this radius, CGAL's `minkowski_sum_2()`), so every point of the cut line is at least this
+ *       and at most 1.005 times this from the outline, sharp corners included; `0`: none}
  *     \cgalParamType{`double`, \f$ \ge 0 \f$}
  *     \cgalParamDefault{`0`}
  *   \cgalParamNEnd
@@ -115,6 +122,18 @@ namespace Polygon_mesh_processing {
  *     \cgalParamDescription{the smallest distance between two nested pieces, in mesh units}
  *     \cgalParamType{`double`, \f$ \ge 0 \f$}
  *     \cgalParamDefault{0.5 % of the sheet's shorter side}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{sheet_margin}
+ *     \cgalParamDescription{the smallest distance between a piece and the sheet's edge, in mesh
+ *       units}
+ *     \cgalParamType{`double`, \f$ \ge 0 \f$}
+ *     \cgalParamDefault{`piece_spacing`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{minimum_text_height}
+ *     \cgalParamDescription{the smallest cap height of a text (piece numbers, seam codes, fold
+ *       angles), in mesh units; piece numbers are at most five times this}
+ *     \cgalParamType{`double`, \f$ > 0 \f$}
+ *     \cgalParamDefault{2 mm, in mesh units (`2 / length_unit_in_millimeters`)}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{fold_angle}
  *     \cgalParamDescription{an edge inside a piece whose two faces' normals differ by more than

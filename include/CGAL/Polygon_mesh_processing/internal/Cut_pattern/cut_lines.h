@@ -4,10 +4,12 @@
 // Where the sheet is cut around a piece: its outline, or the outline grown by a seam allowance
 // (sewing, gluing over), or the outline with glue tabs on its seams (papercraft).
 //
-// - The allowance is the exterior offset of the outline by CGAL's straight skeleton
-//   (create_exterior_skeleton_and_offset_polygons_with_holes_2): a true uniform offset, with mitred
-//   corners that stay within the allowance's distance along the skeleton, unlike a naive
-//   per-vertex push that folds over at concave corners. The outline then becomes the seam line.
+// - The allowance is the Minkowski sum of the outline with a regular polygon circumscribed about
+//   the disk of the allowance (CGAL's minkowski_sum_2, exact): a round offset, every point of the
+//   cut line at least the allowance and at most allowance / cos(pi / 32) (1.005 times it) from the
+//   outline. A mitred offset (the straight skeleton's) reaches arbitrarily far at a sharp corner:
+//   on the teeth of a mesh-edge outline it threw 100 mm spikes from a 3 mm allowance. The outline
+//   then becomes the seam line.
 // - A tab follows its run of the outline at a constant width with 45-degree ends; the run is its
 //   fold line. Each seam gets one tab, on one of its two pieces: the tab is kept only where the
 //   cut line stays a simple polygon (at full width, then at half width), else it is tried on the
@@ -20,8 +22,8 @@
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/piece_marks.h>
 
-#include <CGAL/create_offset_polygons_from_polygon_with_holes_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/minkowski_sum_2.h>
 #include <CGAL/Polygon_2.h>
 
 #include <algorithm>
@@ -34,26 +36,40 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Cut_pattern {
 
-// The outline grown by `allowance` > 0; empty if the straight skeleton gives no polygon.
+// The sides of the regular polygon that approximates the disk of a round allowance.
+constexpr int allowance_disk_sides = 32;
+
+// How far the cut line may reach from the outline, in allowances (the circumscribed polygon's
+// corner radius).
+inline double allowance_reach_factor() { return 1 / std::cos(CGAL_PI / allowance_disk_sides); }
+
+// The outline grown by `allowance` > 0 (round, see above); empty if the sum has no boundary.
 inline Polyline_2d offset_outline(const Polyline_2d& outline, double allowance)
 {
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-  CGAL::Polygon_2<K> polygon;
+  typedef CGAL::Exact_predicates_exact_constructions_kernel K;
+  CGAL::Polygon_2<K> polygon, disk;
   for(const Point_2d& p : outline)
     polygon.push_back(K::Point_2(p[0], p[1]));
-  const auto offsets = CGAL::create_exterior_skeleton_and_offset_polygons_with_holes_2(allowance, polygon);
-  Polyline_2d grown;
-  double largest = 0;
-  for(const auto& offset : offsets)
+  const double corner = allowance * allowance_reach_factor();
+  for(int i = 0; i < allowance_disk_sides; ++i)
   {
-    const double area = std::abs(CGAL::to_double(offset->outer_boundary().area()));
-    if(area <= largest)
-      continue;
-    largest = area;
-    grown.clear();
-    for(const auto& p : offset->outer_boundary().container())
-      grown.push_back({ CGAL::to_double(p.x()), CGAL::to_double(p.y()) });
+    const double angle = 2 * CGAL_PI * (i + 0.5) / allowance_disk_sides;
+    disk.push_back(K::Point_2(corner * std::cos(angle), corner * std::sin(angle)));
   }
+  if(polygon.size() < 3 || !polygon.is_simple())
+    return Polyline_2d();
+  if(polygon.is_clockwise_oriented())
+    polygon.reverse_orientation();
+  const CGAL::Polygon_with_holes_2<K> sum = CGAL::minkowski_sum_2(polygon, disk);
+  Polyline_2d grown;
+  for(const auto& p : sum.outer_boundary().container())
+  {
+    const Point_2d q = { CGAL::to_double(p.x()), CGAL::to_double(p.y()) };
+    if(grown.empty() || q != grown.back())
+      grown.push_back(q);
+  }
+  while(grown.size() > 1 && grown.front() == grown.back())
+    grown.pop_back();
   if(signed_area(grown) < 0)
     std::reverse(grown.begin(), grown.end());
   return grown;

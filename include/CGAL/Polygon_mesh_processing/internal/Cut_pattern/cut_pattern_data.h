@@ -42,6 +42,7 @@ struct Pattern_piece
   // surface: a mountain fold is convex there, a valley fold concave.
   std::vector<Polyline_2d> mountain_folds, valley_folds;
   std::vector<Pattern_text> labels;    // the piece number first, then the seam marks, then the fold angles
+  std::vector<Polyline_2d> leaders;    // open: from a seam or fold to its mark, where the mark had to move away
   double area_3d = 0;             // area of the 3D piece
   double outline_area = 0;        // area of the flat outline (without allowance and tabs)
 };

@@ -115,7 +115,7 @@ struct Dxf_drawing
 {
   int insunits = 0, measurement = 1; // $INSUNITS code, $MEASUREMENT (0 imperial, 1 metric)
   double millimetre = 1;             // in the file's unit: the fold dashes are a few mm long
-  std::vector<Polyline_2d> cut_lines, fold_lines, mountain_folds, valley_folds;
+  std::vector<Polyline_2d> cut_lines, fold_lines, mountain_folds, valley_folds, leaders;
   std::vector<Dxf_text> texts;
   double x_min = 0, y_min = 0, x_max = 0, y_max = 0;
   bool has_extent = false;
@@ -181,7 +181,8 @@ inline std::string add_piece(const Pattern& pattern, std::size_t i, Dxf_drawing&
   const std::pair<const std::vector<Polyline_2d>*, std::vector<Polyline_2d>*> kinds[] = {
     { &piece.fold_lines, &drawing.fold_lines },
     { &piece.mountain_folds, &drawing.mountain_folds },
-    { &piece.valley_folds, &drawing.valley_folds }
+    { &piece.valley_folds, &drawing.valley_folds },
+    { &piece.leaders, &drawing.leaders }
   };
   for(const auto& kind : kinds)
     for(const Polyline_2d& fold : *kind.first)
@@ -346,6 +347,8 @@ inline void write_entities(DL_Dxf& dxf, Dxf_text_writer& dw, const Pattern& patt
     polyline(line, "MOUNTAIN", continuous_linetype);
   for(const Polyline_2d& line : drawing.valley_folds)
     polyline(line, "VALLEY", continuous_linetype);
+  for(const Polyline_2d& line : drawing.leaders)
+    polyline(line, "LABEL", 0);
   // Horizontal alignment 1 (centre) and vertical 2 (middle): the alignment point, which then
   // places the text, is the centre of the text. dxflib takes the angle in radians.
   for(const Dxf_text& text : drawing.texts)

@@ -13,14 +13,19 @@
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/fold_marks.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/mark_placement.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_options.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/piece_marks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/sheet_nesting.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/flat_polygon.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -99,18 +104,40 @@ inline bool make_pattern_piece(const Flat_piece& piece, const std::vector<Seam_r
       if(tab_width[r] > 0)
         out.fold_lines.push_back(run_polyline(piece.outline, runs[r]));
   }
-  out.labels.push_back(piece_number_label(piece.outline, piece.patch));
-  for(const Seam_run& run : runs)
-    out.labels.push_back(seam_mark_label(piece.outline, run, out.labels.front().height));
-  for(const Fold_line& line : fold_lines_of(piece))
-  {
+  const std::vector<Fold_line> folds = fold_lines_of(piece);
+  for(const Fold_line& line : folds)
     (line.mountain ? out.mountain_folds : out.valley_folds).push_back(line.points);
-    out.labels.push_back(fold_angle_label(line, out.labels.front().height));
-  }
+  result.number_of_crowded_marks += place_marks(piece, runs, folds, options.minimum_text_height, out);
+  result.number_of_leaders += out.leaders.size();
   return true;
 }
 
-// The sheet: the given size, or one square sheet that holds everything.
+inline Polyline_2d convex_hull(const Polyline_2d& polygon)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  std::vector<K::Point_2> points, hull;
+  for(const Point_2d& p : polygon)
+    points.push_back(K::Point_2(p[0], p[1]));
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  Polyline_2d result;
+  for(const K::Point_2& p : hull)
+    result.push_back({ p.x(), p.y() });
+  return result;
+}
+
+// The largest distance between two points of `polygon`: no side of a rectangle that holds it, in
+// any orientation, is longer.
+inline double diameter(const Polyline_2d& polygon)
+{
+  double largest = 0;
+  for(std::size_t i = 0; i < polygon.size(); ++i)
+    for(std::size_t j = i + 1; j < polygon.size(); ++j)
+      largest = (std::max)(largest, distance(polygon[i], polygon[j]));
+  return largest;
+}
+
+// The sheet: the given size, or one square sheet that holds everything (its side at least the
+// longest piece's diameter, so that a long thin piece fits in any orientation).
 inline void choose_sheet(const Pattern& pattern, const Pattern_options& options, double& width, double& height)
 {
   width = options.sheet_width;
@@ -121,36 +148,33 @@ inline void choose_sheet(const Pattern& pattern, const Pattern_options& options,
   for(const Pattern_piece& piece : pattern.pieces)
   {
     total_area += std::abs(signed_area(piece.cut_line));
-    double x0 = piece.cut_line[0][0], x1 = x0, y0 = piece.cut_line[0][1], y1 = y0;
-    for(const Point_2d& p : piece.cut_line)
-    {
-      x0 = (std::min)(x0, p[0]);
-      x1 = (std::max)(x1, p[0]);
-      y0 = (std::min)(y0, p[1]);
-      y1 = (std::max)(y1, p[1]);
-    }
-    largest_extent = (std::max)({ largest_extent, x1 - x0, y1 - y0 });
+    largest_extent = (std::max)(largest_extent, diameter(convex_hull(piece.cut_line)));
   }
-  width = height = (std::max)(1.05 * largest_extent + 2 * options.piece_spacing, 2.5 * std::sqrt(total_area));
+  width = height = (std::max)(1.05 * largest_extent + 2 * options.piece_spacing, 2.5 * std::sqrt(total_area)) +
+                   2 * options.sheet_margin;
 }
 
-// Moves every part of each piece where the nesting put its cut line, and reports the pieces.
-inline void place_pieces(const Nesting_result& nesting, const std::vector<std::vector<double> >& tab_width,
-                         Pattern& pattern, Cut_pattern_result& result)
+// Moves every part of each piece where the nesting put its cut line (inside the sheet's margin),
+// and reports the pieces.
+inline void place_pieces(const Nesting_result& nesting, double margin,
+                         const std::vector<std::vector<double> >& tab_width, Pattern& pattern,
+                         Cut_pattern_result& result)
 {
   result.pieces.clear();
   for(std::size_t k = 0; k < pattern.pieces.size(); ++k)
   {
     Pattern_piece& piece = pattern.pieces[k];
     const double rotation = nesting.rotation[k];
-    const Point_2d& shift = nesting.translation[k];
+    const Point_2d shift = { nesting.translation[k][0] + margin, nesting.translation[k][1] + margin };
     piece.sheet = nesting.sheet[k];
     piece.cut_line = place(piece.cut_line, rotation, shift);
-    for(std::vector<Polyline_2d>* lines : { &piece.fold_lines, &piece.mountain_folds, &piece.valley_folds })
+    for(std::vector<Polyline_2d>* lines : { &piece.fold_lines, &piece.mountain_folds, &piece.valley_folds, &piece.leaders })
       for(Polyline_2d& fold : *lines)
         fold = place(fold, rotation, shift);
     for(Pattern_text& label : piece.labels)
     {
+      if(result.smallest_text_height == 0 || label.height < result.smallest_text_height)
+        result.smallest_text_height = label.height;
       label.position = place(Polyline_2d(1, label.position), rotation, shift).front();
       label.angle = upright(label.angle + rotation);
     }
@@ -169,6 +193,25 @@ inline void place_pieces(const Nesting_result& nesting, const std::vector<std::v
     result.number_of_valley_fold_lines += report.number_of_valley_fold_lines;
     result.pieces.push_back(report);
   }
+}
+
+// The material figures: the utilisation of all sheets and of the full ones (all but the last),
+// and the fewest sheets the pieces' area could fit on.
+inline void report_material(const Pattern& pattern, Cut_pattern_result& result)
+{
+  const double sheet_area = pattern.sheet_width * pattern.sheet_height;
+  double total_area = 0, area_on_full_sheets = 0;
+  for(const Cut_pattern_piece_report& piece : result.pieces)
+  {
+    total_area += piece.cut_area;
+    if(piece.sheet + 1 < pattern.number_of_sheets)
+      area_on_full_sheets += piece.cut_area;
+  }
+  const double sheets = double(pattern.number_of_sheets);
+  result.material_utilisation = total_area / (sheets * sheet_area);
+  result.full_sheet_utilisation = pattern.number_of_sheets > 1 ? area_on_full_sheets / ((sheets - 1) * sheet_area)
+                                                                : result.material_utilisation;
+  result.sheets_lower_bound = static_cast<std::size_t>((std::max)(1., std::ceil(total_area / sheet_area - 1e-9)));
 }
 
 // Fills `pattern` (placed) and the counts of `result`.
@@ -192,13 +235,14 @@ inline bool assemble_pattern(const std::vector<Flat_piece>& pieces, const Patter
   double width = 0, height = 0;
   choose_sheet(pattern, options, width, height);
   std::vector<Polyline_2d> cut_lines;
-  double total_area = 0;
   for(const Pattern_piece& piece : pattern.pieces)
-  {
     cut_lines.push_back(piece.cut_line);
-    total_area += std::abs(signed_area(piece.cut_line));
-  }
-  const Nesting_result nesting = nest_on_sheets(cut_lines, width, height, options.piece_spacing);
+  const double margin = options.sheet_margin;
+  if(!(width > 2 * margin && height > 2 * margin))
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
+                  "the sheet's margin (" + length_text(margin, options.unit) + ") leaves no room on a " +
+                    length_text(width, options.unit) + " x " + length_text(height, options.unit) + " sheet");
+  const Nesting_result nesting = nest_on_sheets(cut_lines, width - 2 * margin, height - 2 * margin, options.piece_spacing);
   if(nesting.outcome == Nesting_result::Outcome::INVALID_INPUT)
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
                   "the sheet (" + length_text(width, options.unit) + " x " + length_text(height, options.unit) +
@@ -210,20 +254,21 @@ inline bool assemble_pattern(const std::vector<Flat_piece>& pieces, const Patter
                     length_text(nesting.too_large_width, options.unit) + " x " +
                     length_text(nesting.too_large_height, options.unit) +
                     ", with its allowance or tabs) does not fit on a " + length_text(width, options.unit) + " x " +
-                    length_text(height, options.unit) + " sheet");
+                    length_text(height, options.unit) + " sheet within its margin of " +
+                    length_text(margin, options.unit));
 
   pattern.sheet_width = width;
   pattern.sheet_height = height;
   pattern.number_of_sheets = nesting.number_of_sheets;
   pattern.sheet_gap = 0.05 * width;
   pattern.unit = options.unit;
-  place_pieces(nesting, tab_width, pattern, result);
+  place_pieces(nesting, margin, tab_width, pattern, result);
   result.number_of_pieces = pattern.pieces.size();
   result.number_of_sheets = pattern.number_of_sheets;
   result.sheet_width = width;
   result.sheet_height = height;
   result.unit = options.unit;
-  result.material_utilisation = total_area / (double(pattern.number_of_sheets) * width * height);
+  report_material(pattern, result);
   return true;
 }
 

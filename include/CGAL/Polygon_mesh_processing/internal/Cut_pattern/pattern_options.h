@@ -40,7 +40,15 @@ struct Pattern_parameters
   double seam_allowance = 0;
   double glue_tab_width = 0;
   double piece_spacing = -1; // not given: 0.5 % of the sheet's shorter side
+  double sheet_margin = -1;  // not given: the spacing
+  double minimum_text_height = -1; // not given: 2 mm
 };
+
+// The length of one unit of the pattern ("mm", "cm", "m" or "in") in millimetres.
+inline double millimeters_per_unit(const std::string& unit)
+{
+  return unit == "cm" ? 10. : unit == "m" ? 1000. : unit == "in" ? 25.4 : 1.;
+}
 
 // In the pattern's unit, as the pattern is made.
 struct Pattern_options
@@ -50,6 +58,8 @@ struct Pattern_options
   double seam_allowance = 0;
   double glue_tab_width = 0;
   double piece_spacing = 0;
+  double sheet_margin = 0;        // no piece nearer the sheet's edge
+  double minimum_text_height = 0; // no text smaller (cap height)
 };
 
 template <typename NamedParameters>
@@ -65,11 +75,14 @@ Pattern_parameters pattern_parameters(const NamedParameters& np)
   p.seam_allowance = choose_parameter(get_parameter(np, np_tags::seam_allowance), p.seam_allowance);
   p.glue_tab_width = choose_parameter(get_parameter(np, np_tags::glue_tab_width), p.glue_tab_width);
   p.piece_spacing = choose_parameter(get_parameter(np, np_tags::piece_spacing), p.piece_spacing);
+  p.sheet_margin = choose_parameter(get_parameter(np, np_tags::sheet_margin), p.sheet_margin);
+  p.minimum_text_height = choose_parameter(get_parameter(np, np_tags::minimum_text_height), p.minimum_text_height);
   return p;
 }
 
 // Why the sizes are out of range ("" if they are not): `where` says in which units.
-inline std::string invalid_size(const Pattern_options& o, double spacing, const std::string& where)
+inline std::string invalid_size(const Pattern_options& o, double spacing, double margin, double text,
+                                const std::string& where)
 {
   auto finite = [](double x) { return std::isfinite(x); };
   if(!(o.sheet_width >= 0) || !(o.sheet_height >= 0) || !finite(o.sheet_width) || !finite(o.sheet_height) ||
@@ -82,6 +95,10 @@ inline std::string invalid_size(const Pattern_options& o, double spacing, const 
     return "named parameter glue_tab_width must be >= 0 and finite " + where;
   if(spacing != -1. && (!(spacing >= 0) || !finite(spacing)))
     return "named parameter piece_spacing must be >= 0 and finite " + where;
+  if(margin != -1. && (!(margin >= 0) || !finite(margin)))
+    return "named parameter sheet_margin must be >= 0 and finite " + where;
+  if(text != -1. && (!(text > 0) || !finite(text)))
+    return "named parameter minimum_text_height must be > 0 and finite " + where;
   return "";
 }
 
@@ -108,7 +125,7 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
   given.sheet_height = p.sheet_height;
   given.seam_allowance = p.seam_allowance;
   given.glue_tab_width = p.glue_tab_width;
-  std::string invalid = invalid_size(given, p.piece_spacing, "(in mesh units)");
+  std::string invalid = invalid_size(given, p.piece_spacing, p.sheet_margin, p.minimum_text_height, "(in mesh units)");
   if(invalid.empty() && p.seam_allowance > 0 && p.glue_tab_width > 0)
     invalid = "a seam allowance and glue tabs exclude each other: give one of seam_allowance, glue_tab_width";
   if(!invalid.empty())
@@ -135,14 +152,20 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
   options.seam_allowance = scale * p.seam_allowance;
   options.glue_tab_width = scale * p.glue_tab_width;
   const double spacing = p.piece_spacing >= 0 ? scale * p.piece_spacing : -1.;
-  invalid = invalid_size(options, spacing, "once converted to " + options.unit + " (length_unit_in_millimeters)");
+  const double margin = p.sheet_margin >= 0 ? scale * p.sheet_margin : -1.;
+  const double text = p.minimum_text_height > 0 ? scale * p.minimum_text_height : -1.;
+  invalid = invalid_size(options, spacing, margin, text,
+                         "once converted to " + options.unit + " (length_unit_in_millimeters)");
   if(!invalid.empty())
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
   options.piece_spacing = spacing >= 0 ? spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
+  options.sheet_margin = margin >= 0 ? margin : options.piece_spacing;
+  options.minimum_text_height = text > 0 ? text : 2. / millimeters_per_unit(options.unit);
   return true;
 }
 
-// Without a sheet nor a spacing given, the spacing is 0.5 % of the square root of the pieces' area.
+// Without a sheet nor a spacing given, the spacing is 0.5 % of the square root of the pieces' area
+// (and so is the margin, unless given).
 inline void default_spacing_without_sheet(const Pattern_parameters& p, const std::vector<Flat_piece>& pieces,
                                           Pattern_options& options)
 {
@@ -152,6 +175,8 @@ inline void default_spacing_without_sheet(const Pattern_parameters& p, const std
   for(const Flat_piece& piece : pieces)
     area += std::abs(signed_area(piece.outline));
   options.piece_spacing = 0.005 * std::sqrt(area);
+  if(p.sheet_margin < 0)
+    options.sheet_margin = options.piece_spacing;
 }
 
 } // namespace Cut_pattern

@@ -118,7 +118,7 @@ void write_fold_layer(std::ostringstream& svg, const Pattern& pattern, const Svg
   svg << "</g>\n";
 }
 
-inline void write_label_layer(std::ostringstream& svg, const Pattern& pattern, const Svg_frame& frame)
+inline void write_label_layer(std::ostringstream& svg, const Pattern& pattern, const Svg_frame& frame, double line)
 {
   open_layer(svg, "LABEL", "fill=\"#000000\" font-family=\"sans-serif\" text-anchor=\"middle\" dominant-baseline=\"central\"");
   for(const Pattern_piece& piece : pattern.pieces)
@@ -132,6 +132,15 @@ inline void write_label_layer(std::ostringstream& svg, const Pattern& pattern, c
       if(label.angle != 0)
         svg << " transform=\"rotate(" << -label.angle * 180 / CGAL_PI << ' ' << x << ' ' << y << ")\"";
       svg << ">" << xml_escaped(label.text) << "</text>\n";
+    }
+  // The leaders from a seam or fold to its mark, where the mark had to move away.
+  for(const Pattern_piece& piece : pattern.pieces)
+    for(const Polyline_2d& leader : piece.leaders)
+    {
+      svg << "  <polyline fill=\"none\" stroke=\"#000000\" stroke-width=\"" << svg_number(line / 3) << "\" points=\"";
+      for(std::size_t i = 0; i < leader.size(); ++i)
+        svg << (i == 0 ? "" : " ") << frame.point(piece, leader[i]);
+      svg << "\"/>\n";
     }
   svg << "</g>\n";
 }
@@ -168,7 +177,7 @@ inline bool write_pattern_svg(const Pattern& pattern, const std::string& filenam
   write_fold_layer(svg, pattern, frame, "VALLEY",
                    "stroke=\"#008040\" " + fold_width + "stroke-dasharray=\"" + svg_number(4 * line) + ',' + svg_number(2 * line) + "\"",
                    [](const Pattern_piece& p) -> const std::vector<Polyline_2d>& { return p.valley_folds; });
-  write_label_layer(svg, pattern, frame);
+  write_label_layer(svg, pattern, frame, line);
   svg << "</svg>\n";
   if(!frame.finite)
   {
