@@ -125,6 +125,15 @@ if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
   set_tests_properties(cli_pattern_dxf PROPERTIES PASS_REGULAR_EXPRESSION
                        "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 1\\.2 x 0\\.8 m[^\n]*\nWrote [^\n]*cli_pattern_dxf\\.off\nWrote [^\n]*cli_pattern\\.dxf\n")
 endif()
+# The two sides of every seam are the same line: on the merged cow (its pieces have cuts and slits
+# inside them, which split the runs along them) both sides of each seam have the same length
+# within hundredths of a millimetre; the texts are at least 2 mm.
+add_test(NAME cli_pattern_seams_mate COMMAND ${cli} --quiet --merge --pattern cli_cow.svg --size 300 --sheet 600x400
+                                            --allowance 3 "${meshes}/cow.off" cli_cow.off
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_pattern_seams_mate PROPERTIES PASS_REGULAR_EXPRESSION
+                     "Pattern: [0-9]+ pieces [^\n]*sides of a seam within 0\\.0[0-9]* mm of the same length, texts >= 2 mm")
+
 # A sheet smaller than a piece is found once the pieces are known, after the whole computation:
 # the error names the piece, and no output is left, not even the mesh (all are written at the end).
 set(small_sheet_outputs "${CMAKE_CURRENT_BINARY_DIR}/cli_pattern_small.off,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.svg,${CMAKE_CURRENT_BINARY_DIR}/small_sheet_pieces.obj,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.json")

@@ -303,7 +303,7 @@ struct Options
   std::string patches, pieces; // files of the flat pieces, if asked for
   std::string pattern, unit = "mm", sheet; // the cut pattern, if asked for
   double allowance = 0, tab_width = 0, spacing = -1;
-  double margin = -1, text_height = -1; // -1: the library's defaults
+  double margin = -1, text_height = -1, tolerance = -1; // -1: the library's defaults
   double size = 0;                      // --size: the model's largest extent in the pattern; 0: true size
   bool tabs = false;
   double sheet_width = 0, sheet_height = 0;
@@ -347,6 +347,7 @@ po::options_description visible_options(Options& o)
     ("tabs", po::bool_switch(&o.tabs), "glue tabs on one side of each seam (papercraft), --tab-width wide")
     ("tab-width", po::value(&o.tab_width), "width of the glue tabs; default: 1.5 % of the sheet's shorter side [glue_tab_width]")
     ("spacing", po::value(&o.spacing), "smallest distance between nested pieces; default: 0.5 % of the sheet's shorter side [piece_spacing]")
+    ("tolerance", po::value(&o.tolerance), "how far the simplified cut lines may leave the pieces' outlines (each seam simplified once for both its pieces); 0: not simplified; default: 0.2 mm [cut_line_tolerance]")
     ("margin", po::value(&o.margin), "smallest distance between a piece and the sheet's edge; default: the spacing [sheet_margin]")
     ("text-height", po::value(&o.text_height), "smallest cap height of the pattern's texts; default: 2 mm [minimum_text_height]")
     ("size", po::value(&o.size), "scale the pattern so that the model's largest bounding-box side is this long, in --unit; the lengths above are then in the scaled model's --unit too; default: true size")
@@ -430,6 +431,8 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--tabs and --allowance exclude each other");
   if(given(vm, "spacing") && (!(o.spacing >= 0) || !std::isfinite(o.spacing)))
     throw std::invalid_argument("--spacing must be >= 0");
+  if(given(vm, "tolerance") && (!(o.tolerance >= 0) || !std::isfinite(o.tolerance)))
+    throw std::invalid_argument("--tolerance must be >= 0");
   if(given(vm, "margin") && (!(o.margin >= 0) || !std::isfinite(o.margin)))
     throw std::invalid_argument("--margin must be >= 0");
   if(given(vm, "text-height") && (!(o.text_height > 0) || !std::isfinite(o.text_height)))
@@ -894,15 +897,18 @@ PMP::Cut_pattern_result write_pattern(const fs::path& file, const Pieces& pieces
   const auto seam = mesh->property_map<Mesh::Edge_index, bool>("e:seam").first;
   const auto uv = mesh->property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   // The library's defaults where an option is not given: a parameter given as -1 is refused.
-  const double spacing = o.spacing, margin = o.margin, text_height = o.text_height;
+  const double spacing = o.spacing, margin = o.margin, text_height = o.text_height, tolerance = o.tolerance;
   auto np = PMP::parameters::length_unit_in_millimeters(unit_in_mm).sheet_width(o.sheet_width).sheet_height(o.sheet_height)
               .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(seam)
-              .fold_angle(o.fold_angle);
+              .fold_angle(o.fold_angle).maximum_edge_strain(o.max_strain);
   auto write = [&](const auto& parameters) {
     return PMP::write_cut_pattern(file.string(), *mesh, patch, uv, parameters);
   };
+  auto with_tolerance = [&](const auto& parameters) {
+    return tolerance >= 0 ? write(parameters.cut_line_tolerance(tolerance)) : write(parameters);
+  };
   auto with_text = [&](const auto& parameters) {
-    return text_height > 0 ? write(parameters.minimum_text_height(text_height)) : write(parameters);
+    return text_height > 0 ? with_tolerance(parameters.minimum_text_height(text_height)) : with_tolerance(parameters);
   };
   auto with_margin = [&](const auto& parameters) {
     return margin >= 0 ? with_text(parameters.sheet_margin(margin)) : with_text(parameters);
@@ -1013,11 +1019,13 @@ std::string summary_text(const Results& r)
     const PMP::Cut_pattern_result& w = r.pattern;
     text += format("Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s (at least %zu by area), material used "
                    "%.1f%% (full sheets %.1f%%), %zu seam marks, %zu tabs, %zu mountain and %zu valley fold lines, "
-                   "texts >= %.3g %s (%zu moved with a leader, %zu crowded), in %.2f s\n",
+                   "sides of a seam within %.3g %s of the same length, texts >= %.3g %s (%zu moved with a leader, %zu crowded), "
+                   "in %.2f s\n",
                    w.number_of_pieces, w.number_of_sheets, w.sheet_width, w.sheet_height, w.unit.c_str(),
                    w.sheets_lower_bound, 100 * w.material_utilisation, 100 * w.full_sheet_utilisation,
                    w.number_of_seam_marks, w.number_of_tabs, w.number_of_mountain_fold_lines,
-                   w.number_of_valley_fold_lines, w.smallest_text_height, w.unit.c_str(), w.number_of_leaders,
+                   w.number_of_valley_fold_lines, w.longest_mate_mismatch, w.unit.c_str(), w.smallest_text_height,
+                   w.unit.c_str(), w.number_of_leaders,
                    w.number_of_crowded_marks, r.pattern_seconds);
   }
   for(const fs::path& file : r.written)
@@ -1148,6 +1156,7 @@ std::string summary_json(const Results& r)
                           { "sheets_lower_bound", w.sheets_lower_bound },
                           { "material_utilisation", number(w.material_utilisation) },
                           { "full_sheet_utilisation", number(w.full_sheet_utilisation) },
+                          { "longest_mate_mismatch", number(w.longest_mate_mismatch) },
                           { "smallest_text_height", number(w.smallest_text_height) },
                           { "leaders", w.number_of_leaders },
                           { "crowded_marks", w.number_of_crowded_marks },

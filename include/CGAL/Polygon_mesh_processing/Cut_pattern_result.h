@@ -101,6 +101,9 @@ struct Cut_pattern_result
   std::size_t number_of_tabs = 0;
   /// the number of fold lines drawn (mountain and valley), each with its angle written beside it
   std::size_t number_of_mountain_fold_lines = 0, number_of_valley_fold_lines = 0;
+  /// the largest difference in length between the two sides of a seam, the edges a person joins
+  /// (both are the same mesh vertices: they differ by the strain of the flattening)
+  double longest_mate_mismatch = 0;
   /// the smallest cap height of a text of the pattern (at least `minimum_text_height`)
   double smallest_text_height = 0;
   /// the number of seam codes and fold angles that had to move away from their line, each joined

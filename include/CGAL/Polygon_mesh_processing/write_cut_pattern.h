@@ -123,6 +123,21 @@ namespace Polygon_mesh_processing {
  *     \cgalParamType{`double`, \f$ \ge 0 \f$}
  *     \cgalParamDefault{0.5 % of the sheet's shorter side}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{cut_line_tolerance}
+ *     \cgalParamDescription{how far the cut lines may leave the pieces' outlines, in mesh units:
+ *       each seam and each stretch of the mesh's border is simplified within it (Douglas-Peucker),
+ *       the two sides of a seam keeping the same mesh vertices, so that they are the same line
+ *       (of the same length up to the flattening's strain); never farther than
+ *       `maximum_edge_strain` times the chord that replaces the outline; `0`: the outlines as they are}
+ *     \cgalParamType{`double`, \f$ \ge 0 \f$}
+ *     \cgalParamDefault{0.2 mm, in mesh units (`0.2 / length_unit_in_millimeters`)}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{maximum_edge_strain}
+ *     \cgalParamDescription{the strain budget of the pieces (as given to
+ *       `unfold_developable_patches()`): bounds the simplification of the cut lines}
+ *     \cgalParamType{`double`, in (0, 1)}
+ *     \cgalParamDefault{`0.005`}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{sheet_margin}
  *     \cgalParamDescription{the smallest distance between a piece and the sheet's edge, in mesh
  *       units}

@@ -16,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/mark_placement.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_options.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/piece_marks.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/seam_simplification.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/sheet_nesting.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/flat_polygon.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
@@ -215,17 +216,19 @@ inline void report_material(const Pattern& pattern, Cut_pattern_result& result)
 }
 
 // Fills `pattern` (placed) and the counts of `result`.
-inline bool assemble_pattern(const std::vector<Flat_piece>& pieces, const Pattern_options& options,
+inline bool assemble_pattern(const std::vector<Flat_piece>& given_pieces, const Pattern_options& options,
                              Pattern& pattern, Cut_pattern_result& result)
 {
-  for(const Flat_piece& piece : pieces)
+  for(const Flat_piece& piece : given_pieces)
     if(!is_simple_polygon(piece.outline))
       return refuse(result, Cut_pattern_status::INVALID_PIECE,
                     "the flat outline of patch " + std::to_string(piece.patch) + " is not a simple polygon");
 
   std::size_t number_of_marks = 0;
-  const std::vector<std::vector<Seam_run> > runs = find_seam_runs(pieces, number_of_marks);
+  std::vector<std::vector<Seam_run> > runs = find_seam_runs(given_pieces, number_of_marks);
   result.number_of_seam_marks = number_of_marks;
+  std::vector<Flat_piece> pieces = given_pieces;
+  result.longest_mate_mismatch = simplify_seams(pieces, runs, options.cut_line_tolerance, options.maximum_edge_strain);
   const std::vector<std::vector<double> > tab_width = choose_tabs(pieces, runs, number_of_marks, options.glue_tab_width);
   pattern.pieces.assign(pieces.size(), Pattern_piece());
   for(std::size_t k = 0; k < pieces.size(); ++k)

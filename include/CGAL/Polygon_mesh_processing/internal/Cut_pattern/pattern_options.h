@@ -42,6 +42,8 @@ struct Pattern_parameters
   double piece_spacing = -1; // not given: 0.5 % of the sheet's shorter side
   double sheet_margin = -1;  // not given: the spacing
   double minimum_text_height = -1; // not given: 2 mm
+  double cut_line_tolerance = -1;  // not given: 0.2 mm
+  double maximum_edge_strain = 0.005; // the strain budget: bounds the simplification per chord
 };
 
 // The length of one unit of the pattern ("mm", "cm", "m" or "in") in millimetres.
@@ -60,6 +62,8 @@ struct Pattern_options
   double piece_spacing = 0;
   double sheet_margin = 0;        // no piece nearer the sheet's edge
   double minimum_text_height = 0; // no text smaller (cap height)
+  double cut_line_tolerance = 0;  // the simplified cut lines stay this close to the outlines
+  double maximum_edge_strain = 0.005; // and this close, relative to the chord that replaces them
 };
 
 template <typename NamedParameters>
@@ -77,12 +81,14 @@ Pattern_parameters pattern_parameters(const NamedParameters& np)
   p.piece_spacing = choose_parameter(get_parameter(np, np_tags::piece_spacing), p.piece_spacing);
   p.sheet_margin = choose_parameter(get_parameter(np, np_tags::sheet_margin), p.sheet_margin);
   p.minimum_text_height = choose_parameter(get_parameter(np, np_tags::minimum_text_height), p.minimum_text_height);
+  p.cut_line_tolerance = choose_parameter(get_parameter(np, np_tags::cut_line_tolerance), p.cut_line_tolerance);
+  p.maximum_edge_strain = choose_parameter(get_parameter(np, np_tags::maximum_edge_strain), p.maximum_edge_strain);
   return p;
 }
 
 // Why the sizes are out of range ("" if they are not): `where` says in which units.
 inline std::string invalid_size(const Pattern_options& o, double spacing, double margin, double text,
-                                const std::string& where)
+                                double tolerance, const std::string& where)
 {
   auto finite = [](double x) { return std::isfinite(x); };
   if(!(o.sheet_width >= 0) || !(o.sheet_height >= 0) || !finite(o.sheet_width) || !finite(o.sheet_height) ||
@@ -99,6 +105,8 @@ inline std::string invalid_size(const Pattern_options& o, double spacing, double
     return "named parameter sheet_margin must be >= 0 and finite " + where;
   if(text != -1. && (!(text > 0) || !finite(text)))
     return "named parameter minimum_text_height must be > 0 and finite " + where;
+  if(tolerance != -1. && (!(tolerance >= 0) || !finite(tolerance)))
+    return "named parameter cut_line_tolerance must be >= 0 and finite " + where;
   return "";
 }
 
@@ -117,6 +125,10 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
   else
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
                   "the cut pattern's file name must end in .svg or .dxf, got \"" + filename + "\"");
+  if(!(p.maximum_edge_strain > 0 && p.maximum_edge_strain < 1))
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
+                  "named parameter maximum_edge_strain must be in (0, 1), got " + std::to_string(p.maximum_edge_strain));
+  options.maximum_edge_strain = p.maximum_edge_strain;
   if(!(p.unit_in_mm > 0) || !std::isfinite(p.unit_in_mm))
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
                   "named parameter length_unit_in_millimeters must be > 0 and finite");
@@ -125,7 +137,8 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
   given.sheet_height = p.sheet_height;
   given.seam_allowance = p.seam_allowance;
   given.glue_tab_width = p.glue_tab_width;
-  std::string invalid = invalid_size(given, p.piece_spacing, p.sheet_margin, p.minimum_text_height, "(in mesh units)");
+  std::string invalid = invalid_size(given, p.piece_spacing, p.sheet_margin, p.minimum_text_height,
+                                     p.cut_line_tolerance, "(in mesh units)");
   if(invalid.empty() && p.seam_allowance > 0 && p.glue_tab_width > 0)
     invalid = "a seam allowance and glue tabs exclude each other: give one of seam_allowance, glue_tab_width";
   if(!invalid.empty())
@@ -154,13 +167,15 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
   const double spacing = p.piece_spacing >= 0 ? scale * p.piece_spacing : -1.;
   const double margin = p.sheet_margin >= 0 ? scale * p.sheet_margin : -1.;
   const double text = p.minimum_text_height > 0 ? scale * p.minimum_text_height : -1.;
-  invalid = invalid_size(options, spacing, margin, text,
+  const double tolerance = p.cut_line_tolerance >= 0 ? scale * p.cut_line_tolerance : -1.;
+  invalid = invalid_size(options, spacing, margin, text, tolerance,
                          "once converted to " + options.unit + " (length_unit_in_millimeters)");
   if(!invalid.empty())
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
   options.piece_spacing = spacing >= 0 ? spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
   options.sheet_margin = margin >= 0 ? margin : options.piece_spacing;
   options.minimum_text_height = text > 0 ? text : 2. / millimeters_per_unit(options.unit);
+  options.cut_line_tolerance = tolerance >= 0 ? tolerance : 0.2 / millimeters_per_unit(options.unit);
   return true;
 }
 

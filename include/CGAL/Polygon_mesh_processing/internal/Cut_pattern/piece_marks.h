@@ -7,7 +7,7 @@
 // A seam is marked once per run of outline sides shared with one neighbour, not once per mesh edge
 // (a run has tens of edges). The two sides of a seam are paired through the mesh edges they come
 // from: the first piece that meets a run gives it a new code, the other piece finds the code on
-// its edges. Text is sized to what it labels: the number to the piece, a seam code to its run.
+// its edges. Text is sized to what it labels (mark_placement.h bounds the sizes and places it).
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PIECE_MARKS_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PIECE_MARKS_H
@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -48,10 +49,46 @@ inline std::string seam_code(std::size_t mark)
 
 inline double distance(const Point_2d& a, const Point_2d& b) { return std::hypot(b[0] - a[0], b[1] - a[1]); }
 
-// The runs of every piece, with their codes.
+// The runs of every piece, with their codes. The two sides of a seam are the same mesh edges in
+// two outlines (or twice in one, along a cut inside a piece), in opposite orders. A run ends where
+// its neighbour changes, and also where the other side's sides stop following each other: where
+// the other piece's outline turns into a slit or a cut of its own, and at the tip of a slit, where
+// a side meets its own partner. Split so on both sides, every run has exactly one partner run of
+// as many sides, and its code is written exactly twice.
 inline std::vector<std::vector<Seam_run> > find_seam_runs(const std::vector<Flat_piece>& pieces,
                                                           std::size_t& number_of_marks)
 {
+  // The partner of every side: the other side on the same mesh edge.
+  typedef std::pair<std::size_t, std::size_t> Side; // piece, side
+  const Side none(no_patch, 0);
+  std::unordered_map<std::size_t, std::vector<Side> > sides_of_edge;
+  for(std::size_t k = 0; k < pieces.size(); ++k)
+    for(std::size_t i = 0; i < pieces[k].outline.size(); ++i)
+      if(pieces[k].side_neighbor[i] != no_patch)
+        sides_of_edge[pieces[k].side_edge[i]].push_back({ k, i });
+  const auto partner = [&](std::size_t k, std::size_t i) {
+    if(pieces[k].side_neighbor[i] == no_patch)
+      return none;
+    const std::vector<Side>& sides = sides_of_edge[pieces[k].side_edge[i]];
+    if(sides.size() != 2)
+      return none;
+    return sides[0] == Side(k, i) ? sides[1] : sides[0];
+  };
+  // Whether a run goes on from side i to side i + 1 of piece k.
+  const auto continues = [&](std::size_t k, std::size_t i) {
+    const std::size_t n = pieces[k].outline.size();
+    const std::size_t next = (i + 1) % n;
+    if(pieces[k].side_neighbor[i] != pieces[k].side_neighbor[next])
+      return false;
+    if(pieces[k].side_neighbor[i] == no_patch)
+      return true;
+    const Side a = partner(k, i), b = partner(k, next);
+    if(a == none || b == none || a.first != b.first || a == Side(k, next))
+      return false;
+    const std::size_t m = pieces[a.first].outline.size();
+    return b.second == (a.second + m - 1) % m;
+  };
+
   std::vector<std::vector<Seam_run> > runs(pieces.size());
   std::unordered_map<std::size_t, std::size_t> mark_of_edge;
   number_of_marks = 0;
@@ -59,11 +96,11 @@ inline std::vector<std::vector<Seam_run> > find_seam_runs(const std::vector<Flat
   {
     const Flat_piece& piece = pieces[k];
     const std::size_t n = piece.outline.size();
-    // Start at a side where the neighbour changes, so that no run wraps around the start (a piece
-    // surrounded by one neighbour is one run from side 0).
+    // Start after a break, so that no run wraps around the start (a piece surrounded by one
+    // neighbour without a break is one run from side 0).
     std::size_t start = 0;
     for(std::size_t i = 0; i < n; ++i)
-      if(piece.side_neighbor[i] != piece.side_neighbor[(i + n - 1) % n])
+      if(!continues(k, (i + n - 1) % n))
       {
         start = i;
         break;
@@ -73,27 +110,17 @@ inline std::vector<std::vector<Seam_run> > find_seam_runs(const std::vector<Flat
       Seam_run run;
       run.first = (start + done) % n;
       run.neighbor = piece.side_neighbor[run.first];
-      while(done < n && piece.side_neighbor[(start + done) % n] == run.neighbor)
+      do
       {
         const std::size_t i = (start + done) % n;
         run.length += distance(piece.outline[i], piece.outline[(i + 1) % n]);
         ++run.count;
         ++done;
-      }
+      } while(done < n && continues(k, (start + done + n - 1) % n));
       if(run.neighbor == no_patch)
         continue; // the border of the mesh: nothing joins there
-      run.mark = number_of_marks;
-      for(std::size_t j = 0; j < run.count; ++j)
-      {
-        const auto found = mark_of_edge.find(piece.side_edge[(run.first + j) % n]);
-        if(found != mark_of_edge.end())
-        {
-          run.mark = found->second;
-          break;
-        }
-      }
-      if(run.mark == number_of_marks)
-        ++number_of_marks;
+      const auto found = mark_of_edge.find(piece.side_edge[run.first]);
+      run.mark = found != mark_of_edge.end() ? found->second : number_of_marks++;
       for(std::size_t j = 0; j < run.count; ++j)
         mark_of_edge.emplace(piece.side_edge[(run.first + j) % n], run.mark);
       runs[k].push_back(run);

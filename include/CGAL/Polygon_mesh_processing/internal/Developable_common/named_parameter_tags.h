@@ -36,6 +36,7 @@
   X(piece_spacing_t, piece_spacing, piece_spacing)                                                \
   X(sheet_margin_t, sheet_margin, sheet_margin)                                                   \
   X(minimum_text_height_t, minimum_text_height, minimum_text_height)                              \
+  X(cut_line_tolerance_t, cut_line_tolerance, cut_line_tolerance)                                 \
   X(maximum_angle_defect_t, maximum_angle_defect, maximum_angle_defect)                           \
   X(sharp_edge_angle_t, sharp_edge_angle, sharp_edge_angle)                                       \
   X(allow_folds_t, allow_folds, allow_folds)                                                      \
