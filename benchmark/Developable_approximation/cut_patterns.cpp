@@ -1,20 +1,30 @@
-// Cut patterns: write_cut_pattern() on the pieces of each mesh after developable_approximation()
-// at its defaults (pieces at a strain bound of 0.5 %), the mesh scaled so that its largest extent
-// is 300 mm. Three patterns per mesh: SVG with 5 mm glue tabs on A3 sheets (papercraft), DXF with a
-// 3 mm seam allowance on 600 x 400 mm sheets (a cutter), DXF of the bare outlines on 600 x 400 mm.
-// Per pattern: pieces, sheets, material utilisation (the pieces' cut area over the sheets' area),
-// seam marks, tabs, the fold lines drawn inside the pieces (mountain, valley), and the time of write_cut_pattern() (outlines, labels, allowance or tabs,
-// nesting, writing), also in iterations of the flow on the same mesh in the same run.
+// Cut patterns: write_cut_pattern() on the few large pieces of each mesh after
+// developable_approximation() at its defaults (cut at a strain bound of 0.5 %, then merged within
+// the flow's own largest deviation from the input, as the command line's --merge), the mesh scaled
+// so that its largest extent is 300 mm. Three patterns per mesh: SVG with 5 mm glue tabs on A3
+// sheets (papercraft), DXF with a 3 mm seam allowance on 600 x 400 mm sheets (a cutter), DXF of the
+// bare outlines on 600 x 400 mm.
+// Per pattern: pieces; sheets and the area lower bound (the pieces' cut area over a sheet's,
+// rounded up); the utilisation of all sheets and of the full ones (every sheet but the last);
+// seam marks and tabs; the fold lines drawn inside the pieces (mountain, valley); the smallest text
+// (cap height, mm), the marks moved with a leader and those crowded (no room in their piece); the
+// longest difference in length between the two sides of a seam (mm); how the outlines read (the
+// share of their vertices turning by more than 10 degrees, of those turning so against the outline,
+// and the median total turning per piece in full turns); and the time of write_cut_pattern()
+// (outlines, labels, allowance or tabs, nesting, writing), also in iterations of the flow.
 // Usage: cut_patterns [--size MM] [--out FOLDER] [MESH ...]
 //   Meshes default to bunny and fandisk of ../shared/data (when there) and CGAL's elephant. The
 //   patterns are written to FOLDER (default: the current folder), to be looked at.
 #include "benchmark_support.h"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/merge_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -40,10 +50,11 @@ int main(int argc, char* argv[])
 
   std::error_code error;
   std::filesystem::create_directories(folder, error);
-  std::printf("Cut patterns of the pieces after the flow (strain bound 0.5 %%), each mesh %.0f mm across, written to %s\n",
+  std::printf("Cut patterns of the merged pieces after the flow (strain bound 0.5 %%), each mesh %.0f mm across, written to %s\n",
               size, std::filesystem::absolute(folder).string().c_str());
-  std::printf("  %-28s %7s %7s %9s %7s %7s %9s %9s %9s %9s\n", "", "pieces", "sheets", "material", "marks", "tabs",
-              "mountain", "valley", "write s", "in iter.");
+  std::printf("  %-28s %6s %6s %5s %7s %7s %6s %5s %5s %5s %6s %6s %6s %7s %6s %6s %6s %7s %7s\n", "", "pieces", "sheets",
+              ">=", "used", "full", "marks", "tabs", "mount", "vall", "text", "leader", "crowd", "mate mm", ">10deg",
+              "reflex", "turns", "write s", "in it.");
   for(const std::string& file : files)
   {
     Mesh mesh;
@@ -53,6 +64,7 @@ int main(int argc, char* argv[])
     const double scale = size / (std::max)({ box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin() });
     for(Mesh::Vertex_index v : vertices(mesh))
       mesh.point(v) = K::Point_3(scale * mesh.point(v).x(), scale * mesh.point(v).y(), scale * mesh.point(v).z());
+    const Mesh input = mesh;
     const auto start = std::chrono::steady_clock::now();
     const auto result = PMP::developable_approximation(mesh);
     const double per_iteration = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
@@ -60,7 +72,12 @@ int main(int argc, char* argv[])
     auto patch = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:patch").first;
     auto seam = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam").first;
     auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+    double deviation = 0;
+    for(Mesh::Vertex_index v : vertices(mesh))
+      deviation = (std::max)(deviation, std::sqrt(CGAL::squared_distance(mesh.point(v), input.point(v))));
     PMP::segment_developable_patches(mesh, patch, seam);
+    PMP::merge_developable_patches(mesh, patch, seam,
+                                   PMP::parameters::maximum_deviation(deviation).reference_point_map(input.points()));
     PMP::unfold_developable_patches(mesh, patch, uv, PMP::parameters::edge_is_constrained_map(seam));
     const std::string stem = (folder / std::filesystem::path(file).stem()).string();
     std::printf("%s: %zu faces, %.0f mm across; flow %zu iterations, %.3f s per iteration\n",
@@ -88,9 +105,24 @@ int main(int argc, char* argv[])
         std::printf("  %-28s refused: %s\n", c.name, r.message.c_str());
         continue;
       }
-      std::printf("  %-28s %7zu %7zu %8.1f%% %7zu %7zu %9zu %9zu %9.2f %9.1f\n", c.name, r.number_of_pieces,
-                  r.number_of_sheets, 100 * r.material_utilisation, r.number_of_seam_marks, r.number_of_tabs,
-                  r.number_of_mountain_fold_lines, r.number_of_valley_fold_lines, seconds, seconds / per_iteration);
+      std::size_t vertices = 0, sharp = 0, reflex = 0;
+      std::vector<double> turns;
+      for(const auto& piece : r.pieces)
+      {
+        vertices += piece.outline_vertices;
+        sharp += piece.outline_sharp_turns;
+        reflex += piece.outline_reflex_turns;
+        turns.push_back(piece.outline_turns);
+      }
+      std::sort(turns.begin(), turns.end());
+      const double median_turns = turns.empty() ? 0. : turns[turns.size() / 2];
+      const double share = 100. / double((std::max)(std::size_t(1), vertices));
+      std::printf("  %-28s %6zu %6zu %5zu %6.1f%% %6.1f%% %6zu %5zu %5zu %5zu %6.2f %6zu %6zu %7.3f %5.0f%% %5.0f%% %6.1f %7.2f %7.1f\n",
+                  c.name, r.number_of_pieces, r.number_of_sheets, r.sheets_lower_bound, 100 * r.material_utilisation,
+                  100 * r.full_sheet_utilisation, r.number_of_seam_marks, r.number_of_tabs,
+                  r.number_of_mountain_fold_lines, r.number_of_valley_fold_lines, r.smallest_text_height,
+                  r.number_of_leaders, r.number_of_crowded_marks, r.longest_mate_mismatch, share * double(sharp),
+                  share * double(reflex), median_turns, seconds, seconds / per_iteration);
     }
   }
   return 0;

@@ -72,6 +72,11 @@ struct Cut_pattern_piece_report
   double cut_area = 0;
   /// the number of its seam runs that carry a glue tab
   std::size_t number_of_tabs = 0;
+  /// its outline as written (after the cut lines' simplification): the number of vertices, of
+  /// those that turn by more than 10 degrees, of those that turn so against the outline (reflex),
+  /// and its total turning in full turns (1 for a convex outline; a jagged one turns many times)
+  std::size_t outline_vertices = 0, outline_sharp_turns = 0, outline_reflex_turns = 0;
+  double outline_turns = 0;
   /// the number of its fold lines (each a polyline along one crease), mountain and valley
   std::size_t number_of_mountain_fold_lines = 0, number_of_valley_fold_lines = 0;
 };

@@ -37,6 +37,7 @@ struct Pattern_piece
   std::size_t patch = 0;          // the patch id of the face_patch_map
   std::size_t sheet = 0;          // the sheet it is nested on (0-based)
   Polyline_2d cut_line;           // closed, counterclockwise: where the sheet is cut
+  Polyline_2d outline;            // closed, counterclockwise: the piece's (simplified) outline, the seam line
   std::vector<Polyline_2d> fold_lines; // open: where a tab folds, or the seam line inside an allowance
   // Open: the folds inside the piece (fold_marks.h), seen from the printed side, the outside of the
   // surface: a mountain fold is convex there, a valley fold concave.

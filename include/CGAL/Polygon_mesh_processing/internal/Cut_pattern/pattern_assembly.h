@@ -86,6 +86,7 @@ inline bool make_pattern_piece(const Flat_piece& piece, const std::vector<Seam_r
                                Pattern_piece& out, Cut_pattern_result& result)
 {
   out.patch = piece.patch;
+  out.outline = piece.outline;
   out.area_3d = piece.area_3d;
   out.outline_area = std::abs(signed_area(piece.outline));
   if(options.seam_allowance > 0)
@@ -155,6 +156,27 @@ inline void choose_sheet(const Pattern& pattern, const Pattern_options& options,
                    2 * options.sheet_margin;
 }
 
+// How the outline of a piece reads: its vertices, those that turn by more than 10 degrees (and
+// against the outline, reflex), and its total turning in full turns (1 for a convex outline).
+inline void report_outline_turns(const Polyline_2d& outline, Cut_pattern_piece_report& report)
+{
+  const std::size_t n = outline.size();
+  report.outline_vertices = n;
+  double turning = 0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const Point_2d& a = outline[(i + n - 1) % n];
+    const Point_2d& b = outline[i];
+    const Point_2d& c = outline[(i + 1) % n];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - b[0], vy = c[1] - b[1];
+    const double turn = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy) * 180 / CGAL_PI;
+    report.outline_sharp_turns += std::abs(turn) > 10;
+    report.outline_reflex_turns += turn < -10;
+    turning += std::abs(turn);
+  }
+  report.outline_turns = turning / 360;
+}
+
 // Moves every part of each piece where the nesting put its cut line (inside the sheet's margin),
 // and reports the pieces.
 inline void place_pieces(const Nesting_result& nesting, double margin,
@@ -169,6 +191,7 @@ inline void place_pieces(const Nesting_result& nesting, double margin,
     const Point_2d shift = { nesting.translation[k][0] + margin, nesting.translation[k][1] + margin };
     piece.sheet = nesting.sheet[k];
     piece.cut_line = place(piece.cut_line, rotation, shift);
+    piece.outline = place(piece.outline, rotation, shift);
     for(std::vector<Polyline_2d>* lines : { &piece.fold_lines, &piece.mountain_folds, &piece.valley_folds, &piece.leaders })
       for(Polyline_2d& fold : *lines)
         fold = place(fold, rotation, shift);
@@ -185,6 +208,7 @@ inline void place_pieces(const Nesting_result& nesting, double margin,
     report.area_3d = piece.area_3d;
     report.flat_area = piece.outline_area;
     report.cut_area = std::abs(signed_area(piece.cut_line));
+    report_outline_turns(piece.outline, report);
     for(double w : tab_width[k])
       report.number_of_tabs += w > 0;
     result.number_of_tabs += report.number_of_tabs;
