@@ -16,6 +16,7 @@ set(DEVELOPABLE_LIBRARY_TESTS
   test_mesh_types_and_threads
   test_invalid_input_and_parameters
   test_fuzz_hostile_input
+  test_fuzz_cut_patterns
   test_developability_measures
   test_fidelity_controls
   test_developable_patches

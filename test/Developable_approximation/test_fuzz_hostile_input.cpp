@@ -10,18 +10,13 @@
 //   test_fuzz_hostile_input [CASES [SEED]]     (ctest: 2000 cases, seed 1)
 
 #include "developable_test_meshes.h"
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include "hostile_meshes.h"
 
 #include <cstdlib>
 #include <map>
-#include <random>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef developable_test::Hostile_kernel K;
+typedef developable_test::Hostile_mesh Mesh;
 typedef Mesh::Vertex_index Vertex;
 using namespace developable_test;
 typedef PMP::Developable_approximation_status Status;
@@ -29,67 +24,7 @@ namespace np = CGAL::parameters;
 
 namespace {
 
-struct Fuzzer
-{
-  std::mt19937_64 random;
-  explicit Fuzzer(std::uint64_t seed) : random(seed) {}
-
-  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(random); }
-  std::size_t below(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(random); }
-  bool chance(double p) { return uniform(0, 1) < p; }
-
-  // A random soup, repaired, oriented and made a mesh (possibly empty, possibly with borders,
-  // non-manifold vertices split by the orientation, several components).
-  Mesh soup_mesh()
-  {
-    std::vector<K::Point_3> points;
-    const std::size_t n = 3 + below(30);
-    for(std::size_t i = 0; i < n; ++i)
-      points.emplace_back(uniform(-1, 1), uniform(-1, 1), chance(0.3) ? 0. : uniform(-1, 1));
-    std::vector<std::vector<std::size_t>> polygons;
-    const std::size_t m = 1 + below(3 * n);
-    for(std::size_t t = 0; t < m; ++t)
-      polygons.push_back({ below(n), below(n), below(n) });
-    PMP::repair_polygon_soup(points, polygons);
-    PMP::orient_polygon_soup(points, polygons);
-    Mesh mesh;
-    if(PMP::is_polygon_soup_a_polygon_mesh(polygons))
-      PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-    return mesh;
-  }
-
-  Mesh generated_mesh()
-  {
-    Soup soup;
-    switch(below(3))
-    {
-      case 0: soup = make_plane(2 + below(6)); break;
-      case 1: soup = make_cylinder(3 + below(12), 1 + below(6)); break;
-      default: soup = make_icosphere(int(below(2)));
-    }
-    soup = add_noise(soup, uniform(0, 0.05), std::uint32_t(random()));
-    Mesh mesh = to_surface_mesh<K::Point_3>(soup);
-    // Collapsed vertices: onto a neighbour, or onto the midpoint of an edge.
-    const std::size_t collapsed = chance(0.5) ? below(4) : 0;
-    for(std::size_t k = 0; k < collapsed; ++k)
-    {
-      const Vertex v(Mesh::size_type(below(num_vertices(mesh))));
-      const Mesh::Halfedge_index h = halfedge(v, mesh);
-      const K::Point_3 a = mesh.point(source(h, mesh)), b = mesh.point(target(next(h, mesh), mesh));
-      mesh.point(v) = chance(0.5) ? a : CGAL::midpoint(a, b);
-    }
-    return mesh;
-  }
-
-  void transform(Mesh& mesh)
-  {
-    const double scale = chance(0.2) ? std::pow(10., uniform(-6, 6)) : 1.;
-    const K::Vector_3 offset = chance(0.2) ? K::Vector_3(uniform(-1e7, 1e7), uniform(-1e7, 1e7), uniform(-1e7, 1e7))
-                                           : K::Vector_3(0, 0, 0);
-    for(Vertex v : vertices(mesh))
-      mesh.point(v) = CGAL::ORIGIN + scale * (mesh.point(v) - CGAL::ORIGIN) + offset;
-  }
-};
+using Fuzzer = developable_test::Fuzzer;
 
 // Random parameters; `valid` tells whether all are in range.
 struct Parameters

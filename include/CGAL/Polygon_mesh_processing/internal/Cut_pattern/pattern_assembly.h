@@ -179,7 +179,7 @@ inline void report_outline_turns(const Polyline_2d& outline, Cut_pattern_piece_r
 
 // Moves every part of each piece where the nesting put its cut line (inside the sheet's margin),
 // and reports the pieces.
-inline void place_pieces(const Nesting_result& nesting, double margin,
+inline bool place_pieces(const Nesting_result& nesting, double margin,
                          const std::vector<std::vector<double> >& tab_width, Pattern& pattern,
                          Cut_pattern_result& result)
 {
@@ -192,6 +192,11 @@ inline void place_pieces(const Nesting_result& nesting, double margin,
     piece.sheet = nesting.sheet[k];
     piece.cut_line = place(piece.cut_line, rotation, shift);
     piece.outline = place(piece.outline, rotation, shift);
+    // Turned and moved in floating point, an outline whose vertices nearly touch may touch.
+    if(!is_simple_polygon(piece.cut_line))
+      return refuse(result, Cut_pattern_status::INVALID_PIECE,
+                    "the cut line of patch " + std::to_string(piece.patch) +
+                      " touches itself once placed on the sheet (its outline comes within rounding of itself)");
     for(std::vector<Polyline_2d>* lines : { &piece.fold_lines, &piece.mountain_folds, &piece.valley_folds, &piece.leaders })
       for(Polyline_2d& fold : *lines)
         fold = place(fold, rotation, shift);
@@ -218,6 +223,7 @@ inline void place_pieces(const Nesting_result& nesting, double margin,
     result.number_of_valley_fold_lines += report.number_of_valley_fold_lines;
     result.pieces.push_back(report);
   }
+  return true;
 }
 
 // The material figures: the utilisation of all sheets and of the full ones (all but the last),
@@ -289,7 +295,8 @@ inline bool assemble_pattern(const std::vector<Flat_piece>& given_pieces, const 
   pattern.number_of_sheets = nesting.number_of_sheets;
   pattern.sheet_gap = 0.05 * width;
   pattern.unit = options.unit;
-  place_pieces(nesting, margin, tab_width, pattern, result);
+  if(!place_pieces(nesting, margin, tab_width, pattern, result))
+    return false;
   result.number_of_pieces = pattern.pieces.size();
   result.number_of_sheets = pattern.number_of_sheets;
   result.sheet_width = width;

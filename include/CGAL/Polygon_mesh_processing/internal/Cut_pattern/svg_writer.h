@@ -16,6 +16,7 @@
 
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/file_commit.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/flat_polygon.h>
 
 #include <CGAL/number_type_config.h>
 
@@ -52,6 +53,7 @@ struct Svg_frame
   double pitch = 0;   // from one sheet to the next, in the pattern's unit
   double height = 0;  // of the sheets, in the pattern's unit
   mutable bool finite = true; // false once a coordinate written was not finite
+  mutable std::size_t first_touching_cut_line = std::size_t(-1); // a cut line that touches itself once written
 
   double x(const Pattern_piece& piece, const Point_2d& p) const { return mm * (p[0] + double(piece.sheet) * pitch); }
   double y(const Point_2d& p) const { return mm * (height - p[1]); }
@@ -60,7 +62,7 @@ struct Svg_frame
     const double px = x(piece, p), py = y(p);
     finite = finite && std::isfinite(px) && std::isfinite(py);
     std::ostringstream s;
-    s << std::setprecision(10) << px << ',' << py;
+    s << std::setprecision(17) << px << ',' << py; // exact: a rounded outline may touch itself
     return s.str();
   }
 };
@@ -94,9 +96,15 @@ inline void write_cut_layer(std::ostringstream& svg, const Pattern& pattern, con
   for(const Pattern_piece& piece : pattern.pieces)
   {
     svg << "  <path id=\"piece-" << piece.patch << "\" d=\"M";
+    Polyline_2d written; // in the document's coordinates: scaled, flipped and moved, so rounded again
     for(std::size_t i = 0; i < piece.cut_line.size(); ++i)
+    {
       svg << (i == 0 ? " " : " L ") << frame.point(piece, piece.cut_line[i]);
+      written.push_back({ { frame.x(piece, piece.cut_line[i]), frame.y(piece.cut_line[i]) } });
+    }
     svg << " Z\"/>\n";
+    if(frame.first_touching_cut_line == std::size_t(-1) && !Developable_common::is_simple_polygon(written))
+      frame.first_touching_cut_line = piece.patch;
   }
   svg << "</g>\n";
 }
@@ -182,6 +190,13 @@ inline bool write_pattern_svg(const Pattern& pattern, const std::string& filenam
   if(!frame.finite)
   {
     error = "the pattern has a coordinate that is not finite; nothing written to " + filename;
+    return false;
+  }
+  if(frame.first_touching_cut_line != std::size_t(-1))
+  {
+    error = "the cut line of patch " + std::to_string(frame.first_touching_cut_line) +
+            " touches itself once converted to the SVG's millimetres (its outline comes within rounding of itself); "
+            "nothing written to " + filename;
     return false;
   }
   return Developable_common::commit_file(filename, svg.str(), error);

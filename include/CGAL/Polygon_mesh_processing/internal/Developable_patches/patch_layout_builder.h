@@ -20,6 +20,8 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_outline.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/rigid_layout_refinement.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -185,7 +187,7 @@ private:
       const auto& t = layout.corners[i];
       const double twice_area = twice_signed_area(layout.uv[t[0]], layout.uv[t[1]], layout.uv[t[2]]);
       m.unfolded_area += 0.5 * twice_area;
-      if(!(twice_area > 0) && m_input.area(layout.faces[i]) > 0)
+      if(is_flipped(layout.uv[t[0]], layout.uv[t[1]], layout.uv[t[2]], layout.faces[i]))
         ++m.number_of_flipped_faces;
       for(int k = 0; k < 3; ++k)
       {
@@ -215,6 +217,22 @@ private:
     m.max_edge_strain = std::isfinite(worst) ? worst : std::numeric_limits<double>::infinity();
     m.rms_edge_strain = count > 0 ? std::sqrt(sum_of_squares / double(count)) : 0.;
     m.outline_is_simple = outline_is_simple(layout);
+  }
+
+  // Whether a flat triangle is not counterclockwise while its 3D face is a true triangle, both by
+  // exact predicates: a floating-point area says "counterclockwise" for a sliver whose flat
+  // corners are collinear or turned, and a face of collinear 3D corners has no orientation to keep.
+  bool is_flipped(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, Index face) const
+  {
+    typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+    if(CGAL::orientation(K::Point_2(a.x(), a.y()), K::Point_2(b.x(), b.y()), K::Point_2(c.x(), c.y())) == CGAL::LEFT_TURN)
+      return false;
+    const auto& f = m_input.faces[face];
+    const auto corner = [&](int k) {
+      const Eigen::Vector3d& p = m_input.points[f[k]];
+      return K::Point_3(p.x(), p.y(), p.z());
+    };
+    return !CGAL::collinear(corner(0), corner(1), corner(2));
   }
 
   // On the border loop traced by trace_outline().
