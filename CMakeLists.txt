@@ -97,6 +97,21 @@ else()
   set(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB OFF)
 endif()
 
+# PDF cut patterns (print-ready, on a page per sheet or on A4 or Letter tiles) use cairo's PDF
+# surface (Debian: libcairo2-dev), found through pkg-config; without it, write_cut_pattern()
+# refuses .pdf files with FORMAT_UNAVAILABLE.
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET GLOBAL cairo-pdf)
+endif()
+if(TARGET PkgConfig::CAIRO)
+  target_link_libraries(CGAL_Developable_approximation INTERFACE PkgConfig::CAIRO)
+  target_compile_definitions(CGAL_Developable_approximation INTERFACE CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO)
+  set(DEVELOPABLE_APPROXIMATION_WITH_CAIRO ON)
+else()
+  message(STATUS "Developable_approximation: cairo not found, cut patterns are not written as PDF.")
+  set(DEVELOPABLE_APPROXIMATION_WITH_CAIRO OFF)
+endif()
+
 # The compiled library: the steps that do not depend on the user's mesh type or named parameters
 # (the flow with the default solver, the orders of the indexed mesh, the segmentation and layouts of
 # the pieces, the cut pattern from its flat pieces to the file), compiled once, so that a program

@@ -8,6 +8,6 @@ build=${1:-$root/build}
 shift || true
 
 "$root/scripts/install_packages.sh" cmake g++ make libcgal-dev libcgal-demo libeigen3-dev libtbb-dev \
-  libboost-dev libboost-program-options-dev nlohmann-json3-dev libmetis-dev pkg-config libdxflib-dev python3-ezdxf librsvg2-bin
+  libboost-dev libboost-program-options-dev nlohmann-json3-dev libmetis-dev pkg-config libdxflib-dev python3-ezdxf librsvg2-bin libcairo2-dev poppler-utils
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"

@@ -332,7 +332,7 @@ void test_refusals()
           PMP::Cut_pattern_status::INVALID_PARAMETER, "a negative sheet size");
   refused("refused.svg", PMP::write_cut_pattern("refused.svg", p.mesh, p.patch, p.uv, PMP::parameters::seam_allowance(0.01).glue_tab_width(0.01)),
           PMP::Cut_pattern_status::INVALID_PARAMETER, "an allowance and tabs");
-  refused("refused.pdf", PMP::write_cut_pattern("refused.pdf", p.mesh, p.patch, p.uv), PMP::Cut_pattern_status::INVALID_PARAMETER,
+  refused("refused.eps", PMP::write_cut_pattern("refused.eps", p.mesh, p.patch, p.uv), PMP::Cut_pattern_status::INVALID_PARAMETER,
           "an unknown extension");
   refused("no_such_folder/refused.svg", PMP::write_cut_pattern("no_such_folder/refused.svg", p.mesh, p.patch, p.uv),
           PMP::Cut_pattern_status::WRITE_FAILED, "an unwritable path (SVG)");

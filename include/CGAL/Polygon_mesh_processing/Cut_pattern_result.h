@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Public types: what write_cut_pattern() reports.
+// Public types of write_cut_pattern(): the page layout of its PDF files, and what it reports.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_CUT_PATTERN_RESULT_H
 #define CGAL_POLYGON_MESH_PROCESSING_CUT_PATTERN_RESULT_H
@@ -27,8 +27,19 @@ enum class Cut_pattern_status
   INVALID_PARAMETER,      ///< a named parameter is out of its range (in mesh units or once converted to the pattern's unit), a patch id of `face_patch_map` is not in [0, number of faces), or the file name has no known extension
   INVALID_PIECE,          ///< a patch is not a topological disk, or its flat outline is not finite or not a simple polygon
   PIECE_TOO_LARGE,        ///< a piece does not fit on a sheet in any orientation
-  FORMAT_UNAVAILABLE,     ///< DXF was asked for but the package was built without dxflib
+  FORMAT_UNAVAILABLE,     ///< DXF was asked for but the package was built without dxflib, or PDF without cairo
   WRITE_FAILED            ///< the file could not be written (no partial file is left)
+};
+
+/*!
+ * \ingroup PkgDevelopableApproximationRef
+ * The pages of a PDF cut pattern (named parameter `pdf_page` of `write_cut_pattern()`).
+ */
+enum class Cut_pattern_pdf_page
+{
+  SHEET = 0, ///< one page per sheet, of the sheet's size (for plotters and large-format printers)
+  A4,        ///< each sheet printed on overlapping A4 tiles (210 x 297 mm), to be taped together
+  LETTER     ///< each sheet printed on overlapping US Letter tiles (8.5 x 11 in), to be taped together
 };
 
 /*!
@@ -93,6 +104,8 @@ struct Cut_pattern_result
   std::size_t number_of_sheets = 0;
   /// the sheet size used, in the pattern's unit
   double sheet_width = 0, sheet_height = 0;
+  /// the number of pages of a PDF file (a page per sheet, or per tile); `0` for SVG and DXF
+  std::size_t number_of_pages = 0;
   /// the unit of the file: `"mm"`, `"cm"`, `"m"` or `"in"`
   std::string unit;
   /// the number of seams marked (each seam: one code on each of its two pieces)

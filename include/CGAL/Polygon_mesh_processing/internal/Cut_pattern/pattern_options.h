@@ -29,7 +29,8 @@ namespace Cut_pattern {
 enum class Pattern_format
 {
   SVG,
-  DXF
+  DXF,
+  PDF
 };
 
 // In mesh units, as the named parameters give them.
@@ -40,6 +41,7 @@ struct Pattern_parameters
   double seam_allowance = 0;
   double glue_tab_width = 0;
   double piece_spacing = -1; // not given: 0.5 % of the sheet's shorter side
+  Cut_pattern_pdf_page pdf_page = Cut_pattern_pdf_page::SHEET;
 };
 
 // In the pattern's unit, as the pattern is made.
@@ -50,6 +52,7 @@ struct Pattern_options
   double seam_allowance = 0;
   double glue_tab_width = 0;
   double piece_spacing = 0;
+  Cut_pattern_pdf_page pdf_page = Cut_pattern_pdf_page::SHEET; // PDF only
 };
 
 template <typename NamedParameters>
@@ -65,6 +68,7 @@ Pattern_parameters pattern_parameters(const NamedParameters& np)
   p.seam_allowance = choose_parameter(get_parameter(np, np_tags::seam_allowance), p.seam_allowance);
   p.glue_tab_width = choose_parameter(get_parameter(np, np_tags::glue_tab_width), p.glue_tab_width);
   p.piece_spacing = choose_parameter(get_parameter(np, np_tags::piece_spacing), p.piece_spacing);
+  p.pdf_page = choose_parameter(get_parameter(np, np_tags::pdf_page), p.pdf_page);
   return p;
 }
 
@@ -97,9 +101,15 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
     format = Pattern_format::SVG;
   else if(extension == ".dxf" || extension == ".DXF")
     format = Pattern_format::DXF;
+  else if(extension == ".pdf" || extension == ".PDF")
+    format = Pattern_format::PDF;
   else
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
-                  "the cut pattern's file name must end in .svg or .dxf, got \"" + filename + "\"");
+                  "the cut pattern's file name must end in .svg, .dxf or .pdf, got \"" + filename + "\"");
+  if(p.pdf_page != Cut_pattern_pdf_page::SHEET && p.pdf_page != Cut_pattern_pdf_page::A4 &&
+     p.pdf_page != Cut_pattern_pdf_page::LETTER)
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
+                  "named parameter pdf_page must be SHEET, A4 or LETTER, got " + std::to_string(int(p.pdf_page)));
   if(!(p.unit_in_mm > 0) || !std::isfinite(p.unit_in_mm))
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
                   "named parameter length_unit_in_millimeters must be > 0 and finite");
@@ -118,6 +128,12 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
     return refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
                   "DXF output needs dxflib (Debian: libdxflib-dev): link CGAL::Developable_approximation found with it, "
                   "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB and link -ldxflib");
+#endif
+#ifndef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
+  if(format == Pattern_format::PDF)
+    return refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
+                  "PDF output needs cairo (Debian: libcairo2-dev): link CGAL::Developable_approximation found with it, "
+                  "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO and link the flags of pkg-config cairo-pdf");
 #endif
 
   // A named unit writes the file in it; any other length writes millimetres.
@@ -139,6 +155,7 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
   if(!invalid.empty())
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
   options.piece_spacing = spacing >= 0 ? spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
+  options.pdf_page = p.pdf_page;
   return true;
 }
 

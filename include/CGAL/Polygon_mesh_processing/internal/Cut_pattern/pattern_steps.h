@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The step of write_cut_pattern() that does not depend on the user's types: from the flat pieces
-// to the file (the pattern put together and nested, then written as SVG or DXF). The compiled
+// to the file (the pattern put together and nested, then written as SVG, DXF or PDF). The compiled
 // library holds it; a header-only translation unit has it inline.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PATTERN_STEPS_H
@@ -17,6 +17,10 @@
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/dxf_writer.h>
 #endif
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pdf_pages.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pdf_writer.h>
+#endif
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 
 #include <string>
@@ -30,7 +34,8 @@ namespace internal {
 namespace Cut_pattern {
 
 // Puts the pattern together (pattern_assembly.h) and writes it in `format`; returns false with
-// `result` set if a piece cannot be cut or nested, or the file cannot be written.
+// `result` set if a piece cannot be cut or nested, the PDF's pages cannot hold the sheets, or the
+// file cannot be written. A format the build lacks was refused by make_pattern_options().
 CGAL_DEVELOPABLE_APPROXIMATION_COMPILED_STEP
 bool make_and_write_pattern(const std::vector<Flat_piece>& pieces, const Pattern_options& options,
                             Pattern_format format, const std::string& filename, Cut_pattern_result& result)
@@ -38,13 +43,30 @@ bool make_and_write_pattern(const std::vector<Flat_piece>& pieces, const Pattern
   Pattern pattern;
   if(!assemble_pattern(pieces, options, pattern, result))
     return false;
-  std::string error;
-  const bool written = format == Pattern_format::SVG ? write_pattern_svg(pattern, filename, error)
+  std::string error = "this build cannot write the format of " + filename;
+  bool written = false;
+  switch(format)
+  {
+    case Pattern_format::SVG: written = write_pattern_svg(pattern, filename, error); break;
+    case Pattern_format::DXF:
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
-                                                     : write_pattern_dxf(pattern, filename, error);
-#else
-                                                     : false; // refused by make_pattern_options()
+      written = write_pattern_dxf(pattern, filename, error);
 #endif
+      break;
+    case Pattern_format::PDF:
+    {
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
+      Pdf_pages pages;
+      if(!make_pdf_pages(pattern.sheet_width, pattern.sheet_height, pattern.number_of_sheets, pattern.unit,
+                         options.pdf_page, pages, error))
+        return Developable_common::refuse(result, Cut_pattern_status::INVALID_PARAMETER, error);
+      written = write_pattern_pdf(pattern, pages, filename, error);
+      if(written)
+        result.number_of_pages = pages.number_of_pages();
+#endif
+      break;
+    }
+  }
   return written || Developable_common::refuse(result, Cut_pattern_status::WRITE_FAILED, error);
 }
 

@@ -40,10 +40,12 @@
   X(fold_angle_t, fold_angle, fold_angle)                                                         \
   X(target_number_of_patches_t, target_number_of_patches, target_number_of_patches)
 
-// The parameters whose value is a property map (any type), in the same form.
+// The parameters whose value is not a double (a property map, an enumeration), of any type, in
+// the same form.
 #define CGAL_DEVELOPABLE_MAP_PARAMETERS(X)                                                        \
   X(reference_point_map_t, reference_point_map, reference_point_map)                              \
-  X(edge_fold_angle_map_t, edge_fold_angle_map, edge_fold_angle_map)
+  X(edge_fold_angle_map_t, edge_fold_angle_map, edge_fold_angle_map)                              \
+  X(pdf_page_t, pdf_page, pdf_page)
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
