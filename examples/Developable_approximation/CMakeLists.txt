@@ -125,6 +125,23 @@ if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
   set_tests_properties(cli_pattern_dxf PROPERTIES PASS_REGULAR_EXPRESSION
                        "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 1\\.2 x 0\\.8 m[^\n]*\nWrote [^\n]*cli_pattern_dxf\\.off\nWrote [^\n]*cli_pattern\\.dxf\n")
 endif()
+# PDF on A4 tiles: the summary gives the pages, and pdfinfo (poppler-utils) reads them as A4.
+if(DEVELOPABLE_APPROXIMATION_WITH_CAIRO)
+  add_test(NAME cli_pattern_pdf COMMAND ${cli} --quiet --iterations 5 --pattern cli_pattern.pdf --pdf-page a4 --unit cm
+                                        --sheet 60x40 "${meshes}/fandisk.off" cli_pattern_pdf.off
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(cli_pattern_pdf PROPERTIES FIXTURES_SETUP cli_pattern_pdf_file PASS_REGULAR_EXPRESSION
+                       "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 60 x 40 cm \\([1-9][0-9]* PDF page\\(s\\)\\)[^\n]*\nWrote [^\n]*cli_pattern_pdf\\.off\nWrote [^\n]*cli_pattern\\.pdf\n")
+  if(DEVELOPABLE_APPROXIMATION_SANITIZE)
+    set_tests_properties(cli_pattern_pdf PROPERTIES ENVIRONMENT
+                         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt")
+  endif()
+  find_program(DEVELOPABLE_APPROXIMATION_PDFINFO pdfinfo)
+  add_test(NAME cli_pattern_pdf_is_a4 COMMAND ${DEVELOPABLE_APPROXIMATION_PDFINFO} cli_pattern.pdf
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(cli_pattern_pdf_is_a4 PROPERTIES FIXTURES_REQUIRED cli_pattern_pdf_file PASS_REGULAR_EXPRESSION
+                       "Pages: +[1-9][0-9]*\n.*Page size: +595\\.2[0-9]* x 841\\.8[0-9]* pts \\(A4\\)")
+endif()
 # A sheet smaller than a piece is found once the pieces are known, after the whole computation:
 # the error names the piece, and no output is left, not even the mesh (all are written at the end).
 set(small_sheet_outputs "${CMAKE_CURRENT_BINARY_DIR}/cli_pattern_small.off,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.svg,${CMAKE_CURRENT_BINARY_DIR}/small_sheet_pieces.obj,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.json")
@@ -213,13 +230,22 @@ set(cli_failures
   "unwritable_output|1|--iterations,100000,${meshes}/fandisk.off,/nonexistent/folder/out.off"
   "unknown_output_format|2|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out.unknown|out\\.unknown: cannot write this format: the extension must be one of [^ ]+(, [^ ]+)* \\(try --help\\)$"
   "output_without_extension|2|--iterations,100000,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/out")
+set(pattern_extensions "\\.svg")
 if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
-  set(pattern_extensions "\\.svg or \\.dxf")
-else()
-  set(pattern_extensions "\\.svg")
+  string(APPEND pattern_extensions ", \\.dxf")
 endif()
+if(DEVELOPABLE_APPROXIMATION_WITH_CAIRO)
+  string(APPEND pattern_extensions ", \\.pdf")
+endif()
+string(REGEX REPLACE ", ([^,]*)$" " or \\1" pattern_extensions "${pattern_extensions}")
 list(APPEND cli_failures
-  "pattern_not_svg_or_dxf|2|--iterations,100000,--pattern,${CMAKE_CURRENT_BINARY_DIR}/pattern.pdf,${meshes}/fandisk.off,${cli_output}|--pattern [^ ]*pattern\\.pdf: the extension must be ${pattern_extensions} \\(try --help\\)$")
+  "pattern_of_unknown_format|2|--iterations,100000,--pattern,${CMAKE_CURRENT_BINARY_DIR}/pattern.eps,${meshes}/fandisk.off,${cli_output}|--pattern [^ ]*pattern\\.eps: the extension must be ${pattern_extensions} \\(try --help\\)$"
+  "bad_pdf_page|2|--pattern,${CMAKE_CURRENT_BINARY_DIR}/pattern.pdf,--pdf-page,a5,${meshes}/fandisk.off,${cli_output}|--pdf-page must be sheet, a4 or letter"
+  "pdf_page_without_pdf|2|--pattern,${CMAKE_CURRENT_BINARY_DIR}/pattern.svg,--pdf-page,a4,${meshes}/fandisk.off,${cli_output}|--pdf-page needs a --pattern file ending in \\.pdf")
+if(NOT DEVELOPABLE_APPROXIMATION_WITH_CAIRO)
+  list(APPEND cli_failures
+    "pdf_without_cairo|2|--pattern,${CMAKE_CURRENT_BINARY_DIR}/pattern.pdf,${meshes}/fandisk.off,${cli_output}|this build writes no PDF \\(it was built without cairo\\)")
+endif()
 foreach(failure ${cli_failures})
   string(REPLACE "|" ";" fields "${failure}")
   list(GET fields 0 name)

@@ -302,6 +302,7 @@ struct Options
   long long target_pieces = 0;     // --target-pieces; 0: merge while the bounds allow
   std::string patches, pieces; // files of the flat pieces, if asked for
   std::string pattern, unit = "mm", sheet; // the cut pattern, if asked for
+  std::string pdf_page = "sheet";          // its pages, if it is a PDF file
   double allowance = 0, tab_width = 0, spacing = -1;
   bool tabs = false;
   double sheet_width = 0, sheet_height = 0;
@@ -338,7 +339,8 @@ po::options_description visible_options(Options& o)
     ("merge", po::bool_switch(&o.merge), "refine as --refine, then merge neighbouring pieces while their union stays developable within the same bounds and flattens within --max-strain: few large pieces [merge_developable_patches()]")
     ("target-pieces", po::value(&o.target_pieces), "merge as --merge, and stop at this many pieces; without --max-deviation, the deviation bound starts at 1 % of the bounding-box diagonal and doubles (up to 16 times) until the target is reached [target_number_of_patches]")
     ("max-angle-defect", documented_default(&o.max_angle_defect, "0.0005"), "with --refine: the bound on the |angle defect| of the inner vertices of the pieces, radians [maximum_angle_defect]")
-    ("pattern", po::value(&o.pattern), "cut as --patches; write the flat pieces as a cut pattern to this SVG or DXF file: numbered pieces, seam marks, nested on sheets [write_cut_pattern()]")
+    ("pattern", po::value(&o.pattern), "cut as --patches; write the flat pieces as a cut pattern to this SVG, DXF or PDF file: numbered pieces, seam marks, nested on sheets [write_cut_pattern()]")
+    ("pdf-page", po::value(&o.pdf_page), "with a .pdf --pattern, its pages: sheet (one per sheet, of its size; the default), a4 or letter (each sheet on overlapping tiles of that paper, with marks to tape them together) [pdf_page]")
     ("unit", documented_default(&o.unit, "mm"), "the unit of the mesh's coordinates, and of the lengths below: mm, cm, m or in [length_unit_in_millimeters]")
     ("sheet", po::value(&o.sheet), "sheet size WIDTHxHEIGHT, e.g. 600x400; default: one sheet that holds all pieces [sheet_width, sheet_height]")
     ("allowance", documented_default(&o.allowance, "0"), "seam allowance around each piece (sewing, gluing over) [seam_allowance]")
@@ -396,14 +398,26 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--unit must be mm, cm, m or in");
   check_extension("--patches", o.patches, { ".ply" });
   check_extension("--pieces", o.pieces, { ".obj" });
+  // The formats of this build; a known one it lacks says which library it was built without.
+  std::vector<std::string> pattern_formats = { ".svg" };
+  const std::string pattern_extension = lower_case(fs::path(o.pattern).extension().string());
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
-  check_extension("--pattern", o.pattern, { ".svg", ".dxf" });
+  pattern_formats.push_back(".dxf");
 #else
-  if(lower_case(fs::path(o.pattern).extension().string()) == ".dxf")
-    throw std::invalid_argument("--pattern " + o.pattern + ": this build writes no DXF (it was built without dxflib); "
-                                "the extension must be .svg");
-  check_extension("--pattern", o.pattern, { ".svg" });
+  if(pattern_extension == ".dxf")
+    throw std::invalid_argument("--pattern " + o.pattern + ": this build writes no DXF (it was built without dxflib)");
 #endif
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
+  pattern_formats.push_back(".pdf");
+#else
+  if(pattern_extension == ".pdf")
+    throw std::invalid_argument("--pattern " + o.pattern + ": this build writes no PDF (it was built without cairo)");
+#endif
+  check_extension("--pattern", o.pattern, pattern_formats);
+  if(given(vm, "pdf-page") && (o.pdf_page != "sheet" && o.pdf_page != "a4" && o.pdf_page != "letter"))
+    throw std::invalid_argument("--pdf-page must be sheet, a4 or letter");
+  if(given(vm, "pdf-page") && pattern_extension != ".pdf")
+    throw std::invalid_argument("--pdf-page needs a --pattern file ending in .pdf");
   check_extension("--report", o.report, { ".json" });
   if(!o.sheet.empty())
   {
@@ -861,7 +875,9 @@ PMP::Cut_pattern_result write_pattern(const fs::path& file, const Pieces& pieces
                                     : 0.01 * std::sqrt(pieces.area);
   auto np = PMP::parameters::length_unit_in_millimeters(unit_in_mm).sheet_width(o.sheet_width).sheet_height(o.sheet_height)
               .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(pieces.seam)
-              .fold_angle(o.fold_angle);
+              .fold_angle(o.fold_angle)
+              .pdf_page(o.pdf_page == "a4" ? PMP::Cut_pattern_pdf_page::A4
+                        : o.pdf_page == "letter" ? PMP::Cut_pattern_pdf_page::LETTER : PMP::Cut_pattern_pdf_page::SHEET);
   return o.spacing >= 0 ? PMP::write_cut_pattern(file.string(), pieces.mesh, pieces.patch, pieces.uv, np.piece_spacing(o.spacing))
                         : PMP::write_cut_pattern(file.string(), pieces.mesh, pieces.patch, pieces.uv, np);
 }
@@ -967,9 +983,10 @@ std::string summary_text(const Results& r)
   if(r.has_pattern)
   {
     const PMP::Cut_pattern_result& w = r.pattern;
-    text += format("Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s, material used %.1f%%, %zu seam marks, "
+    const std::string pages = w.number_of_pages > 0 ? format(" (%zu PDF page(s))", w.number_of_pages) : "";
+    text += format("Pattern: %zu pieces on %zu sheet(s) of %.4g x %.4g %s%s, material used %.1f%%, %zu seam marks, "
                    "%zu tabs, %zu mountain and %zu valley fold lines, in %.2f s\n",
-                   w.number_of_pieces, w.number_of_sheets, w.sheet_width, w.sheet_height, w.unit.c_str(),
+                   w.number_of_pieces, w.number_of_sheets, w.sheet_width, w.sheet_height, w.unit.c_str(), pages.c_str(),
                    100 * w.material_utilisation, w.number_of_seam_marks, w.number_of_tabs,
                    w.number_of_mountain_fold_lines, w.number_of_valley_fold_lines, r.pattern_seconds);
   }

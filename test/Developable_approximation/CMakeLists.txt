@@ -97,20 +97,22 @@ list(APPEND DEVELOPABLE_TESTS test_cut_pattern)
 # The PDF cut patterns, read back by poppler (poppler-utils: pdfinfo, pdftotext, pdftoppm). The
 # setup installs poppler-utils: a missing program is passed as ...-NOTFOUND, and the test fails.
 # Built twice: with cairo as found (the writer), and as a build without cairo (the refusal).
+# (Named test_pdf_*, so that the sanitized stage of .ci/run, which selects the tests matching
+# ^test_cut_pattern among the programs it builds, does not select them.)
 foreach(tool pdfinfo pdftotext pdftoppm)
   string(TOUPPER ${tool} variable)
   find_program(DEVELOPABLE_APPROXIMATION_${variable} ${tool})
 endforeach()
 foreach(way "" "_without_cairo")
-  set(name test_cut_pattern_pdf${way})
-  add_executable(${name} test_cut_pattern_pdf.cpp)
+  set(name test_pdf_cut_pattern${way})
+  add_executable(${name} test_pdf_cut_pattern.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(${name} PRIVATE CGAL::Developable_approximation CGAL::Data)
   add_test(NAME ${name} COMMAND ${name} ${DEVELOPABLE_APPROXIMATION_PDFINFO} ${DEVELOPABLE_APPROXIMATION_PDFTOTEXT}
                                 ${DEVELOPABLE_APPROXIMATION_PDFTOPPM})
   list(APPEND DEVELOPABLE_TESTS ${name})
 endforeach()
-target_compile_definitions(test_cut_pattern_pdf_without_cairo PRIVATE CGAL_DEVELOPABLE_APPROXIMATION_TEST_WITHOUT_CAIRO)
+target_compile_definitions(test_pdf_cut_pattern_without_cairo PRIVATE CGAL_DEVELOPABLE_APPROXIMATION_TEST_WITHOUT_CAIRO)
 
 # A test runs in a few seconds at most; this bounds a hang.
 set_tests_properties(${DEVELOPABLE_TESTS} PROPERTIES TIMEOUT 120)

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Public API: write_cut_pattern(), the flat pieces of a mesh written as a cut pattern (SVG or DXF)
-// for cutting machines and people: numbered pieces, marked seams, allowance or glue tabs, nested
-// on sheets.
+// Public API: write_cut_pattern(), the flat pieces of a mesh written as a cut pattern (SVG, DXF or
+// PDF) for cutting machines and people: numbered pieces, marked seams, allowance or glue tabs,
+// nested on sheets.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_WRITE_CUT_PATTERN_H
 #define CGAL_POLYGON_MESH_PROCESSING_WRITE_CUT_PATTERN_H
@@ -36,8 +36,8 @@ namespace Polygon_mesh_processing {
  * \ingroup PkgDevelopableApproximationRef
  *
  * \brief writes the flat pieces of `tmesh` to `filename` as a cut pattern at true scale: SVG
- * (extension `.svg`) or DXF (`.dxf`, AutoCAD 2000), for laser and knife cutters, plotters and
- * printers.
+ * (extension `.svg`), DXF (`.dxf`, AutoCAD 2000) or PDF (`.pdf`), for laser and knife cutters,
+ * plotters and printers.
  *
  * The pieces are the patches of `face_patch_map` laid flat by `halfedge_uv_map`, as filled by
  * `segment_developable_patches()` and `unfold_developable_patches()`; each must be a topological
@@ -56,6 +56,20 @@ namespace Polygon_mesh_processing {
  *   same on the two pieces that meet there, placed inside each piece along the seam, sized to it;
  * - `SHEET`: the sheets, side by side, on which the pieces are nested without overlap.
  *
+ * A PDF file (written with cairo) is made to be printed at 100 %: either one page per sheet, of
+ * the sheet's size (for plotters and large-format printers; a sheet side may be at most 5080 mm,
+ * the largest page PDF readers open), or, with `pdf_page` `A4` or `LETTER`, each sheet cut into
+ * tiles of that paper, in the orientation that needs fewer tiles. A tile shows its part of the
+ * sheet inside a 12 mm margin; neighbouring tiles overlap by 10 mm and carry the same
+ * registration marks (a circle and a cross) in the overlap, so that laid one on the other the
+ * marks coincide. Crop marks show the corners of each tile's part and where the neighbour's
+ * begins; the top margin names the tile (sheet, row and column, counted from the sheet's top
+ * left), and the bottom margin has a 50 mm bar to check the print's scale. The layers are drawn in
+ * the order and colours above and told apart by line style, since PDF pages keep no layers here:
+ * `CUT` solid red, `FOLD` dashed blue, `MOUNTAIN` dash-dot brown, `VALLEY` dashed green, `SHEET`
+ * grey, the labels as text (searchable, at their cap height); lines have fixed widths on paper
+ * (0.2 mm for a cut) and the pieces are not filled.
+ *
  * Nesting places the pieces, largest first, at the lowest and then leftmost free place of the
  * first sheet where they fit, turned to their minimum-area bounding rectangle or a quarter turn
  * of it; it never mirrors a piece. Pieces are kept at least `piece_spacing` apart (the test is
@@ -71,7 +85,7 @@ namespace Polygon_mesh_processing {
  *         with `x()` and `y()` as value type
  * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
  *
- * \param filename the file to write, ending in `.svg` or `.dxf`
+ * \param filename the file to write, ending in `.svg`, `.dxf` or `.pdf`
  * \param tmesh a triangle mesh; it is not modified
  * \param face_patch_map the patch id of every face, from `0` to `num_faces(tmesh) - 1` (the patch
  *        ids of the pattern's pieces)
@@ -122,6 +136,12 @@ namespace Polygon_mesh_processing {
  *     \cgalParamType{`double`, in (0, 180)}
  *     \cgalParamDefault{`30`}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{pdf_page}
+ *     \cgalParamDescription{the pages of a PDF file: one per sheet, of its size, or each sheet on
+ *       overlapping tiles of A4 or US Letter paper (see above); ignored for SVG and DXF}
+ *     \cgalParamType{`CGAL::Polygon_mesh_processing::Cut_pattern_pdf_page`}
+ *     \cgalParamDefault{`Cut_pattern_pdf_page::SHEET`}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map}
  *     \cgalParamDescription{the seams cut inside patches (the `edge_is_seam_map` filled by
  *       `segment_developable_patches()`); edges between two patches are cut in any case}
@@ -149,7 +169,10 @@ namespace Polygon_mesh_processing {
  * mesh units, or once converted to the pattern's unit), a mesh that is empty, invalid, not made of
  * triangles or with a non-finite coordinate (checked as `segment_developable_patches()` does), a
  * patch id out of range, a piece that is not a disk or not simple, a piece larger than the sheet
- * (the message names it and gives its size), DXF without dxflib, or a file that cannot be written.
+ * (the message names it and gives its size), a PDF page per sheet larger than 5080 mm or tiles
+ * that would take more than 10000 pages (`INVALID_PARAMETER`), DXF without dxflib or PDF without
+ * cairo (`FORMAT_UNAVAILABLE`, the message names the Debian package), or a file that cannot be
+ * written. `number_of_pages` is the number of pages of a PDF file.
  * The file is written under a temporary name and renamed over `filename` when complete (an existing
  * file is replaced), so that no partial file is left.
  *

@@ -16,7 +16,7 @@
 // cairo: a .pdf is then refused with FORMAT_UNAVAILABLE, a message naming the Debian package, and
 // no file.
 //
-// Usage: test_cut_pattern_pdf PDFINFO PDFTOTEXT PDFTOPPM
+// Usage: test_pdf_cut_pattern PDFINFO PDFTOTEXT PDFTOPPM
 
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_TEST_WITHOUT_CAIRO
 #undef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
@@ -388,7 +388,7 @@ int main(int argc, char* argv[])
 {
   if(argc != 4)
   {
-    std::cerr << "usage: test_cut_pattern_pdf PDFINFO PDFTOTEXT PDFTOPPM\n";
+    std::cerr << "usage: test_pdf_cut_pattern PDFINFO PDFTOTEXT PDFTOPPM\n";
     return 2;
   }
   pdfinfo = argv[1];
