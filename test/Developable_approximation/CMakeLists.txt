@@ -110,6 +110,10 @@ foreach(way "" "_without_cairo")
   target_link_libraries(${name} PRIVATE CGAL::Developable_approximation CGAL::Data)
   add_test(NAME ${name} COMMAND ${name} ${DEVELOPABLE_APPROXIMATION_PDFINFO} ${DEVELOPABLE_APPROXIMATION_PDFTOTEXT}
                                 ${DEVELOPABLE_APPROXIMATION_PDFTOPPM})
+  if(DEVELOPABLE_APPROXIMATION_SANITIZE) # fontconfig's configuration, kept until exit
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/examples/Developable_approximation/lsan_suppressions.txt")
+  endif()
   list(APPEND DEVELOPABLE_TESTS ${name})
 endforeach()
 target_compile_definitions(test_pdf_cut_pattern_without_cairo PRIVATE CGAL_DEVELOPABLE_APPROXIMATION_TEST_WITHOUT_CAIRO)
