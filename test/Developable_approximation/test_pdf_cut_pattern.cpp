@@ -4,13 +4,14 @@
 // unfold_developable_patches() on generated meshes.
 //
 // Checked: a page per sheet at the sheet's size in points; a 100 mm square piece is 100 mm of ink
-// (rendered at 10 pixels per mm); every piece number and every seam code is in the text; tiles of
-// A4 and Letter: the page count is the sheets times the tiles each tile label names, the windows
-// (the page less its margins) cover the sheet with the overlap and no tile too many, a piece's ink
-// stays inside the window (clipped, nothing in the margins but the marks), the same edge of the
-// sheet is printed at the same height on two tiles of one row; refusals (a page larger than PDF
-// readers open, too many tiles, a pdf_page out of range, an unwritable folder) with their status
-// and no file, and an existing file replaced.
+// (rendered at 10 pixels per mm); a fold is drawn in its layer's colour, dashed, and the other
+// fold layer stays empty; the text of each page is the labels of its pieces; tiles of A4 and
+// Letter: the page count is the sheets times the tiles each tile label names, the windows (the
+// page less its margins) cover the sheet with the overlap and no tile too many, a piece's ink
+// stays inside the window (clipped: nothing in the margins but the marks), the same edge of the
+// sheet is printed at the same height on two tiles of one row, the paper is turned when that takes
+// fewer tiles; refusals (a page larger than PDF readers open, too many tiles, a pdf_page out of
+// range, an unwritable folder) with their status and no file, and an existing file replaced.
 //
 // Built a second time with CGAL_DEVELOPABLE_APPROXIMATION_TEST_WITHOUT_CAIRO, as a build without
 // cairo: a .pdf is then refused with FORMAT_UNAVAILABLE, a message naming the Debian package, and
@@ -132,10 +133,32 @@ struct Image
 {
   std::size_t width = 0, height = 0;
   std::string rgb;
+  int channel(std::size_t x, std::size_t y, int k) const
+  {
+    return int(static_cast<unsigned char>(rgb[3 * (y * width + x) + k]));
+  }
   bool red(std::size_t x, std::size_t y) const // the CUT layer's colour, also antialiased
   {
-    const auto c = [&](int k) { return int(static_cast<unsigned char>(rgb[3 * (y * width + x) + k])); };
-    return c(0) > c(1) + 60 && std::abs(c(1) - c(2)) < 30;
+    return channel(x, y, 0) > channel(x, y, 1) + 60 && std::abs(channel(x, y, 1) - channel(x, y, 2)) < 30;
+  }
+  // The MOUNTAIN layer's brown (160, 80, 0) and the VALLEY layer's green (0, 128, 64), at the
+  // middle of their lines.
+  bool brown(std::size_t x, std::size_t y) const
+  {
+    return channel(x, y, 0) > 120 && channel(x, y, 1) > 50 && channel(x, y, 1) < 130 && channel(x, y, 2) < 60;
+  }
+  bool green(std::size_t x, std::size_t y) const
+  {
+    return channel(x, y, 1) > channel(x, y, 0) + 50 && channel(x, y, 1) > channel(x, y, 2) + 30;
+  }
+  template <typename Colour>
+  std::size_t count(Colour colour) const
+  {
+    std::size_t n = 0;
+    for(std::size_t y = 0; y < height; ++y)
+      for(std::size_t x = 0; x < width; ++x)
+        n += (this->*colour)(x, y);
+    return n;
   }
 };
 
@@ -259,6 +282,31 @@ void test_true_scale()
                "the cut line's ink is " + std::to_string(width_mm) + " x " + std::to_string(height_mm) + " mm");
 }
 
+// A roof (two planes meeting at 77 degrees) is one piece with one fold line: drawn in the colour
+// of its layer, as long as the fold (100 mm) less its gaps, and the other fold layer is empty.
+void test_fold_layer()
+{
+  section("a fold is drawn on its layer, in its colour and dashed");
+  Pieces p = cut(developable_test::make_grid(10, 10, false, [](std::size_t i, std::size_t j) {
+                   const double x = -1 + 0.2 * double(i);
+                   return developable_test::Vec{ x, -1 + 0.2 * double(j), 0.8 * std::abs(x) };
+                 }),
+                 0.01);
+  const PMP::Cut_pattern_result r = PMP::write_cut_pattern(
+    "pdf_roof.pdf", p.mesh, p.patch, p.uv,
+    PMP::parameters::length_unit_in_millimeters(50).sheet_width(4).sheet_height(4).edge_is_constrained_map(p.seam));
+  const std::size_t mountains = r.number_of_mountain_fold_lines, valleys = r.number_of_valley_fold_lines;
+  DA_CHECK_MSG(bool(r) && r.number_of_pieces == 1 && mountains + valleys == 1,
+               "written: " + std::to_string(mountains) + " mountain and " + std::to_string(valleys) + " valley fold lines " + r.message);
+  const Image image = render("pdf_roof.pdf", 1, 254); // 10 pixels per mm
+  const std::size_t brown = image.count(&Image::brown), green = image.count(&Image::green);
+  const std::size_t drawn = mountains == 1 ? brown : green, other = mountains == 1 ? green : brown;
+  // Along 100 mm, a line 0.25 mm (2.5 pixels) wide covers at most 2500 pixels; dash-dot (5, 1.5,
+  // 1, 1.5 mm) and dashed (3, 1.5) cover 67 % of it.
+  DA_CHECK_MSG(drawn > 1000 && drawn < 2000 && other == 0,
+               std::to_string(drawn) + " pixels of the fold's colour, " + std::to_string(other) + " of the other fold layer's");
+}
+
 // Tiles of `paper` (595 x 842 or 612 x 792 points) for one 400 x 400 mm sheet holding a 300 mm
 // square: page count, tile labels, windows that cover the sheet, ink inside the windows.
 void test_tiles(PMP::Cut_pattern_pdf_page paper, double short_side, double long_side, const std::string& file)
@@ -334,6 +382,23 @@ void test_tiles(PMP::Cut_pattern_pdf_page paper, double short_side, double long_
                           " tiles of the first row that show it");
 }
 
+// A 500 x 180 mm sheet takes 3 portrait A4 tiles (windows of 186 x 273 mm) and 2 landscape ones
+// (273 x 186 mm): the pages are landscape.
+void test_tile_orientation()
+{
+  section("tiles in the orientation that needs fewer");
+  Pieces p = cut(developable_test::make_plane(6), 0.01);
+  const PMP::Cut_pattern_result r = PMP::write_cut_pattern(
+    "pdf_landscape.pdf", p.mesh, p.patch, p.uv,
+    PMP::parameters::length_unit_in_millimeters(50).sheet_width(10).sheet_height(3.6).pdf_page(PMP::Cut_pattern_pdf_page::A4));
+  const Page_sizes read = page_sizes("pdf_landscape.pdf");
+  DA_CHECK_MSG(bool(r) && r.number_of_pages == 2 && read.pages == 2 && read.sizes.size() == 2 &&
+                 std::abs(read.sizes[0].first - 841.89) < 0.01 && std::abs(read.sizes[0].second - 595.276) < 0.01,
+               std::to_string(read.pages) + " pages, the first " +
+                 (read.sizes.empty() ? std::string("missing")
+                                     : std::to_string(read.sizes[0].first) + " x " + std::to_string(read.sizes[0].second) + " pt"));
+}
+
 void test_refusals()
 {
   section("refusals: a status, and no file");
@@ -405,8 +470,10 @@ int main(int argc, char* argv[])
   test_a_page_per_sheet();
   test_labels_in_the_text();
   test_true_scale();
+  test_fold_layer();
   test_tiles(PMP::Cut_pattern_pdf_page::A4, 595.276, 841.89, "pdf_tiles_a4.pdf");
   test_tiles(PMP::Cut_pattern_pdf_page::LETTER, 612, 792, "pdf_tiles_letter.pdf");
+  test_tile_orientation();
   test_refusals();
 #else
   test_without_cairo();

@@ -24,7 +24,7 @@ enum class Cut_pattern_status
   NOT_TRIANGLE_MESH,      ///< a face is not a triangle
   INVALID_MESH,           ///< the halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`; isolated vertices are allowed)
   NON_FINITE_COORDINATES, ///< a vertex has a NaN or infinite coordinate
-  INVALID_PARAMETER,      ///< a named parameter is out of its range (in mesh units or once converted to the pattern's unit), a patch id of `face_patch_map` is not in [0, number of faces), or the file name has no known extension
+  INVALID_PARAMETER,      ///< a named parameter is out of its range (in mesh units or once converted to the pattern's unit), a patch id of `face_patch_map` is not in [0, number of faces), the file name has no known extension, or a PDF's pages would be larger or more than PDF readers open
   INVALID_PIECE,          ///< a patch is not a topological disk, or its flat outline is not finite or not a simple polygon
   PIECE_TOO_LARGE,        ///< a piece does not fit on a sheet in any orientation
   FORMAT_UNAVAILABLE,     ///< DXF was asked for but the package was built without dxflib, or PDF without cairo
