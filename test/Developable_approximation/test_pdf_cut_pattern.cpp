@@ -409,10 +409,14 @@ void test_refusals()
                  what + ": \"" + r.message + "\"");
   };
   std::remove("pdf_refused.pdf");
-  // 6 m sheets: larger than the 5080 mm page of PDF readers; on A4, 1e6 m: too many tiles.
+  // 6 m sheets: larger than the 5080 mm page of PDF readers, refused before the mesh is read (an
+  // empty mesh would be EMPTY_MESH); on A4, 1e6 m: too many tiles.
+  Mesh empty;
   refused("pdf_refused.pdf",
-          PMP::write_cut_pattern("pdf_refused.pdf", p.mesh, p.patch, p.uv, PMP::parameters::length_unit_in_millimeters(1000).sheet_width(6).sheet_height(6)),
-          PMP::Cut_pattern_status::INVALID_PARAMETER, "a sheet larger than a PDF page can be");
+          PMP::write_cut_pattern("pdf_refused.pdf", empty, empty.add_property_map<Mesh::Face_index, int>("f:patch", 0).first,
+                                 empty.add_property_map<Mesh::Halfedge_index, Kernel::Point_2>("h:uv").first,
+                                 PMP::parameters::length_unit_in_millimeters(1000).sheet_width(6).sheet_height(6)),
+          PMP::Cut_pattern_status::INVALID_PARAMETER, "a sheet larger than a PDF page can be, before the mesh is read");
   refused("pdf_refused.pdf",
           PMP::write_cut_pattern("pdf_refused.pdf", p.mesh, p.patch, p.uv,
                                  PMP::parameters::length_unit_in_millimeters(1000).sheet_width(1e3).sheet_height(1e3).pdf_page(PMP::Cut_pattern_pdf_page::A4)),

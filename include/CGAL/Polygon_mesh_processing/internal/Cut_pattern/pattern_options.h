@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pdf_pages.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -156,6 +157,12 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
   options.piece_spacing = spacing >= 0 ? spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
   options.pdf_page = p.pdf_page;
+  // Given sheets that no PDF page can hold are refused before anything is computed; with one
+  // sheet sized to the pieces, or for the number of sheets, make_and_write_pattern() checks again.
+  Pdf_pages pages;
+  if(format == Pattern_format::PDF && options.sheet_width > 0 &&
+     !make_pdf_pages(options.sheet_width, options.sheet_height, 1, options.unit, options.pdf_page, pages, invalid))
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
   return true;
 }
 

@@ -17,8 +17,8 @@
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/dxf_writer.h>
 #endif
-#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pdf_pages.h>
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pdf_writer.h>
 #endif
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
