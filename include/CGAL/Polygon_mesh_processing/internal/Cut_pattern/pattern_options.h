@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/flat_pieces.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pdf_pages.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -29,7 +30,8 @@ namespace Cut_pattern {
 enum class Pattern_format
 {
   SVG,
-  DXF
+  DXF,
+  PDF
 };
 
 // In mesh units, as the named parameters give them.
@@ -44,6 +46,7 @@ struct Pattern_parameters
   double minimum_text_height = -1; // not given: 2 mm
   double cut_line_tolerance = -1;  // not given: 0.2 mm
   double maximum_edge_strain = 0.005; // the strain budget: bounds the simplification per chord
+  Cut_pattern_pdf_page pdf_page = Cut_pattern_pdf_page::SHEET;
 };
 
 // The length of one unit of the pattern ("mm", "cm", "m" or "in") in millimetres.
@@ -64,6 +67,7 @@ struct Pattern_options
   double minimum_text_height = 0; // no text smaller (cap height)
   double cut_line_tolerance = 0;  // the simplified cut lines stay this close to the outlines
   double maximum_edge_strain = 0.005; // and this close, relative to the chord that replaces them
+  Cut_pattern_pdf_page pdf_page = Cut_pattern_pdf_page::SHEET; // PDF only
 };
 
 template <typename NamedParameters>
@@ -83,6 +87,7 @@ Pattern_parameters pattern_parameters(const NamedParameters& np)
   p.minimum_text_height = choose_parameter(get_parameter(np, np_tags::minimum_text_height), p.minimum_text_height);
   p.cut_line_tolerance = choose_parameter(get_parameter(np, np_tags::cut_line_tolerance), p.cut_line_tolerance);
   p.maximum_edge_strain = choose_parameter(get_parameter(np, np_tags::maximum_edge_strain), p.maximum_edge_strain);
+  p.pdf_page = choose_parameter(get_parameter(np, np_tags::pdf_page), p.pdf_page);
   return p;
 }
 
@@ -122,9 +127,15 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
     format = Pattern_format::SVG;
   else if(extension == ".dxf" || extension == ".DXF")
     format = Pattern_format::DXF;
+  else if(extension == ".pdf" || extension == ".PDF")
+    format = Pattern_format::PDF;
   else
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
-                  "the cut pattern's file name must end in .svg or .dxf, got \"" + filename + "\"");
+                  "the cut pattern's file name must end in .svg, .dxf or .pdf, got \"" + filename + "\"");
+  if(p.pdf_page != Cut_pattern_pdf_page::SHEET && p.pdf_page != Cut_pattern_pdf_page::A4 &&
+     p.pdf_page != Cut_pattern_pdf_page::LETTER)
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
+                  "named parameter pdf_page must be SHEET, A4 or LETTER, got " + std::to_string(int(p.pdf_page)));
   if(!(p.maximum_edge_strain > 0 && p.maximum_edge_strain < 1))
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
                   "named parameter maximum_edge_strain must be in (0, 1), got " + std::to_string(p.maximum_edge_strain));
@@ -148,6 +159,12 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
     return refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
                   "DXF output needs dxflib (Debian: libdxflib-dev): link CGAL::Developable_approximation found with it, "
                   "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB and link -ldxflib");
+#endif
+#ifndef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
+  if(format == Pattern_format::PDF)
+    return refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
+                  "PDF output needs cairo (Debian: libcairo2-dev): link CGAL::Developable_approximation found with it, "
+                  "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO and link the flags of pkg-config cairo-pdf");
 #endif
 
   // A named unit writes the file in it; any other length writes millimetres.
@@ -176,6 +193,13 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
   options.sheet_margin = margin >= 0 ? margin : options.piece_spacing;
   options.minimum_text_height = text > 0 ? text : 2. / millimeters_per_unit(options.unit);
   options.cut_line_tolerance = tolerance >= 0 ? tolerance : 0.2 / millimeters_per_unit(options.unit);
+  options.pdf_page = p.pdf_page;
+  // Given sheets that no PDF page can hold are refused before anything is computed; with one
+  // sheet sized to the pieces, or for the number of sheets, make_and_write_pattern() checks again.
+  Pdf_pages pages;
+  if(format == Pattern_format::PDF && options.sheet_width > 0 &&
+     !make_pdf_pages(options.sheet_width, options.sheet_height, 1, options.unit, options.pdf_page, pages, invalid))
+    return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
   return true;
 }
 
