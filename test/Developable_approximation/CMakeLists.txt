@@ -94,6 +94,19 @@ add_test(NAME test_cut_pattern
          COMMAND test_cut_pattern ${DEVELOPABLE_APPROXIMATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/read_dxf_pattern.py ${CMAKE_CURRENT_SOURCE_DIR}/read_svg_pattern.py)
 list(APPEND DEVELOPABLE_TESTS test_cut_pattern)
 
+# The assembly map (write_assembly_map()), rendered by rsvg-convert (librsvg2-bin). It reaches into
+# the map's internals (the drawing order), hence header-only.
+find_program(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT rsvg-convert)
+if(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT)
+  add_executable(test_assembly_map test_assembly_map.cpp)
+  target_include_directories(test_assembly_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(test_assembly_map PRIVATE CGAL::Developable_approximation CGAL::Data)
+  add_test(NAME test_assembly_map COMMAND test_assembly_map ${DEVELOPABLE_APPROXIMATION_RSVG_CONVERT})
+  list(APPEND DEVELOPABLE_TESTS test_assembly_map)
+else()
+  message(STATUS "NOTICE: rsvg-convert (Debian: librsvg2-bin) not found: test_assembly_map is not built.")
+endif()
+
 # A test runs in a few seconds at most; this bounds a hang.
 set_tests_properties(${DEVELOPABLE_TESTS} PROPERTIES TIMEOUT 120)
 

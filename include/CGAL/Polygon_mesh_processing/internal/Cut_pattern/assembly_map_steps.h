@@ -1,0 +1,164 @@
+// Copyright (c) 2026 The Developable_approximation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The steps of write_assembly_map() that do not depend on the user's types: from the indexed
+// mesh, its patch ids and its seams to the file. Per view: the faces projected on the page, the
+// z-buffer that says what is seen (assembly_map_visibility.h), the seen faces in an exact drawing
+// order (assembly_map_depth_order.h), lit and coloured per piece (assembly_map_colours.h), the
+// piece numbers placed (assembly_map_labels.h); then the page is written (assembly_map_svg.h).
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_STEPS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_STEPS_H
+
+#include <CGAL/Polygon_mesh_processing/Assembly_map_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_colours.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_depth_order.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_labels.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_svg.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_views.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_visibility.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Cut_pattern {
+
+struct Assembly_map_input
+{
+  Developable_common::Indexed_triangle_mesh mesh;
+  std::vector<Index> patch_of;    // per face, checked to be in [0, number of faces)
+  std::vector<char> edge_is_seam; // per edge: a seam inside a patch
+  std::size_t number_of_patches = 0; // the largest patch id + 1
+};
+
+// The flags of the sides of every face that do not depend on the view: a piece border where the
+// mesh ends, the patch changes, or a seam runs.
+inline std::vector<std::array<unsigned char, 3> > piece_border_flags(const Assembly_map_input& in)
+{
+  const auto& m = in.mesh;
+  std::vector<std::array<unsigned char, 3> > flags(m.faces.size(), { { 0, 0, 0 } });
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index g = m.across[f][k];
+      if(g == no_index || in.patch_of[g] != in.patch_of[f] || in.edge_is_seam[m.edge_of[f][k]])
+        flags[f][k] = piece_border_side;
+    }
+  return flags;
+}
+
+inline bool make_and_write_assembly_map(const Assembly_map_input& in, const std::string& filename,
+                                        Assembly_map_result& result)
+{
+  const auto& m = in.mesh;
+  const std::size_t nf = m.faces.size();
+  std::vector<char> used(m.points.size(), 0), has_faces(in.number_of_patches, 0);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    has_faces[in.patch_of[f]] = 1;
+    for(Index v : m.faces[f])
+      used[v] = 1;
+  }
+  result.number_of_pieces = 0;
+  for(char h : has_faces)
+    result.number_of_pieces += std::size_t(h);
+
+  const Page_layout page = lay_out_page(m.points, used, standard_views());
+  const std::vector<std::array<unsigned char, 3> > borders = piece_border_flags(in);
+  Piece_colours colours;
+  std::vector<char> seen_anywhere(in.number_of_patches, 0), labelled(in.number_of_patches, 0);
+  std::vector<Drawn_view> views;
+  for(const View_frame& frame : page.frames)
+  {
+    std::vector<Page_triangle> triangles(nf);
+    std::vector<double> facing(nf); // the depth component of the normal: < 0 faces the viewer
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      for(int k = 0; k < 3; ++k)
+        triangles[f][std::size_t(k)] = frame.to_page(m.points[m.faces[f][std::size_t(k)]]);
+      facing[f] = (triangles[f][1] - triangles[f][0]).cross(triangles[f][2] - triangles[f][0])[2];
+    }
+    const View_raster raster = rasterize(triangles, frame);
+    const std::vector<char> draw = faces_to_draw(triangles, raster);
+
+    // The outline: sides between a face seen from the front and one seen from behind (the
+    // silhouette of a closed surface), or along the mesh's border.
+    std::vector<std::array<unsigned char, 3> > flags = borders;
+    std::vector<Index> drawn;
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      if(!draw[f])
+        continue;
+      drawn.push_back(Index(f));
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index g = m.across[f][std::size_t(k)];
+        if(g == no_index || (facing[f] < 0) != (facing[g] < 0))
+          flags[f][std::size_t(k)] |= outline_side;
+      }
+    }
+    Drawn_view view;
+    view.frame = frame;
+    std::vector<char> split;
+    view.polygons = back_to_front(triangles, drawn, flags, split);
+    for(const Map_polygon& p : view.polygons)
+    {
+      const Page_triangle& t = triangles[p.face];
+      const std::size_t patch = in.patch_of[p.face];
+      view.patches.push_back(patch);
+      view.fills.push_back(colours.fill(patch, face_shade((t[1] - t[0]).cross(t[2] - t[0]))));
+    }
+    Piece_visibility seen;
+    view.labels = place_labels(raster, in.patch_of, in.number_of_patches, frame.left, frame.top,
+                               frame.left + frame.width, frame.top + frame.height, seen);
+
+    Assembly_map_view_report report;
+    report.name = frame.view.name;
+    for(std::size_t p = 0; p < in.number_of_patches; ++p)
+      if(seen.samples[p] > 0)
+      {
+        ++report.number_of_visible_pieces;
+        seen_anywhere[p] = 1;
+      }
+    for(const Map_label& label : view.labels)
+      labelled[label.patch] = 1;
+    report.number_of_labels = view.labels.size();
+    report.number_of_drawn_polygons = view.polygons.size();
+    for(char s : split)
+      report.number_of_split_faces += std::size_t(s);
+    result.views.push_back(report);
+    views.push_back(std::move(view));
+  }
+
+  for(std::size_t p = 0; p < in.number_of_patches; ++p)
+  {
+    if(!has_faces[p])
+      continue;
+    if(labelled[p])
+      ++result.number_of_labelled_pieces;
+    else if(seen_anywhere[p])
+      result.visible_pieces_without_label.push_back(p);
+    else
+      result.hidden_pieces.push_back(p);
+  }
+  result.page_width = page.width;
+  result.page_height = page.height;
+  std::string error;
+  if(!write_assembly_map_svg(page, views, result.number_of_pieces, filename, error))
+    return Developable_common::refuse(result, Assembly_map_status::WRITE_FAILED, error);
+  return true;
+}
+
+} // namespace Cut_pattern
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_STEPS_H
