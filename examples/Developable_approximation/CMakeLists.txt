@@ -125,6 +125,20 @@ if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
   set_tests_properties(cli_pattern_dxf PROPERTIES PASS_REGULAR_EXPRESSION
                        "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 1\\.2 x 0\\.8 m[^\n]*\nWrote [^\n]*cli_pattern_dxf\\.off\nWrote [^\n]*cli_pattern\\.dxf\n")
 endif()
+# The assembly map of the pieces: written with the other outputs, and rendered by rsvg-convert
+# (librsvg2-bin) where it is installed.
+add_test(NAME cli_assembly_map COMMAND ${cli} --quiet --iterations 5 --assembly-map cli_assembly_map.svg
+                                       "${meshes}/fandisk.off" cli_assembly_map.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_assembly_map PROPERTIES FIXTURES_SETUP cli_assembly_map_file PASS_REGULAR_EXPRESSION
+                     "Assembly map: [1-9][0-9]* pieces on 8 views, [1-9][0-9]* numbered, [0-9]+ seen but too small for their number, 0 hidden on every view; page [0-9]+ x [0-9]+ mm[^\n]*\nWrote [^\n]*cli_assembly_map\\.off\nWrote [^\n]*cli_assembly_map\\.svg\n")
+find_program(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT rsvg-convert)
+if(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT)
+  add_test(NAME cli_assembly_map_renders
+           COMMAND ${DEVELOPABLE_APPROXIMATION_RSVG_CONVERT} -o cli_assembly_map.png cli_assembly_map.svg
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(cli_assembly_map_renders PROPERTIES FIXTURES_REQUIRED cli_assembly_map_file)
+endif()
 # A sheet smaller than a piece is found once the pieces are known, after the whole computation:
 # the error names the piece, and no output is left, not even the mesh (all are written at the end).
 set(small_sheet_outputs "${CMAKE_CURRENT_BINARY_DIR}/cli_pattern_small.off,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.svg,${CMAKE_CURRENT_BINARY_DIR}/small_sheet_pieces.obj,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.json")
@@ -197,6 +211,8 @@ set(cli_failures
   "report_not_json|2|--iterations,100000,--report,${CMAKE_CURRENT_BINARY_DIR}/report.txt,${meshes}/fandisk.off,${cli_output}|--report [^ ]*report\\.txt: the extension must be \\.json \\(try --help\\)$"
   "same_file_for_two_outputs|2|--iterations,100000,--pieces,${CMAKE_CURRENT_BINARY_DIR}/pieces.obj,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/pieces.obj|is given for two outputs"
   "pattern_unwritable|1|--iterations,100000,--pattern,/nonexistent/folder/pattern.svg,${meshes}/fandisk.off,${cli_output}|does not exist"
+  "assembly_map_not_svg|2|--iterations,100000,--assembly-map,${CMAKE_CURRENT_BINARY_DIR}/map.pdf,${meshes}/fandisk.off,${cli_output}|--assembly-map [^ ]*map\\.pdf: the extension must be \\.svg \\(try --help\\)$"
+  "assembly_map_unwritable|1|--iterations,100000,--assembly-map,/nonexistent/folder/map.svg,${meshes}/fandisk.off,${cli_output}|does not exist"
   "bad_sheet|2|--sheet,0x400,${meshes}/fandisk.off,${cli_output}|--sheet"
   "bad_unit|2|--unit,furlong,${meshes}/fandisk.off,${cli_output}|--unit"
   "tabs_and_allowance|2|--tabs,--allowance,3,${meshes}/fandisk.off,${cli_output}|exclude each other"

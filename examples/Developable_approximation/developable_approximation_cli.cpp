@@ -21,6 +21,7 @@
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
+#include <CGAL/Polygon_mesh_processing/write_assembly_map.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -302,6 +303,7 @@ struct Options
   long long target_pieces = 0;     // --target-pieces; 0: merge while the bounds allow
   std::string patches, pieces; // files of the flat pieces, if asked for
   std::string pattern, unit = "mm", sheet; // the cut pattern, if asked for
+  std::string assembly_map; // the views of the pieces on the model, if asked for
   double allowance = 0, tab_width = 0, spacing = -1;
   bool tabs = false;
   double sheet_width = 0, sheet_height = 0;
@@ -339,6 +341,7 @@ po::options_description visible_options(Options& o)
     ("target-pieces", po::value(&o.target_pieces), "merge as --merge, and stop at this many pieces; without --max-deviation, the deviation bound starts at 1 % of the bounding-box diagonal and doubles (up to 16 times) until the target is reached [target_number_of_patches]")
     ("max-angle-defect", documented_default(&o.max_angle_defect, "0.0005"), "with --refine: the bound on the |angle defect| of the inner vertices of the pieces, radians [maximum_angle_defect]")
     ("pattern", po::value(&o.pattern), "cut as --patches; write the flat pieces as a cut pattern to this SVG or DXF file: numbered pieces, seam marks, nested on sheets [write_cut_pattern()]")
+    ("assembly-map", po::value(&o.assembly_map), "cut as --patches; write an assembly map to this SVG file: views of the result with every piece coloured and numbered as on the cut pattern [write_assembly_map()]")
     ("unit", documented_default(&o.unit, "mm"), "the unit of the mesh's coordinates, and of the lengths below: mm, cm, m or in [length_unit_in_millimeters]")
     ("sheet", po::value(&o.sheet), "sheet size WIDTHxHEIGHT, e.g. 600x400; default: one sheet that holds all pieces [sheet_width, sheet_height]")
     ("allowance", documented_default(&o.allowance, "0"), "seam allowance around each piece (sewing, gluing over) [seam_allowance]")
@@ -405,6 +408,7 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
   check_extension("--pattern", o.pattern, { ".svg" });
 #endif
   check_extension("--report", o.report, { ".json" });
+  check_extension("--assembly-map", o.assembly_map, { ".svg" });
   if(!o.sheet.empty())
   {
     char separator = 0, extra = 0;
@@ -885,6 +889,9 @@ struct Results
   bool has_pattern = false;
   PMP::Cut_pattern_result pattern;
   double pattern_seconds = 0;
+  bool has_assembly_map = false;
+  PMP::Assembly_map_result assembly_map;
+  double assembly_map_seconds = 0;
   std::vector<fs::path> written;
 };
 
@@ -972,6 +979,15 @@ std::string summary_text(const Results& r)
                    w.number_of_pieces, w.number_of_sheets, w.sheet_width, w.sheet_height, w.unit.c_str(),
                    100 * w.material_utilisation, w.number_of_seam_marks, w.number_of_tabs,
                    w.number_of_mountain_fold_lines, w.number_of_valley_fold_lines, r.pattern_seconds);
+  }
+  if(r.has_assembly_map)
+  {
+    const PMP::Assembly_map_result& m = r.assembly_map;
+    text += format("Assembly map: %zu pieces on %zu views, %zu numbered, %zu seen but too small for their number, "
+                   "%zu hidden on every view; page %.0f x %.0f mm, in %.2f s\n",
+                   m.number_of_pieces, m.views.size(), m.number_of_labelled_pieces,
+                   m.visible_pieces_without_label.size(), m.hidden_pieces.size(), m.page_width, m.page_height,
+                   r.assembly_map_seconds);
   }
   for(const fs::path& file : r.written)
     text += "Wrote " + fs::absolute(file).string() + "\n";
@@ -1171,7 +1187,7 @@ int run(int argc, char* argv[])
   // summary lists them.
   Outputs outputs;
   const fs::path mesh_file = outputs.add(o.output);
-  fs::path ply_file, polylines_file, obj_file, pattern_file, report_file;
+  fs::path ply_file, polylines_file, obj_file, pattern_file, assembly_map_file, report_file;
   if(!o.patches.empty())
   {
     ply_file = outputs.add(o.patches);
@@ -1181,6 +1197,8 @@ int run(int argc, char* argv[])
     obj_file = outputs.add(o.pieces);
   if(!o.pattern.empty())
     pattern_file = outputs.add(o.pattern);
+  if(!o.assembly_map.empty())
+    assembly_map_file = outputs.add(o.assembly_map);
   if(!o.report.empty())
     report_file = outputs.add(o.report);
   for(std::size_t i = 0; i < outputs.all().size(); ++i)
@@ -1236,7 +1254,7 @@ int run(int argc, char* argv[])
              ? fail(r.approximation.message + " (try --help)", exit_usage)
              : fail(o.input + ": " + PMP::to_string(r.approximation.status) + ": " + r.approximation.message);
   Pieces pieces;
-  if(!o.patches.empty() || !o.pieces.empty() || !o.pattern.empty() || o.refine || o.merge)
+  if(!o.patches.empty() || !o.pieces.empty() || !o.pattern.empty() || !o.assembly_map.empty() || o.refine || o.merge)
   {
     // --refine keeps every vertex within the flow's bound, or else within the flow's own largest
     // deviation, so that the refined mesh is no farther from the input than the flow's result.
@@ -1279,6 +1297,22 @@ int run(int argc, char* argv[])
       return fail("cannot write the cut pattern " + o.pattern + ": " + message);
     }
     r.has_pattern = true;
+  }
+  if(!o.assembly_map.empty())
+  {
+    const auto map_start = std::chrono::steady_clock::now();
+    r.assembly_map = PMP::write_assembly_map(assembly_map_file.string(), pieces.mesh, pieces.patch,
+                                             PMP::parameters::edge_is_constrained_map(pieces.seam));
+    r.assembly_map_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - map_start).count();
+    if(!r.assembly_map)
+    {
+      std::string message = r.assembly_map.message; // about the temporary file: name the target
+      for(std::size_t at = message.find(assembly_map_file.string()); at != std::string::npos;
+          at = message.find(assembly_map_file.string(), at + o.assembly_map.size()))
+        message.replace(at, assembly_map_file.string().size(), o.assembly_map);
+      return fail("cannot write the assembly map " + o.assembly_map + ": " + message);
+    }
+    r.has_assembly_map = true;
   }
   problem = write_mesh(mesh_file, mesh, o.output);
   if(problem.empty() && !o.patches.empty())
