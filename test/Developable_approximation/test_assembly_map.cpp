@@ -60,6 +60,8 @@ struct Read_label
 {
   std::size_t patch = 0;
   double x = 0, y = 0, font = 0;
+  bool leader = false; // beside the model, with a line from (anchor_x, anchor_y) on the piece
+  double anchor_x = 0, anchor_y = 0;
 };
 struct Read_view
 {
@@ -92,7 +94,10 @@ std::vector<Read_view> read_map(const std::string& file)
   const std::regex view("<g id=\"view-[0-9]+\" [^>]*inkscape:label=\"([^\"]*)\">");
   const std::regex face("<path class=\"p([0-9]+)\" fill=\"(#[0-9a-f]{6})\" stroke=\"#[0-9a-f]{6}\" d=\"([^\"]*)\"/>");
   const std::regex label("<text class=\"number\" x=\"([-0-9.]+)\" y=\"([-0-9.]+)\" font-size=\"([0-9.]+)\"[^>]*>([0-9]+)</text>");
+  const std::regex leader("<path class=\"leader\" d=\"M(-?[0-9.]+) (-?[0-9.]+)L");
   std::smatch m;
+  bool pending_leader = false;
+  double anchor_x = 0, anchor_y = 0;
   for(std::string line; std::getline(in, line);)
   {
     if(std::regex_search(line, m, view))
@@ -112,6 +117,12 @@ std::vector<Read_view> read_map(const std::string& file)
     }
     else if(line.find("class=\"border\"") != std::string::npos)
       ++views.back().borders;
+    else if(std::regex_search(line, m, leader))
+    {
+      pending_leader = true;
+      anchor_x = std::stod(m[1]);
+      anchor_y = std::stod(m[2]);
+    }
     else if(std::regex_search(line, m, label))
     {
       Read_label l;
@@ -120,6 +131,10 @@ std::vector<Read_view> read_map(const std::string& file)
       l.font = std::stod(m[3]);
       l.y = std::stod(m[2]) - 0.36 * l.font;
       l.patch = std::stoul(m[4]);
+      l.leader = pending_leader;
+      l.anchor_x = anchor_x;
+      l.anchor_y = anchor_y;
+      pending_leader = false;
       views.back().labels.push_back(l);
     }
   }
@@ -394,28 +409,25 @@ void test_exact_order()
   DA_CHECK_EQ(violations, std::size_t(0));
 }
 
-void test_numbers_on_their_pieces()
+// The numbers of the map `file` of `r`: not overlapping, none smaller than the smallest size,
+// each on its own piece (the topmost face under its centre) or, beside the model, on no face and
+// with its line ending on its piece; a number beside the model only for a piece numbered nowhere
+// on it; every piece numbered or reported.
+void check_numbers(const std::string& file, const PMP::Assembly_map_result& r, std::size_t& leaders)
 {
-  section("A segmented sphere: numbers on their own pieces, not overlapping, every piece accounted for");
-  Mesh sphere = developable_test::to_surface_mesh<Point>(developable_test::make_icosphere(3));
-  auto patch = sphere.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
-  auto seam = sphere.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
-  PMP::segment_developable_patches(sphere, patch, seam, PMP::parameters::maximum_edge_strain(0.01));
-  const PMP::Assembly_map_result r =
-    PMP::write_assembly_map("map_sphere.svg", sphere, patch, PMP::parameters::edge_is_constrained_map(seam));
-  DA_CHECK_MSG(bool(r), "written: " << r.message);
-  DA_CHECK_MSG(renders("map_sphere.svg"), "rsvg-convert renders it");
-  DA_CHECK_MSG(r.number_of_pieces > 20, r.number_of_pieces << " pieces");
-  DA_CHECK_MSG(r.hidden_pieces.empty(), "every piece of a sphere is seen on some view");
-  DA_CHECK_MSG(r.number_of_labelled_pieces + r.visible_pieces_without_label.size() + r.hidden_pieces.size() == r.number_of_pieces,
-               r.number_of_labelled_pieces << " pieces numbered, " << r.visible_pieces_without_label.size()
-                                           << " seen but too small for their number");
-  DA_CHECK_MSG(r.number_of_labelled_pieces * 10 >= r.number_of_pieces * 9, "at least 90 % of the pieces are numbered");
-  const std::vector<Read_view> views = read_map("map_sphere.svg");
-  std::set<std::size_t> numbered;
-  std::size_t labels = 0, overlapping = 0, off_piece = 0, small = 0;
+  const std::vector<Read_view> views = read_map(file);
+  std::set<std::size_t> numbered, on_pieces;
+  std::vector<std::size_t> beside;
+  std::size_t labels = 0, overlapping = 0, off_piece = 0, small = 0, leader_off = 0;
+  leaders = 0;
+  auto topmost = [](const Read_view& v, double x, double y) {
+    std::size_t top = std::size_t(-1);
+    for(const Read_face& f : v.faces)
+      if(inside(f.corners, x, y))
+        top = f.patch;
+    return top;
+  };
   for(const Read_view& v : views)
-  {
     for(std::size_t i = 0; i < v.labels.size(); ++i)
     {
       const Read_label& a = v.labels[i];
@@ -430,21 +442,61 @@ void test_numbers_on_their_pieces()
         overlapping += std::abs(a.x - b.x) < box_a.half_width + box_b.half_width - 0.02 &&
                        std::abs(a.y - b.y) < box_a.half_height + box_b.half_height - 0.02;
       }
-      // The topmost face under the number's centre: the last drawn that holds it.
-      std::size_t top = std::size_t(-1);
-      for(const Read_face& f : v.faces)
-        if(inside(f.corners, a.x, a.y))
-          top = f.patch;
-      off_piece += top != a.patch;
+      if(a.leader)
+      {
+        ++leaders;
+        beside.push_back(a.patch);
+        leader_off += topmost(v, a.x, a.y) != std::size_t(-1) || topmost(v, a.anchor_x, a.anchor_y) != a.patch;
+      }
+      else
+      {
+        on_pieces.insert(a.patch);
+        off_piece += topmost(v, a.x, a.y) != a.patch;
+      }
     }
-  }
+  std::size_t beside_and_on = 0;
+  for(std::size_t p : beside)
+    beside_and_on += on_pieces.count(p);
   DA_CHECK_MSG(numbered.size() == r.number_of_labelled_pieces, numbered.size() << " different numbers on the page");
+  DA_CHECK_MSG(r.number_of_labelled_pieces + r.visible_pieces_without_label.size() + r.hidden_pieces.size() == r.number_of_pieces,
+               r.number_of_labelled_pieces << " pieces numbered, " << r.visible_pieces_without_label.size()
+                                           << " seen but not numbered, " << r.hidden_pieces.size() << " hidden");
   DA_CHECK_MSG(overlapping == 0, labels << " numbers, " << overlapping << " overlapping pairs");
   DA_CHECK_MSG(off_piece == 0, off_piece << " numbers not on their own piece");
+  DA_CHECK_MSG(leader_off == 0 && beside_and_on == 0,
+               leaders << " numbers beside the model: " << leader_off << " on a face or with a line that misses its piece, "
+                       << beside_and_on << " of a piece numbered on it elsewhere");
   DA_CHECK_MSG(small == 0, "no number smaller than " << AM::smallest_label_font << " mm");
   std::size_t fills = 0;
   const bool own_fills = fills_are_per_piece(views, fills);
   DA_CHECK_MSG(own_fills, "no fill is shared by two pieces (" << fills << " fills)");
+}
+
+void test_numbers_on_their_pieces()
+{
+  section("A segmented sphere: numbers on their own pieces, not overlapping, every piece accounted for");
+  Mesh sphere = developable_test::to_surface_mesh<Point>(developable_test::make_icosphere(3));
+  auto patch = sphere.add_property_map<Mesh::Face_index, int>("f:patch", 0).first;
+  auto seam = sphere.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  PMP::segment_developable_patches(sphere, patch, seam, PMP::parameters::maximum_edge_strain(0.01));
+  const PMP::Assembly_map_result r =
+    PMP::write_assembly_map("map_sphere.svg", sphere, patch, PMP::parameters::edge_is_constrained_map(seam));
+  DA_CHECK_MSG(bool(r), "written: " << r.message);
+  DA_CHECK_MSG(renders("map_sphere.svg"), "rsvg-convert renders it");
+  DA_CHECK_MSG(r.number_of_pieces > 20, r.number_of_pieces << " pieces");
+  DA_CHECK_MSG(r.hidden_pieces.empty() && r.visible_pieces_without_label.empty(),
+               "every piece of the sphere is seen and numbered");
+  std::size_t leaders = 0;
+  check_numbers("map_sphere.svg", r, leaders);
+
+  section("A sphere in 640 small pieces: those too small for their number are numbered beside the model");
+  Mesh small = developable_test::to_surface_mesh<Point>(developable_test::make_icosphere(3));
+  auto tiny = patches_of(small, 2);
+  const PMP::Assembly_map_result t = PMP::write_assembly_map("map_small_pieces.svg", small, tiny);
+  DA_CHECK_MSG(bool(t) && t.number_of_pieces == 640, "written: " << t.number_of_pieces << " pieces " << t.message);
+  DA_CHECK_MSG(renders("map_small_pieces.svg"), "rsvg-convert renders it");
+  check_numbers("map_small_pieces.svg", t, leaders);
+  DA_CHECK_MSG(leaders > 0, leaders << " numbers beside the model, " << t.number_of_labelled_pieces << " pieces numbered");
 }
 
 void test_seams_are_borders()

@@ -37,6 +37,8 @@ struct Map_label
   double u = 0, v = 0;   // the centre of the text on the page, mm
   double font_size = 0;  // mm
   double half_width = 0, half_height = 0; // of the box the text takes, with its white outline
+  bool leader = false;   // placed beside the model, with a line to the piece (assembly_map_leaders.h)
+  double anchor_u = 0, anchor_v = 0; // where that line ends on the piece
 };
 
 constexpr double smallest_label_font = 3.2, largest_label_font = 9;
@@ -61,8 +63,10 @@ inline bool boxes_overlap(const Map_label& a, const Map_label& b)
 // What the view shows of each piece.
 struct Piece_visibility
 {
-  std::vector<std::size_t> samples;    // per patch id: the samples that see it
-  std::vector<std::size_t> largest;    // per patch id: the samples of its largest part
+  std::vector<Index> piece;           // per sample, the patch id seen there, or no_index
+  std::vector<std::size_t> samples;   // per patch id: the number of samples that see it
+  std::vector<std::size_t> largest;   // per patch id: the number of samples of its largest part
+  std::vector<std::size_t> anchor;    // per patch id seen: the sample of its largest part nearest to that part's centroid
 };
 
 // The numbers of the pieces seen on the view of `r`, placed as described above, inside the page
@@ -72,7 +76,8 @@ inline std::vector<Map_label> place_labels(const View_raster& r, const std::vect
                                            double bottom, Piece_visibility& seen)
 {
   const std::size_t size = r.face.size();
-  std::vector<Index> piece(size, no_index);
+  seen.piece.assign(size, no_index);
+  std::vector<Index>& piece = seen.piece;
   for(std::size_t i = 0; i < size; ++i)
     if(r.face[i] != no_index)
       piece[i] = patch_of[r.face[i]];
@@ -81,6 +86,7 @@ inline std::vector<Map_label> place_labels(const View_raster& r, const std::vect
   std::vector<Index> part(size, no_index);
   std::vector<std::size_t> part_size;
   std::vector<Index> part_piece;
+  std::vector<double> part_u, part_v; // the sums of the samples' positions
   std::vector<std::size_t> queue;
   for(std::size_t start = 0; start < size; ++start)
   {
@@ -89,6 +95,8 @@ inline std::vector<Map_label> place_labels(const View_raster& r, const std::vect
     const Index id = Index(part_size.size());
     part_size.push_back(0);
     part_piece.push_back(piece[start]);
+    part_u.push_back(0);
+    part_v.push_back(0);
     queue.assign(1, start);
     part[start] = id;
     while(!queue.empty())
@@ -97,6 +105,8 @@ inline std::vector<Map_label> place_labels(const View_raster& r, const std::vect
       queue.pop_back();
       ++part_size.back();
       const int x = int(i % std::size_t(r.width)), y = int(i / std::size_t(r.width));
+      part_u.back() += r.u_of(x);
+      part_v.back() += r.v_of(y);
       const int dx[4] = { 1, -1, 0, 0 }, dy[4] = { 0, 0, 1, -1 };
       for(int k = 0; k < 4; ++k)
       {
@@ -122,6 +132,23 @@ inline std::vector<Map_label> place_labels(const View_raster& r, const std::vect
     {
       seen.largest[part_piece[p]] = part_size[p];
       largest_part[part_piece[p]] = p;
+    }
+  }
+  // The anchors: the sample of each largest part nearest to its centroid (on the part, which its
+  // centroid may not be).
+  seen.anchor.assign(number_of_patches, 0);
+  std::vector<double> nearest(number_of_patches, std::numeric_limits<double>::infinity());
+  for(std::size_t i = 0; i < size; ++i)
+  {
+    if(part[i] == no_index || largest_part[part_piece[part[i]]] != part[i])
+      continue;
+    const Index p = part[i];
+    const double du = r.u_of(int(i % std::size_t(r.width))) - part_u[p] / double(part_size[p]);
+    const double dv = r.v_of(int(i / std::size_t(r.width))) - part_v[p] / double(part_size[p]);
+    if(du * du + dv * dv < nearest[part_piece[p]])
+    {
+      nearest[part_piece[p]] = du * du + dv * dv;
+      seen.anchor[part_piece[p]] = i;
     }
   }
 

@@ -5,7 +5,9 @@
 // mesh, its patch ids and its seams to the file. Per view: the faces projected on the page, the
 // z-buffer that says what is seen (assembly_map_visibility.h), the seen faces in an exact drawing
 // order (assembly_map_depth_order.h), lit and coloured per piece (assembly_map_colours.h), the
-// piece numbers placed (assembly_map_labels.h); then the page is written (assembly_map_svg.h).
+// piece numbers placed (assembly_map_labels.h); then the numbers of the pieces too small for
+// them on every view are placed beside the model (assembly_map_leaders.h), and the page is
+// written (assembly_map_svg.h).
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_STEPS_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_STEPS_H
@@ -14,12 +16,14 @@
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_colours.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_depth_order.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_labels.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_leaders.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_svg.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_views.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_visibility.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <string>
@@ -75,6 +79,8 @@ inline bool make_and_write_assembly_map(const Assembly_map_input& in, const std:
   Piece_colours colours;
   std::vector<char> seen_anywhere(in.number_of_patches, 0), labelled(in.number_of_patches, 0);
   std::vector<Drawn_view> views;
+  std::vector<View_raster> rasters;
+  std::vector<Piece_visibility> visibility;
   for(const View_frame& frame : page.frames)
   {
     std::vector<Page_triangle> triangles(nf);
@@ -85,7 +91,7 @@ inline bool make_and_write_assembly_map(const Assembly_map_input& in, const std:
         triangles[f][std::size_t(k)] = frame.to_page(m.points[m.faces[f][std::size_t(k)]]);
       facing[f] = (triangles[f][1] - triangles[f][0]).cross(triangles[f][2] - triangles[f][0])[2];
     }
-    const View_raster raster = rasterize(triangles, frame);
+    View_raster raster = rasterize(triangles, frame);
     const std::vector<char> draw = faces_to_draw(triangles, raster);
 
     // The outline: sides between a face seen from the front and one seen from behind (the
@@ -129,13 +135,42 @@ inline bool make_and_write_assembly_map(const Assembly_map_input& in, const std:
       }
     for(const Map_label& label : view.labels)
       labelled[label.patch] = 1;
-    report.number_of_labels = view.labels.size();
     report.number_of_drawn_polygons = view.polygons.size();
     for(char s : split)
       report.number_of_split_faces += std::size_t(s);
     result.views.push_back(report);
     views.push_back(std::move(view));
+    raster.depth.clear(); // only the raster's geometry and `seen` are needed from now on
+    raster.face.clear();
+    rasters.push_back(std::move(raster));
+    visibility.push_back(std::move(seen));
   }
+
+  // The pieces seen but not numbered: beside the model, on the view that shows most of them (or
+  // the next one, if there is no room there).
+  for(std::size_t p = 0; p < in.number_of_patches; ++p)
+  {
+    if(labelled[p] || !seen_anywhere[p])
+      continue;
+    std::vector<std::size_t> by_size;
+    for(std::size_t k = 0; k < views.size(); ++k)
+      if(visibility[k].largest[p] > 0)
+        by_size.push_back(k);
+    std::sort(by_size.begin(), by_size.end(),
+              [&](std::size_t a, std::size_t b) { return visibility[a].largest[p] > visibility[b].largest[p]; });
+    for(std::size_t k : by_size)
+    {
+      const View_frame& f = views[k].frame;
+      if(place_leader_label(rasters[k], visibility[k], p, f.left, f.top, f.left + f.width, f.top + f.height,
+                            views[k].labels))
+      {
+        labelled[p] = 1;
+        break;
+      }
+    }
+  }
+  for(std::size_t k = 0; k < views.size(); ++k)
+    result.views[k].number_of_labels = views[k].labels.size();
 
   for(std::size_t p = 0; p < in.number_of_patches; ++p)
   {

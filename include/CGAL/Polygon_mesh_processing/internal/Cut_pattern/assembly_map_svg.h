@@ -9,7 +9,8 @@
 // "border", dark) and its outline against the background or the model behind (class "outline",
 // thin grey): drawn with the face, so that a nearer face drawn later hides them too. Then the
 // piece numbers (class "number"), black with a white outline (paint-order) so that they read
-// over any fill. Coordinates are written to 0.01 mm.
+// over any fill; a number placed beside the model comes after its line to the piece (class
+// "leader", from the dot of class "anchor" on the piece). Coordinates are written to 0.01 mm.
 //
 // The file is committed at once (Developable_common/file_commit.h): a failure leaves no partial
 // file, and an existing file is replaced.
@@ -22,6 +23,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_views.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/file_commit.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -127,6 +129,20 @@ inline void write_view(Svg_text& svg, const Drawn_view& view, std::size_t index,
   }
   for(const Map_label& label : view.labels)
   {
+    if(label.leader)
+    {
+      // From the piece to the edge of the number's box.
+      const double du = label.anchor_u - label.u, dv = label.anchor_v - label.v;
+      const double t = (std::min)({ 1., std::abs(du) > 0 ? label.half_width / std::abs(du) : 1.,
+                                    std::abs(dv) > 0 ? label.half_height / std::abs(dv) : 1. });
+      svg << "<path class=\"leader\" d=\"M";
+      svg.number(label.anchor_u) << " ";
+      svg.number(label.anchor_v) << "L";
+      svg.number(label.u + t * du) << " ";
+      svg.number(label.v + t * dv) << "\"/>\n<circle class=\"anchor\" cx=\"";
+      svg.number(label.anchor_u) << "\" cy=\"";
+      svg.number(label.anchor_v) << "\" r=\"0.45\"/>\n";
+    }
     // Centred on the box: the digits' baseline is 0.36 em below the middle of their height.
     svg << "<text class=\"number\" x=\"";
     svg.number(label.u) << "\" y=\"";
@@ -152,6 +168,8 @@ inline bool write_assembly_map_svg(const Page_layout& page, const std::vector<Dr
       << "path{stroke-width:0.1;stroke-linejoin:round}\n"
       << ".border{fill:none;stroke:#1a1a1a;stroke-width:0.35;stroke-linecap:round}\n"
       << ".outline{fill:none;stroke:#707070;stroke-width:0.18;stroke-linecap:round}\n"
+      << ".leader{fill:none;stroke:#000000;stroke-width:0.2}\n"
+      << ".anchor{fill:#000000;stroke:#ffffff;stroke-width:0.15}\n"
       << "text{font-family:sans-serif}\n"
       << ".heading{font-size:6px;font-weight:bold}\n"
       << ".title{font-size:4.2px}\n"
