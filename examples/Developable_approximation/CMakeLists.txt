@@ -131,7 +131,7 @@ add_test(NAME cli_assembly_map COMMAND ${cli} --quiet --iterations 5 --assembly-
                                        "${meshes}/fandisk.off" cli_assembly_map.off
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_assembly_map PROPERTIES FIXTURES_SETUP cli_assembly_map_file PASS_REGULAR_EXPRESSION
-                     "Assembly map: [1-9][0-9]* pieces on 8 views, [1-9][0-9]* numbered, [0-9]+ seen but too small for their number, 0 hidden on every view; page [0-9]+ x [0-9]+ mm[^\n]*\nWrote [^\n]*cli_assembly_map\\.off\nWrote [^\n]*cli_assembly_map\\.svg\n")
+                     "Assembly map: [1-9][0-9]* pieces on 8 views, [1-9][0-9]* numbered, [0-9]+ seen but without room for their number, 0 hidden on every view; page [0-9]+ x [0-9]+ mm[^\n]*\nWrote [^\n]*cli_assembly_map\\.off\nWrote [^\n]*cli_assembly_map\\.svg\n")
 find_program(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT rsvg-convert)
 if(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT)
   add_test(NAME cli_assembly_map_renders

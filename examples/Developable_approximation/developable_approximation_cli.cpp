@@ -983,7 +983,7 @@ std::string summary_text(const Results& r)
   if(r.has_assembly_map)
   {
     const PMP::Assembly_map_result& m = r.assembly_map;
-    text += format("Assembly map: %zu pieces on %zu views, %zu numbered, %zu seen but too small for their number, "
+    text += format("Assembly map: %zu pieces on %zu views, %zu numbered, %zu seen but without room for their number, "
                    "%zu hidden on every view; page %.0f x %.0f mm, in %.2f s\n",
                    m.number_of_pieces, m.views.size(), m.number_of_labelled_pieces,
                    m.visible_pieces_without_label.size(), m.hidden_pieces.size(), m.page_width, m.page_height,

@@ -555,7 +555,7 @@ void test_refusals()
   patch[*faces(cube).begin()] = 0;
   Mesh with_nan = cube;
   with_nan.point(*vertices(with_nan).begin()) = Point(std::nan(""), 0, 0);
-  refused(PMP::write_assembly_map("map_refused.svg", with_nan, with_nan.property_map<Mesh::Face_index, int>("f:patch").first),
+  refused(PMP::write_assembly_map("map_refused.svg", with_nan, with_nan.add_property_map<Mesh::Face_index, int>("f:patch", 0).first),
           PMP::Assembly_map_status::NON_FINITE_COORDINATES, "map_refused.svg", "a NaN coordinate");
   Mesh empty;
   refused(PMP::write_assembly_map("map_refused.svg", empty, empty.add_property_map<Mesh::Face_index, int>("f:patch", 0).first),

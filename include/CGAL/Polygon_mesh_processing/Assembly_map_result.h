@@ -57,7 +57,7 @@ struct Assembly_map_view_report
   std::string name;
   /// the number of pieces of which some part is seen
   std::size_t number_of_visible_pieces = 0;
-  /// the number of piece numbers written on the view
+  /// the number of piece numbers written on the view (on their pieces or beside the model)
   std::size_t number_of_labels = 0;
   /// the number of triangles and triangle fragments drawn (hidden ones are not)
   std::size_t number_of_drawn_polygons = 0;
@@ -80,7 +80,7 @@ struct Assembly_map_result
   std::size_t number_of_pieces = 0;
   /// the number of pieces whose number is written on at least one view
   std::size_t number_of_labelled_pieces = 0;
-  /// the patch ids of the pieces seen on some view but too small there for their number, in increasing order
+  /// the patch ids of the pieces seen on some view but numbered on none (no room on them, nor beside the model), in increasing order
   std::vector<std::size_t> visible_pieces_without_label;
   /// the patch ids of the pieces seen on no view (hidden inside, or smaller than the drawing's resolution)
   std::vector<std::size_t> hidden_pieces;

@@ -53,6 +53,9 @@ namespace Polygon_mesh_processing {
  *   as it fits to that part's centroid, clear of the other numbers, at least 3.2 mm high (larger
  *   on larger parts), if that part is large enough for it.
  *
+ * A piece too small for its number on every view gets it once, beside the model on the view that
+ * shows most of it, with a thin line to the piece, where the white around the model has room.
+ *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
  * \tparam FacePatchMap a model of `ReadablePropertyMap` with
  *         `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and an integer type as
@@ -89,8 +92,9 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
- * \returns the number of pieces, how many are numbered on some view, those seen but too small
- * for their number and those seen nowhere, the page size, and a report per view; a status other
+ * \returns the number of pieces, how many are numbered on some view, those seen but left without
+ * a number (no room on them nor beside the model) and those seen nowhere, the page size, and a
+ * report per view; a status other
  * than `SUCCESS` and a message if nothing was written: a file name that does not end in `.svg`, a
  * mesh that is empty, invalid, not made of triangles or with a non-finite coordinate (checked as
  * `write_cut_pattern()` does), a patch id out of range, or a file that cannot be written. The
