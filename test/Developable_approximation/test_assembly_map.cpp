@@ -12,7 +12,8 @@
 // piece (the topmost face under it is of that piece), and every piece is numbered or reported;
 // seams of edge_is_constrained_map are drawn as piece borders; bad input is refused with its
 // status and no file (a bad extension, a patch id out of range, a NaN coordinate, an empty mesh,
-// quads, an unwritable folder); an existing file is replaced.
+// quads, an unwritable folder); far coordinates (1e308) and a mesh collapsed to a point are drawn
+// with finite coordinates; an existing file is replaced.
 //
 // Usage: test_assembly_map RSVG_CONVERT
 
@@ -27,6 +28,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <regex>
@@ -109,11 +111,18 @@ std::vector<Read_view> read_map(const std::string& file)
       continue;
     else if(std::regex_search(line, m, face))
     {
-      Read_face f;
-      f.patch = std::stoul(m[1]);
-      f.fill = m[2];
-      f.corners = read_path(m[3]);
-      views.back().faces.push_back(f);
+      // One closed subpath per face.
+      const std::string d = m[3];
+      for(std::size_t start = d.find('M'); start != std::string::npos;)
+      {
+        const std::size_t next = d.find('M', start + 1);
+        Read_face f;
+        f.patch = std::stoul(m[1]);
+        f.fill = m[2];
+        f.corners = read_path(d.substr(start, next == std::string::npos ? std::string::npos : next - start));
+        views.back().faces.push_back(f);
+        start = next;
+      }
     }
     else if(line.find("class=\"border\"") != std::string::npos)
       ++views.back().borders;
@@ -565,6 +574,27 @@ void test_refusals()
           PMP::Assembly_map_status::NOT_TRIANGLE_MESH, "map_refused.svg", "quads");
   refused(PMP::write_assembly_map("/nonexistent/folder/map.svg", cube, patch), PMP::Assembly_map_status::WRITE_FAILED,
           "/nonexistent/folder/map.svg", "an unwritable folder");
+
+  // Far or degenerate geometry is drawn, not refused, and the file's coordinates stay finite.
+  for(double far : { 1e300, 1e308 })
+  {
+    Mesh shifted = cube;
+    for(auto vi : vertices(shifted))
+      shifted.point(vi) = Point(far * (0.5 + 0.5 * shifted.point(vi).x()), shifted.point(vi).y(), shifted.point(vi).z());
+    const PMP::Assembly_map_result r =
+      PMP::write_assembly_map("map_far.svg", shifted, shifted.add_property_map<Mesh::Face_index, int>("f:patch", 0).first);
+    std::ifstream in("map_far.svg");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    DA_CHECK_MSG(bool(r) && text.find("nan") == std::string::npos && text.find("inf") == std::string::npos,
+                 "a cube stretched to x in [" << far / 2 << ", " << far << "]: written, finite: " << r.message);
+  }
+  Mesh collapsed = cube;
+  for(auto vi : vertices(collapsed))
+    collapsed.point(vi) = Point(1, 2, 3);
+  const PMP::Assembly_map_result point =
+    PMP::write_assembly_map("map_point.svg", collapsed, collapsed.add_property_map<Mesh::Face_index, int>("f:patch", 0).first);
+  DA_CHECK_MSG(bool(point) && point.hidden_pieces.size() == 6,
+               "a cube collapsed to a point: written, its 6 pieces seen nowhere (" << point.hidden_pieces.size() << ")");
 
   // An existing file is replaced.
   {

@@ -15,8 +15,10 @@
 //
 // Cost: one box-intersection pass over the faces' boxes on the page (CGAL::box_self_intersection_d)
 // and a clip per pair of overlapping boxes; cycles are rare in meshes, so that nearly every face
-// is drawn whole. Faces that cross in space (a self-intersecting mesh) get one order, which is
-// wrong on one side of their crossing line.
+// is drawn whole. Limits: faces that cross in space (a self-intersecting mesh) get one order,
+// which is wrong on one side of their crossing line; and a cycle of more than 256 faces (which
+// only such a mesh makes) is drawn by the depth of the faces' centroids, not split, so that the
+// partition cannot blow up (it may have O(n^2) fragments).
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_DEPTH_ORDER_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_DEPTH_ORDER_H
@@ -252,6 +254,9 @@ inline std::vector<std::vector<Index> > strong_components(const std::vector<std:
   return components;
 }
 
+// The size of the largest cycle split by planes: a partition of n faces may have O(n^2) fragments.
+constexpr std::size_t largest_split_cycle = 256;
+
 // The faces `faces` of `triangles`, with the side flags `flags` of every face, as polygons in
 // drawing order (see above). `split` gets, per face of `triangles`, whether it was split.
 inline std::vector<Map_polygon> back_to_front(const std::vector<Page_triangle>& triangles, const std::vector<Index>& faces,
@@ -336,7 +341,16 @@ inline std::vector<Map_polygon> back_to_front(const std::vector<Page_triangle>& 
     std::vector<Map_polygon> cycle;
     for(Index i : component)
       cycle.push_back(polygon_of(faces[i]));
-    append_back_to_front(std::move(cycle), plane_of, eps, order, split);
+    if(component.size() <= largest_split_cycle)
+    {
+      append_back_to_front(std::move(cycle), plane_of, eps, order, split);
+      continue;
+    }
+    // A huge cycle (a mesh that crosses itself): by centroid depth, farthest first.
+    auto depth = [](const Map_polygon& p) { return p.corners[0][2] + p.corners[1][2] + p.corners[2][2]; };
+    std::sort(cycle.begin(), cycle.end(), [&](const Map_polygon& a, const Map_polygon& b) { return depth(a) > depth(b); });
+    for(Map_polygon& p : cycle)
+      order.push_back(std::move(p));
   }
   return order;
 }

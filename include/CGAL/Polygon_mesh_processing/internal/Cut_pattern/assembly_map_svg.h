@@ -5,7 +5,7 @@
 // group per view, marked as a layer for Inkscape and labelled with the view's title; in it the
 // faces in drawing order (farthest first), each a closed path filled and stroked thinly with its
 // colour (the stroke closes the hairline gaps that antialiasing leaves between filled triangles)
-// and tagged with its piece (class "pN"). Right after a face come its piece borders (class
+// and tagged with its piece (class "pN"); consecutive faces of one fill share a path. Right after a face come its piece borders (class
 // "border", dark) and its outline against the background or the model behind (class "outline",
 // thin grey): drawn with the face, so that a nearer face drawn later hides them too. Then the
 // piece numbers (class "number"), black with a white outline (paint-order) so that they read
@@ -110,22 +110,35 @@ inline void write_view(Svg_text& svg, const Drawn_view& view, std::size_t index,
   svg << "<text class=\"title\" x=\"";
   svg.number(f.left) << "\" y=\"";
   svg.number(f.top - 0.3 * page.title) << "\">" << f.view.name << "</text>\n";
-  for(std::size_t k = 0; k < view.polygons.size(); ++k)
+  auto has_lines = [](const Map_polygon& p) {
+    return std::any_of(p.side.begin(), p.side.end(), [](unsigned char flag) { return flag != 0; });
+  };
+  for(std::size_t k = 0; k < view.polygons.size();)
   {
-    const Map_polygon& p = view.polygons[k];
+    // A run of polygons drawn one after the other with the same fill, none with lines but the
+    // last, is one path of several closed subpaths: the same drawing, in half the bytes.
+    std::size_t end = k + 1;
+    while(end < view.polygons.size() && view.fills[end] == view.fills[k] && view.patches[end] == view.patches[k] &&
+          !has_lines(view.polygons[end - 1]))
+      ++end;
     svg << "<path class=\"p" << std::to_string(view.patches[k]) << "\" fill=\"";
     svg.colour(view.fills[k]) << "\" stroke=\"";
-    svg.colour(view.fills[k]) << "\" d=\"M";
-    for(std::size_t i = 0; i < p.corners.size(); ++i)
+    svg.colour(view.fills[k]) << "\" d=\"";
+    for(std::size_t j = k; j < end; ++j)
     {
-      if(i > 0)
-        svg << "L";
-      svg.number(p.corners[i][0]) << " ";
-      svg.number(p.corners[i][1]);
+      const Map_polygon& p = view.polygons[j];
+      for(std::size_t i = 0; i < p.corners.size(); ++i)
+      {
+        svg << (i == 0 ? "M" : "L");
+        svg.number(p.corners[i][0]) << " ";
+        svg.number(p.corners[i][1]);
+      }
+      svg << "Z";
     }
-    svg << "Z\"/>\n";
-    write_sides(svg, p, outline_side, "outline");
-    write_sides(svg, p, piece_border_side, "border");
+    svg << "\"/>\n";
+    write_sides(svg, view.polygons[end - 1], outline_side, "outline");
+    write_sides(svg, view.polygons[end - 1], piece_border_side, "border");
+    k = end;
   }
   for(const Map_label& label : view.labels)
   {

@@ -115,8 +115,8 @@ inline Page_layout lay_out_page(const std::vector<Eigen::Vector3d>& points, cons
         }
     }
   if(low[0] <= high[0])
-    diagonal = (high - low).norm();
-  const Eigen::Vector3d centre = low[0] <= high[0] ? Eigen::Vector3d(0.5 * (low + high)) : Eigen::Vector3d::Zero();
+    diagonal = (high - low).stableNorm(); // no overflow on huge coordinates
+  const Eigen::Vector3d centre = low[0] <= high[0] ? Eigen::Vector3d(0.5 * low + 0.5 * high) : Eigen::Vector3d::Zero();
   // A model flat in a view (or a single point) still gets a finite scale.
   const double floor_extent = diagonal > 0 ? 1e-6 * diagonal : 1.;
   auto extent = [&](std::size_t k, int a) { return (std::max)(extents[k].high[a] - extents[k].low[a], floor_extent); };
@@ -150,8 +150,8 @@ inline Page_layout lay_out_page(const std::vector<Eigen::Vector3d>& points, cons
       frame.scale = 1;
     // Centred on the middle of the view's extent, which is the bounding box's centre in axis views.
     frame.centre = centre;
-    const double mid_right = 0.5 * (extents[k].low[0] + extents[k].high[0]);
-    const double mid_up = 0.5 * (extents[k].low[1] + extents[k].high[1]);
+    const double mid_right = 0.5 * extents[k].low[0] + 0.5 * extents[k].high[0];
+    const double mid_up = 0.5 * extents[k].low[1] + 0.5 * extents[k].high[1];
     if(std::isfinite(mid_right) && std::isfinite(mid_up))
       frame.centre += (mid_right - views[k].right.dot(centre)) * views[k].right +
                       (mid_up - views[k].up.dot(centre)) * views[k].up;

@@ -55,9 +55,11 @@ struct View_raster
   std::vector<char> covers;  // per face: its image holds the centre of a pixel (seen or hidden)
 
   std::size_t at(int x, int y) const { return std::size_t(y) * std::size_t(width) + std::size_t(x); }
-  // The pixel whose square holds the page point (u, v), clamped to the raster.
-  int column(double u) const { return (std::min)(width - 1, (std::max)(0, int(std::floor((u - left) / pixel)))); }
-  int row(double v) const { return (std::min)(height - 1, (std::max)(0, int(std::floor((v - top) / pixel)))); }
+  // The pixel whose square holds the page point (u, v), clamped to the raster (in double first,
+  // so that no far or non-finite coordinate overflows an int).
+  static int clamped(double x, int last) { return x >= 0 ? (x < last ? int(x) : last) : 0; }
+  int column(double u) const { return clamped(std::floor((u - left) / pixel), width - 1); }
+  int row(double v) const { return clamped(std::floor((v - top) / pixel), height - 1); }
   double u_of(int x) const { return left + (x + 0.5) * pixel; }
   double v_of(int y) const { return top + (y + 0.5) * pixel; }
 };
@@ -91,14 +93,17 @@ inline View_raster rasterize(const std::vector<Page_triangle>& triangles, const 
   {
     const Page_triangle& t = triangles[f];
     const double det = page_det(t);
-    if(!(std::abs(det) > 0))
+    if(!(std::abs(det) > 0) || !std::isfinite(det) || !t[0].allFinite() || !t[1].allFinite() || !t[2].allFinite())
       continue; // edge-on: seen as a line at most, which its neighbours cover
     const double u0 = (std::min)({ t[0][0], t[1][0], t[2][0] }), u1 = (std::max)({ t[0][0], t[1][0], t[2][0] });
     const double v0 = (std::min)({ t[0][1], t[1][1], t[2][1] }), v1 = (std::max)({ t[0][1], t[1][1], t[2][1] });
-    const int x0 = (std::max)(0, int(std::ceil((u0 - r.left) / pixel - 0.5)));
-    const int x1 = (std::min)(r.width - 1, int(std::floor((u1 - r.left) / pixel - 0.5)));
-    const int y0 = (std::max)(0, int(std::ceil((v0 - r.top) / pixel - 0.5)));
-    const int y1 = (std::min)(r.height - 1, int(std::floor((v1 - r.top) / pixel - 0.5)));
+    // The pixels whose centres may lie in the triangle (none if it is off the raster).
+    const double fx0 = std::ceil((u0 - r.left) / pixel - 0.5), fx1 = std::floor((u1 - r.left) / pixel - 0.5);
+    const double fy0 = std::ceil((v0 - r.top) / pixel - 0.5), fy1 = std::floor((v1 - r.top) / pixel - 0.5);
+    if(fx1 < 0 || fy1 < 0 || fx0 > r.width - 1 || fy0 > r.height - 1)
+      continue;
+    const int x0 = View_raster::clamped(fx0, r.width - 1), x1 = View_raster::clamped(fx1, r.width - 1);
+    const int y0 = View_raster::clamped(fy0, r.height - 1), y1 = View_raster::clamped(fy1, r.height - 1);
     for(int y = y0; y <= y1; ++y)
       for(int x = x0; x <= x1; ++x)
       {
