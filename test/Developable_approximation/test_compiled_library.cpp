@@ -3,9 +3,9 @@
 // library (CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY), and each build writes, in hexfloat, the
 // points after developable_approximation() (the defaults, the quality preset, sequential and
 // parallel, a Polyhedron_3 with its border fixed and a visitor that stops the run), the patch ids,
-// seams and flat positions of the pieces, and the cut patterns it writes (SVG, and DXF where
-// dxflib is found); CTest compares the two files. Each build also checks the results it writes,
-// so that two equally wrong builds do not pass.
+// seams and flat positions of the pieces, the cut patterns it writes (SVG, and DXF where
+// dxflib is found) and the assembly map; CTest compares the two files. Each build also checks the
+// results it writes, so that two equally wrong builds do not pass.
 //
 // Usage: test_compiled_library OUTPUT_FILE
 
@@ -14,6 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
+#include <CGAL/Polygon_mesh_processing/write_assembly_map.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
@@ -131,6 +132,10 @@ void pieces_and_patterns(std::ostream& out)
                  file << ": " << written.message);
     out << file << "\n" << file_contents(file);
   }
+  const PMP::Assembly_map_result map =
+    PMP::write_assembly_map("compiled_library_map.svg", m, patch, CGAL::parameters::edge_is_constrained_map(seam));
+  DA_CHECK_MSG(bool(map) && map.number_of_pieces == flat.number_of_patches, "assembly map: " << map.message);
+  out << "compiled_library_map.svg\n" << file_contents("compiled_library_map.svg");
 }
 
 } // namespace

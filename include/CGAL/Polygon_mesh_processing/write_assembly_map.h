@@ -9,7 +9,12 @@
 
 #include <CGAL/Polygon_mesh_processing/Assembly_map_result.h>
 #include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_input.h>
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_compiled_steps.h>
+#else
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_steps.h>
+#endif
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>

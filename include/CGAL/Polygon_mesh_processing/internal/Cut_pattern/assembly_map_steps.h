@@ -1,7 +1,8 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The steps of write_assembly_map() that do not depend on the user's types: from the indexed
+// The steps of write_assembly_map() that do not depend on the user's types (the compiled library
+// holds them; a header-only translation unit has them inline): from the indexed
 // mesh, its patch ids and its seams to the file. Per view: the faces projected on the page, the
 // z-buffer that says what is seen (assembly_map_visibility.h), the seen faces in an exact drawing
 // order (assembly_map_depth_order.h), lit and coloured per piece (assembly_map_colours.h), the
@@ -15,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/Assembly_map_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_colours.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_depth_order.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_labels.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_leaders.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_svg.h>
@@ -29,18 +31,12 @@
 #include <string>
 #include <vector>
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/compiled_linkage_begin.h>
+
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
 namespace Cut_pattern {
-
-struct Assembly_map_input
-{
-  Developable_common::Indexed_triangle_mesh mesh;
-  std::vector<Index> patch_of;    // per face, checked to be in [0, number of faces)
-  std::vector<char> edge_is_seam; // per edge: a seam inside a patch
-  std::size_t number_of_patches = 0; // the largest patch id + 1
-};
 
 // The flags of the sides of every face that do not depend on the view: a piece border where the
 // mesh ends, the patch changes, or a seam runs.
@@ -58,8 +54,10 @@ inline std::vector<std::array<unsigned char, 3> > piece_border_flags(const Assem
   return flags;
 }
 
-inline bool make_and_write_assembly_map(const Assembly_map_input& in, const std::string& filename,
-                                        Assembly_map_result& result)
+// Writes the map of `in` to `filename`; returns false with `result` set if the file cannot be written.
+CGAL_DEVELOPABLE_APPROXIMATION_COMPILED_STEP
+bool make_and_write_assembly_map(const Assembly_map_input& in, const std::string& filename,
+                                 Assembly_map_result& result)
 {
   const auto& m = in.mesh;
   const std::size_t nf = m.faces.size();
@@ -195,5 +193,7 @@ inline bool make_and_write_assembly_map(const Assembly_map_input& in, const std:
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
+
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/compiled_linkage_end.h>
 
 #endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_STEPS_H
