@@ -69,7 +69,7 @@ struct Read_view
 {
   std::string name;
   std::vector<Read_face> faces; // in drawing order
-  std::size_t borders = 0;
+  std::size_t borders = 0; // segments
   std::vector<Read_label> labels;
   std::set<std::size_t> labelled() const
   {
@@ -125,7 +125,7 @@ std::vector<Read_view> read_map(const std::string& file)
       }
     }
     else if(line.find("class=\"border\"") != std::string::npos)
-      ++views.back().borders;
+      views.back().borders += std::size_t(std::count(line.begin(), line.end(), 'M')); // one subpath per segment
     else if(std::regex_search(line, m, leader))
     {
       pending_leader = true;
@@ -238,7 +238,7 @@ void test_cube_views()
                  e.view << " view: numbers " << labelled.size() << ", the side it faces (" << e.seen
                         << ") numbered, the opposite side (" << e.opposite << ") not");
     DA_CHECK_MSG(!opposite_drawn, e.view << " view: no face of the opposite side is drawn");
-    DA_CHECK_MSG(v->borders == 2, e.view << " view: " << v->borders << " faces with piece borders drawn (the side's two triangles)");
+    DA_CHECK_MSG(v->borders == 4, e.view << " view: " << v->borders << " piece border segments drawn (the side's square)");
   }
   const Read_view* oblique = view_named(views, "oblique (from +x -y +z)");
   DA_CHECK_MSG(oblique != nullptr && oblique->labelled() == std::set<std::size_t>({ 1, 2, 5 }),
@@ -537,7 +537,10 @@ void test_seams_are_borders()
   const std::vector<Read_view> views = read_map("map_one_piece.svg");
   for(const Read_view& v : views)
     borders += v.borders;
-  DA_CHECK_MSG(bool(cut) && seams == 4 && borders > 0, "with its 4 vertical edges as seams: " << borders << " faces with borders");
+  // Each axis view but the top and the bottom sees two vertical edges, on its silhouette; each
+  // oblique view three, the middle one drawn with both its faces.
+  DA_CHECK_MSG(bool(cut) && seams == 4 && borders == 4 * 2 + 2 * 4,
+               "with its 4 vertical edges as seams: " << borders << " border segments on the page");
   const Read_view* top = view_named(views, "top");
   DA_CHECK_MSG(top != nullptr && top->borders == 0, "the top view sees no seam (they are all vertical, edge-on there)");
 }

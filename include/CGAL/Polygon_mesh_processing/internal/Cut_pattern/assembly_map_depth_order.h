@@ -50,6 +50,7 @@ struct Map_polygon
   Index face = 0;
   std::vector<Eigen::Vector3d> corners;
   std::vector<unsigned char> side;
+  bool overlaps = true; // false: overlaps no other polygon on the page, so drawn at any place in the order
 };
 
 typedef std::vector<std::array<double, 2> > Polygon_on_page;
@@ -312,6 +313,10 @@ inline std::vector<Map_polygon> back_to_front(const std::vector<Page_triangle>& 
   };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), relate);
 
+  std::vector<char> related(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    for(Index j : in_front[i])
+      related[i] = related[j] = 1;
   // Tarjan lists the components that are drawn last first.
   std::vector<std::vector<Index> > components = strong_components(in_front);
   std::reverse(components.begin(), components.end());
@@ -336,6 +341,7 @@ inline std::vector<Map_polygon> back_to_front(const std::vector<Page_triangle>& 
     if(component.size() == 1)
     {
       order.push_back(polygon_of(faces[component.front()]));
+      order.back().overlaps = related[component.front()] != 0;
       continue;
     }
     std::vector<Map_polygon> cycle;

@@ -27,7 +27,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,42 @@ inline std::vector<std::array<unsigned char, 3> > piece_border_flags(const Assem
         flags[f][k] = piece_border_side;
     }
   return flags;
+}
+
+// Gives the polygons of `view` their fills, and draws those that overlap no other first, grouped by
+// fill (their place in the order does not matter): the writer then makes one path of each group
+// (assembly_map_svg.h), which divides the size of the file by about three. Shades are rounded to
+// 1/64 so that faces of nearly one normal share a fill.
+inline void colour_and_group(const std::vector<Page_triangle>& triangles, const std::vector<Index>& patch_of,
+                             Piece_colours& colours, Drawn_view& view)
+{
+  std::vector<Map_polygon> polygons;
+  polygons.swap(view.polygons);
+  std::vector<std::uint32_t> fills;
+  for(const Map_polygon& p : polygons)
+  {
+    const Page_triangle& t = triangles[p.face];
+    const double shade = std::round(64 * face_shade((t[1] - t[0]).cross(t[2] - t[0]))) / 64;
+    fills.push_back(colours.fill(patch_of[p.face], shade));
+  }
+  std::vector<std::size_t> order(polygons.size());
+  for(std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  // Stable: the polygons that overlap others keep their exact order, after the free ones.
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if(polygons[a].overlaps != polygons[b].overlaps)
+      return !polygons[a].overlaps;
+    if(polygons[a].overlaps)
+      return false;
+    return patch_of[polygons[a].face] < patch_of[polygons[b].face] ||
+           (patch_of[polygons[a].face] == patch_of[polygons[b].face] && fills[a] < fills[b]);
+  });
+  for(std::size_t i : order)
+  {
+    view.patches.push_back(patch_of[polygons[i].face]);
+    view.fills.push_back(fills[i]);
+    view.polygons.push_back(std::move(polygons[i]));
+  }
 }
 
 // Writes the map of `in` to `filename`; returns false with `result` set if the file cannot be written.
@@ -112,13 +150,7 @@ bool make_and_write_assembly_map(const Assembly_map_input& in, const std::string
     view.frame = frame;
     std::vector<char> split;
     view.polygons = back_to_front(triangles, drawn, flags, split);
-    for(const Map_polygon& p : view.polygons)
-    {
-      const Page_triangle& t = triangles[p.face];
-      const std::size_t patch = in.patch_of[p.face];
-      view.patches.push_back(patch);
-      view.fills.push_back(colours.fill(patch, face_shade((t[1] - t[0]).cross(t[2] - t[0]))));
-    }
+    colour_and_group(triangles, in.patch_of, colours, view);
     Piece_visibility seen;
     view.labels = place_labels(raster, in.patch_of, in.number_of_patches, frame.left, frame.top,
                                frame.left + frame.width, frame.top + frame.height, seen);

@@ -81,22 +81,28 @@ public:
   bool finite = true;
 };
 
-// The sides of `p` whose flags have `bit`, as one path of separate segments ("" if none).
-inline void write_sides(Svg_text& svg, const Map_polygon& p, unsigned char bit, const char* css_class)
+// The sides of the polygons [first, end) of `view` whose flags have `bit`, as one path of
+// separate segments (nothing if none).
+inline void write_sides(Svg_text& svg, const Drawn_view& view, std::size_t first, std::size_t end, unsigned char bit,
+                        const char* css_class)
 {
   bool any = false;
-  for(std::size_t i = 0; i < p.corners.size(); ++i)
+  for(std::size_t k = first; k < end; ++k)
   {
-    if(!(p.side[i] & bit))
-      continue;
-    const Eigen::Vector3d& a = p.corners[i];
-    const Eigen::Vector3d& b = p.corners[(i + 1) % p.corners.size()];
-    svg << (any ? " M" : "<path class=\"") << (any ? "" : css_class) << (any ? "" : "\" d=\"M");
-    svg.number(a[0]) << " ";
-    svg.number(a[1]) << "L";
-    svg.number(b[0]) << " ";
-    svg.number(b[1]);
-    any = true;
+    const Map_polygon& p = view.polygons[k];
+    for(std::size_t i = 0; i < p.corners.size(); ++i)
+    {
+      if(!(p.side[i] & bit))
+        continue;
+      const Eigen::Vector3d& a = p.corners[i];
+      const Eigen::Vector3d& b = p.corners[(i + 1) % p.corners.size()];
+      svg << (any ? "M" : "<path class=\"") << (any ? "" : css_class) << (any ? "" : "\" d=\"M");
+      svg.number(a[0]) << " ";
+      svg.number(a[1]) << "L";
+      svg.number(b[0]) << " ";
+      svg.number(b[1]);
+      any = true;
+    }
   }
   if(any)
     svg << "\"/>\n";
@@ -115,11 +121,12 @@ inline void write_view(Svg_text& svg, const Drawn_view& view, std::size_t index,
   };
   for(std::size_t k = 0; k < view.polygons.size();)
   {
-    // A run of polygons drawn one after the other with the same fill, none with lines but the
-    // last, is one path of several closed subpaths: the same drawing, in half the bytes.
+    // A run of polygons of one fill is one path of several closed subpaths, and their lines one
+    // path after it: the same drawing, if the run's polygons overlap no other (their lines drawn
+    // after them cover nothing drawn later), or if only the last has lines.
     std::size_t end = k + 1;
     while(end < view.polygons.size() && view.fills[end] == view.fills[k] && view.patches[end] == view.patches[k] &&
-          !has_lines(view.polygons[end - 1]))
+          ((!view.polygons[end - 1].overlaps && !view.polygons[end].overlaps) || !has_lines(view.polygons[end - 1])))
       ++end;
     svg << "<path class=\"p" << std::to_string(view.patches[k]) << "\" fill=\"";
     svg.colour(view.fills[k]) << "\" stroke=\"";
@@ -136,8 +143,8 @@ inline void write_view(Svg_text& svg, const Drawn_view& view, std::size_t index,
       svg << "Z";
     }
     svg << "\"/>\n";
-    write_sides(svg, view.polygons[end - 1], outline_side, "outline");
-    write_sides(svg, view.polygons[end - 1], piece_border_side, "border");
+    write_sides(svg, view, k, end, outline_side, "outline");
+    write_sides(svg, view, k, end, piece_border_side, "border");
     k = end;
   }
   for(const Map_label& label : view.labels)
