@@ -125,6 +125,14 @@ if(DEVELOPABLE_APPROXIMATION_WITH_DXFLIB)
   set_tests_properties(cli_pattern_dxf PROPERTIES PASS_REGULAR_EXPRESSION
                        "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 1\\.2 x 0\\.8 m[^\n]*\nWrote [^\n]*cli_pattern_dxf\\.off\nWrote [^\n]*cli_pattern\\.dxf\n")
 endif()
+# A sheet smaller than a piece is found once the pieces are known, after the whole computation:
+# the error names the piece, and no output is left, not even the mesh (all are written at the end).
+set(small_sheet_outputs "${CMAKE_CURRENT_BINARY_DIR}/cli_pattern_small.off,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.svg,${CMAKE_CURRENT_BINARY_DIR}/small_sheet_pieces.obj,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.json")
+add_test(NAME cli_pattern_sheet_smaller_than_a_piece
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DEXIT_CODE=1 -DTIMEOUT=600 -DOUTPUT=${small_sheet_outputs}
+                 "-DARGS=--quiet,--iterations,2,--pattern,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.svg,--pieces,${CMAKE_CURRENT_BINARY_DIR}/small_sheet_pieces.obj,--report,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.json,--unit,m,--sheet,0.01x0.01,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/cli_pattern_small.off"
+                 "-DMESSAGE=cannot write the cut pattern [^ ]*small_sheet\\.svg: piece [0-9]+ \\([^)]*\\) does not fit on a 0\\.01 m x 0\\.01 m sheet"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake")
 # The assembly map of the pieces: written with the other outputs, and rendered by rsvg-convert
 # (librsvg2-bin) where it is installed.
 add_test(NAME cli_assembly_map COMMAND ${cli} --quiet --iterations 5 --assembly-map cli_assembly_map.svg
@@ -139,14 +147,6 @@ if(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT)
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(cli_assembly_map_renders PROPERTIES FIXTURES_REQUIRED cli_assembly_map_file)
 endif()
-# A sheet smaller than a piece is found once the pieces are known, after the whole computation:
-# the error names the piece, and no output is left, not even the mesh (all are written at the end).
-set(small_sheet_outputs "${CMAKE_CURRENT_BINARY_DIR}/cli_pattern_small.off,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.svg,${CMAKE_CURRENT_BINARY_DIR}/small_sheet_pieces.obj,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.json")
-add_test(NAME cli_pattern_sheet_smaller_than_a_piece
-         COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DEXIT_CODE=1 -DTIMEOUT=600 -DOUTPUT=${small_sheet_outputs}
-                 "-DARGS=--quiet,--iterations,2,--pattern,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.svg,--pieces,${CMAKE_CURRENT_BINARY_DIR}/small_sheet_pieces.obj,--report,${CMAKE_CURRENT_BINARY_DIR}/small_sheet.json,--unit,m,--sheet,0.01x0.01,${meshes}/fandisk.off,${CMAKE_CURRENT_BINARY_DIR}/cli_pattern_small.off"
-                 "-DMESSAGE=cannot write the cut pattern [^ ]*small_sheet\\.svg: piece [0-9]+ \\([^)]*\\) does not fit on a 0\\.01 m x 0\\.01 m sheet"
-                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake")
 # A valid OFF file with a non-manifold vertex (two octahedra with one vertex in common), which
 # CGAL::IO::read_polygon_mesh() refuses: read as a polygon soup, repaired (stderr says so), run.
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/non_manifold_vertex.off"
