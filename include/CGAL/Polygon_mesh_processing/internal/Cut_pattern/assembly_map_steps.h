@@ -2,13 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The steps of write_assembly_map() that do not depend on the user's types (the compiled library
-// holds them; a header-only translation unit has them inline): from the indexed
-// mesh, its patch ids and its seams to the file. Per view: the faces projected on the page, the
-// z-buffer that says what is seen (assembly_map_visibility.h), the seen faces in an exact drawing
-// order (assembly_map_depth_order.h), lit and coloured per piece (assembly_map_colours.h), the
-// piece numbers placed (assembly_map_labels.h); then the numbers of the pieces too small for
-// them on every view are placed beside the model (assembly_map_leaders.h), and the page is
-// written (assembly_map_svg.h).
+// holds them; a header-only translation unit has them inline): from the indexed mesh, its patch
+// ids and its seams to the file. Per view: the faces projected on the page, the z-buffer that
+// says what is seen (assembly_map_visibility.h), the seen faces in an exact drawing order
+// (assembly_map_depth_order.h), lit and coloured per piece (assembly_map_colours.h), the piece
+// numbers placed (assembly_map_labels.h); then the numbers of the pieces too small for them on
+// every view are placed beside the model (assembly_map_leaders.h), and the page is written
+// (assembly_map_svg.h).
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_STEPS_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_STEPS_H
