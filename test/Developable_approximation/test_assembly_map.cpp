@@ -8,7 +8,7 @@
 // the front view, and is numbered from behind; the drawing order is exact: in every pair of
 // drawn polygons that overlap on the page, the later one is the nearer at their overlap, on three
 // faces in a cyclic overlap (which a sort by depth gets wrong, and which are split) and on every
-// view of a bumpy blob; on a segmented sphere, the numbers do not overlap, each lies on its own
+// view of a bumpy blob, also once the faces that overlap none are moved first and grouped by fill; on a segmented sphere, the numbers do not overlap, each lies on its own
 // piece (the topmost face under it is of that piece), and every piece is numbered or reported;
 // seams of edge_is_constrained_map are drawn as piece borders; bad input is refused with its
 // status and no file (a bad extension, a patch id out of range, a NaN coordinate, an empty mesh,
@@ -21,6 +21,7 @@
 
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_assembly_map.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_steps.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -389,7 +390,7 @@ void test_exact_order()
   for(auto vi : vertices(blob))
     points.emplace_back(blob.point(vi).x(), blob.point(vi).y(), blob.point(vi).z());
   const AM::Page_layout page = AM::lay_out_page(points, std::vector<char>(points.size(), 1), AM::standard_views());
-  std::size_t violations = 0, drawn = 0, faces_total = 0;
+  std::size_t violations = 0, regrouped_violations = 0, drawn = 0, free_polygons = 0, faces_total = 0;
   for(const AM::View_frame& frame : page.frames)
   {
     std::vector<AM::Page_triangle> triangles;
@@ -411,11 +412,25 @@ void test_exact_order()
     const std::vector<AM::Map_polygon> drawn_order = AM::back_to_front(triangles, kept, no_flags, split);
     violations += order_violations(drawn_order);
     drawn += drawn_order.size();
+    // And once the faces that overlap none are moved first and grouped by fill (pieces of 7 faces).
+    AM::Drawn_view view;
+    view.polygons = drawn_order;
+    std::vector<AM::Index> patch_of(triangles.size());
+    for(std::size_t f = 0; f < patch_of.size(); ++f)
+      patch_of[f] = AM::Index(f / 7);
+    AM::Piece_colours colours;
+    AM::colour_and_group(triangles, patch_of, colours, view);
+    regrouped_violations += order_violations(view.polygons);
+    free_polygons += std::size_t(std::count_if(view.polygons.begin(), view.polygons.end(),
+                                               [](const AM::Map_polygon& p) { return !p.overlaps; }));
     faces_total += triangles.size();
   }
   DA_CHECK_MSG(drawn < faces_total * 8 / 10, "the blob's views draw " << drawn << " polygons of " << faces_total
                                                                      << " faces (the hidden ones are left out)");
   DA_CHECK_EQ(violations, std::size_t(0));
+  DA_CHECK_MSG(regrouped_violations == 0 && free_polygons > drawn / 2,
+               "regrouped by fill, " << free_polygons << " polygons that overlap none moved first: "
+                                     << regrouped_violations << " wrong pairs");
 }
 
 // The numbers of the map `file` of `r`: not overlapping, none smaller than the smallest size,
