@@ -118,6 +118,18 @@ foreach(way "" "_without_cairo")
   list(APPEND DEVELOPABLE_TESTS ${name})
 endforeach()
 target_compile_definitions(test_pdf_cut_pattern_without_cairo PRIVATE CGAL_DEVELOPABLE_APPROXIMATION_TEST_WITHOUT_CAIRO)
+# The assembly map (write_assembly_map()), rendered by rsvg-convert (librsvg2-bin). It reaches into
+# the map's internals (the drawing order), hence header-only.
+find_program(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT rsvg-convert)
+if(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT)
+  add_executable(test_assembly_map test_assembly_map.cpp)
+  target_include_directories(test_assembly_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(test_assembly_map PRIVATE CGAL::Developable_approximation CGAL::Data)
+  add_test(NAME test_assembly_map COMMAND test_assembly_map ${DEVELOPABLE_APPROXIMATION_RSVG_CONVERT})
+  list(APPEND DEVELOPABLE_TESTS test_assembly_map)
+else()
+  message(STATUS "NOTICE: rsvg-convert (Debian: librsvg2-bin) not found: test_assembly_map is not built.")
+endif()
 
 # A test runs in a few seconds at most; this bounds a hang.
 set_tests_properties(${DEVELOPABLE_TESTS} PROPERTIES TIMEOUT 120)
