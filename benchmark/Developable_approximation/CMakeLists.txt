@@ -20,3 +20,12 @@ if(TARGET CGAL::Developable_approximation_library)
 endif()
 add_executable(compile_cost_smooth_shape_program EXCLUDE_FROM_ALL compile_cost/smooth_shape_program.cpp)
 target_link_libraries(compile_cost_smooth_shape_program PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+
+# The ESICUP strip-packing instances nested by nest_polygons() (needs nlohmann-json3-dev).
+find_package(nlohmann_json 3 QUIET)
+if(nlohmann_json_FOUND)
+  add_executable(nesting_esicup nesting_esicup.cpp)
+  target_link_libraries(nesting_esicup PRIVATE CGAL::Developable_approximation nlohmann_json::nlohmann_json)
+else()
+  message(STATUS "nlohmann_json not found: the benchmark nesting_esicup is not built")
+endif()

@@ -1,35 +1,23 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Nests the flat pieces of a cut pattern on rectangular sheets without overlap: a raster
-// bottom-left placement. Each sheet is an occupancy grid of square cells; each piece, in four
-// rotations, is a conservative raster mask of the cells it may touch; the pieces go largest first,
-// each to the first sheet where one of its masks fits, at the position whose top is lowest, then
-// leftmost; a piece that fits no open sheet opens a new one. This header is the driver: the
-// rotations, the resolution of the grids, and the placement of the pieces in turn; the parts are
-//   nesting_bit_rows.h         rows of cells as 64-bit words,
-//   nesting_raster_mask.h      the conservative mask of a rotated polygon,
-//   nesting_mask_dilation.h    the spacing, as a dilation of the placed masks,
-//   nesting_occupancy_sheet.h  the sheet and the search of a position on it.
+// The nesting of a cut pattern's pieces on sheets, through the polygon nesting
+// (Polygon_nesting/raster_nesting.h): this header only adapts the cut pattern's terms (cut lines,
+// rotations in radians, the min-area rectangle of a piece too large) to it.
 //
-// Why this design:
-// - libnest2d (Debian 12) was tried: its NFP placer throws on plain rectangles and its bottom-left
-//   placer returns overlapping pieces. A raster packer is simple enough to be proven correct:
-//   masks that share no cell hold polygons that share no point (nesting_raster_mask.h says why
-//   the masks are conservative, nesting_mask_dilation.h why the spacing holds).
-// - Rotations: the orientation of the minimum-area enclosing rectangle and its quarter turns. The
-//   flattening leaves pieces in arbitrary orientations; the min-area rectangle is where their box
-//   is tightest, and long pieces then lie along the axes.
-// - Speed: masks and sheets are rows of 64-bit words, searched with the filters that
-//   nesting_occupancy_sheet.h describes.
-// - Deterministic: a single thread, no randomness; ties break by piece index, then rotation order.
+// Rotations: the orientation of each piece's minimum-area enclosing rectangle, its quarter turns,
+// and the four turns halfway between (eight in all). The flattening leaves pieces in arbitrary
+// orientations; the min-area rectangle is where their box is tightest, and long pieces then lie
+// along the axes; the diagonal ones let pieces fill the corners that the others leave.
+// The search's budget is small (pattern_evaluations below): the cut pattern must stay fast on a
+// few hundred pieces.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_SHEET_NESTING_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_SHEET_NESTING_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/nesting_occupancy_sheet.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/nesting_raster_mask.h>
+#include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/nesting_piece.h>
+#include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/raster_nesting.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
@@ -39,8 +27,6 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
-#include <numeric>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -68,21 +54,19 @@ struct Nesting_result
 // Applies a placement to a polygon.
 inline Polyline_2d place(const Polyline_2d& polygon, double rotation, const Point_2d& translation)
 {
-  const double cosine = std::cos(rotation), sine = std::sin(rotation);
-  Polyline_2d placed;
-  placed.reserve(polygon.size());
-  for(const Point_2d& p : polygon)
-  {
-    const Point_2d r = sheet_nesting_detail::rotate(p, cosine, sine);
-    placed.push_back({ { r[0] + translation[0], r[1] + translation[1] } });
-  }
-  return placed;
+  Polygon_nesting::Rotation r;
+  r.cosine = std::cos(rotation);
+  r.sine = std::sin(rotation);
+  return Polygon_nesting::place(polygon, r, translation);
 }
 
 namespace sheet_nesting_detail {
 
-// The rotation that makes the min-area enclosing rectangle axis-parallel, and that rectangle's
-// sides (longer first).
+// Layouts the search evaluates: measured on the cut patterns of the meshes of the tests.
+const std::size_t pattern_evaluations = 24;
+
+// The rotation (radians) that makes the min-area enclosing rectangle axis-parallel, and that
+// rectangle's sides (longer first).
 inline void min_area_rectangle(const Polyline_2d& polygon, double& rotation, double& longer, double& shorter)
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -103,191 +87,41 @@ inline void min_area_rectangle(const Polyline_2d& polygon, double& rotation, dou
     rotation = -std::atan2(hull[1].y() - hull[0].y(), hull[1].x() - hull[0].x());
   // The sides measured on the rotated polygon, not on the constructed rectangle.
   double min_x, min_y, max_x, max_y;
-  rotated_box(polygon, rotation, min_x, min_y, max_x, max_y);
+  Polygon_nesting::Rotation r;
+  r.cosine = std::cos(rotation);
+  r.sine = std::sin(rotation);
+  Polygon_nesting::rotated_box(polygon, r, min_x, min_y, max_x, max_y);
   longer = polygon.empty() ? 0 : (std::max)(max_x - min_x, max_y - min_y);
   shorter = polygon.empty() ? 0 : (std::min)(max_x - min_x, max_y - min_y);
 }
 
-// In (-pi, pi].
-inline double normalized_angle(double angle)
+// The eighth turns from the min-area rectangle's orientation, in degrees in (-180, 180], the
+// rectangle's own first (ties between equal placements go to it).
+inline std::vector<Polygon_nesting::Rotation> candidate_rotations(double rectangle_rotation)
 {
-  angle = std::remainder(angle, 2 * CGAL_PI);
-  return angle <= -CGAL_PI ? angle + 2 * CGAL_PI : angle;
-}
-
-// The quarter turns of the min-area rectangle's orientation. The unrotated quarter turns were
-// measured too: they cost twice the time and lost utilisation (diagonal strips reach low
-// positions that waste the space around them).
-inline std::vector<double> candidate_rotations(double rectangle_rotation)
-{
-  std::vector<double> rotations;
-  for(int quarter = 0; quarter < 4; ++quarter)
-    rotations.push_back(normalized_angle(rectangle_rotation + quarter * CGAL_PI / 2));
+  std::vector<Polygon_nesting::Rotation> rotations;
+  for(int eighth : { 0, 2, 4, 6, 1, 3, 5, 7 })
+  {
+    double degrees = std::remainder(rectangle_rotation * (180 / CGAL_PI) + 45.0 * eighth, 360.0);
+    if(degrees <= -180)
+      degrees += 360;
+    rotations.push_back(Polygon_nesting::make_rotation(degrees));
+  }
   return rotations;
 }
 
-// The cell of the occupancy grids at resolution N: N cells along the longer side of the sheet, or
-// N / 2 along the shorter side when that is finer (a sheet more than twice as long as wide, as a
-// roll), but at most 4 N along the longer side.
-inline double cell_size(double width, double height, std::size_t resolution)
-{
-  const double longer = (std::max)(width, height), shorter = (std::min)(width, height), n = double(resolution);
-  return (std::max)(longer / (4 * n), (std::min)(longer / n, shorter / (n / 2)));
-}
-
-// N = 1024, or 2048 for at most 1000 pieces whose median shorter side is under 64 cells of 1024.
-// Raster waste per piece is about a cell on each side plus the spacing rounded up to cells, so it
-// matters in proportion to cell / (shorter side). Measured (the check program of the nesting):
-// 1024 cells along the sheet are within 0.5 % of 2048 when the pieces' median shorter side is
-// about 100 cells, at a third of the time; with about 25 cells, 2048 gains 3 %. The time grows
-// with the pieces times the sheets they are tried on: 2048 only up to 1000 pieces (2000 small
-// pieces took 2 s at 1024 and 5 s at 2048).
-inline std::size_t automatic_resolution(std::vector<double> shorter_sides, double width, double height)
-{
-  const std::size_t coarse = 1024, fine = 2048, most_pieces_for_fine = 1000;
-  if(shorter_sides.empty() || shorter_sides.size() > most_pieces_for_fine)
-    return coarse;
-  std::nth_element(shorter_sides.begin(), shorter_sides.begin() + shorter_sides.size() / 2, shorter_sides.end());
-  const double median = shorter_sides[shorter_sides.size() / 2];
-  return median < 64 * cell_size(width, height, coarse) ? fine : coarse;
-}
-
 // The sheet size and spacing are finite, the sides > 0, the spacing >= 0, and every coordinate is
-// finite; on the way, the largest absolute coordinate.
-inline bool valid_input(const std::vector<Polyline_2d>& polygons, double width, double height, double spacing,
-                        double& largest_coordinate)
+// finite.
+inline bool valid_input(const std::vector<Polyline_2d>& polygons, double width, double height, double spacing)
 {
   if(!(std::isfinite(width) && std::isfinite(height) && std::isfinite(spacing)) || !(width > 0) ||
      !(height > 0) || !(spacing >= 0))
     return false;
-  largest_coordinate = 0;
   for(const Polyline_2d& polygon : polygons)
     for(const Point_2d& p : polygon)
-    {
       if(!std::isfinite(p[0]) || !std::isfinite(p[1]))
         return false;
-      largest_coordinate = (std::max)(largest_coordinate, (std::max)(std::abs(p[0]), std::abs(p[1])));
-    }
   return true;
-}
-
-// The grid of every sheet: its cell, size, and the spacing as a dilation in cells.
-inline Grid make_grid(double width, double height, double spacing, const std::vector<double>& shorter_sides)
-{
-  Grid grid;
-  const std::size_t resolution = automatic_resolution(shorter_sides, width, height);
-  grid.cell = cell_size(width, height, resolution);
-  const double cells = 4 * double(resolution); // at most, along the longer side
-  grid.columns = int((std::min)(cells, std::floor(width / grid.cell)));
-  grid.rows = int((std::min)(cells, std::floor(height / grid.cell)));
-  grid.words = (grid.columns + 63) / 64;
-  // A dilation by the grid's size already covers the whole grid: a piece then has a sheet alone.
-  grid.dilation = int((std::min)(std::ceil(spacing / grid.cell), double((std::max)(grid.columns, grid.rows))));
-  if(grid.dilation * grid.cell < spacing && grid.dilation < (std::max)(grid.columns, grid.rows))
-    ++grid.dilation;
-  return grid;
-}
-
-// A piece as the sheets see it: the masks of its rotations that fit an empty grid or, with none, a
-// placement on a sheet of its own.
-struct Piece_masks
-{
-  std::vector<Rotated_mask> masks;
-  bool alone = false;
-  double alone_rotation = 0;
-  Point_2d alone_translation = { { 0, 0 } };
-};
-
-// The masks of the rotations that fit an empty grid. A piece with none may still fit the sheet
-// exactly (not once rounded out to cells): it gets a sheet to itself, if place() puts it inside.
-// False when it fits neither way.
-inline bool make_piece_masks(const Polyline_2d& polygon, double rectangle_rotation, const Grid& grid, double guard,
-                             double width, double height, Piece_masks& piece)
-{
-  const std::vector<double> rotations = candidate_rotations(rectangle_rotation);
-  for(double rotation : rotations)
-  {
-    Rotated_mask mask;
-    if(grid.rows > 0 && grid.columns > 0 && make_mask(polygon, rotation, grid, guard, mask))
-      piece.masks.push_back(std::move(mask));
-  }
-  for(std::size_t r = 0; r < rotations.size() && piece.masks.empty() && !piece.alone; ++r)
-  {
-    double min_x, min_y, max_x, max_y;
-    rotated_box(polygon, rotations[r], min_x, min_y, max_x, max_y);
-    const Point_2d translation = { { -min_x, -min_y } };
-    bool inside = true;
-    for(const Point_2d& p : place(polygon, rotations[r], translation))
-      inside = inside && p[0] >= 0 && p[0] <= width && p[1] >= 0 && p[1] <= height;
-    if(inside)
-    {
-      piece.alone = true;
-      piece.alone_rotation = rotations[r];
-      piece.alone_translation = translation;
-    }
-  }
-  return !piece.masks.empty() || piece.alone;
-}
-
-// Largest first: the small pieces then fill the gaps that the large ones leave.
-inline std::vector<std::size_t> placement_order(const std::vector<Polyline_2d>& polygons)
-{
-  const std::size_t n = polygons.size();
-  std::vector<double> area(n);
-  for(std::size_t i = 0; i < n; ++i)
-    area[i] = std::abs(signed_area(polygons[i]));
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
-  return order;
-}
-
-// Places the pieces in `order`, each on the first sheet where one of its masks fits, at the best
-// position of its masks there (a new sheet when none fits); sets the placements of `result` and
-// returns the number of sheets opened.
-inline std::size_t place_on_sheets(const std::vector<Polyline_2d>& polygons, const std::vector<Piece_masks>& pieces,
-                                   const std::vector<std::size_t>& order, const Grid& grid, Nesting_result& result)
-{
-  const std::size_t n = polygons.size();
-  result.sheet.assign(n, 0);
-  result.rotation.assign(n, 0);
-  result.translation.assign(n, Point_2d{ { 0, 0 } });
-  std::vector<Sheet> sheets;
-  for(std::size_t i : order)
-  {
-    if(polygons[i].empty())
-      continue;
-    const Piece_masks& piece = pieces[i];
-    if(piece.alone)
-    {
-      result.sheet[i] = sheets.size();
-      result.rotation[i] = piece.alone_rotation;
-      result.translation[i] = piece.alone_translation;
-      sheets.push_back(full_sheet());
-      continue;
-    }
-    for(std::size_t s = 0;; ++s)
-    {
-      const bool new_sheet = s == sheets.size();
-      if(new_sheet)
-        sheets.push_back(empty_sheet(grid));
-      Position best;
-      std::size_t best_mask = 0;
-      for(std::size_t m = 0; m < piece.masks.size(); ++m)
-        if(find_position(sheets[s], grid, piece.masks[m], best))
-          best_mask = m;
-      if(!best.found && !new_sheet)
-        continue;
-      // (An empty sheet takes every mask; were it not found there, (0, 0) would still be free.)
-      const Rotated_mask& mask = piece.masks[best_mask];
-      occupy(sheets[s], grid, mask, best.x, best.y);
-      result.sheet[i] = s;
-      result.rotation[i] = mask.rotation;
-      result.translation[i] = { { best.x * grid.cell - mask.origin_x, best.y * grid.cell - mask.origin_y } };
-      break;
-    }
-  }
-  return sheets.size();
 }
 
 } // namespace sheet_nesting_detail
@@ -299,38 +133,55 @@ inline Nesting_result nest_on_sheets(const std::vector<Polyline_2d>& polygons, d
                                      double spacing)
 {
   namespace d = sheet_nesting_detail;
+  namespace pn = Polygon_nesting;
   Nesting_result result;
-  const std::size_t n = polygons.size();
-  double largest_coordinate = 0;
-  if(!d::valid_input(polygons, width, height, spacing, largest_coordinate))
+  if(!d::valid_input(polygons, width, height, spacing))
     return result;
-  std::vector<double> rectangle_rotation(n, 0), longer(n, 0), shorter(n, 0), shorter_sides;
-  for(std::size_t i = 0; i < n; ++i)
-    if(!polygons[i].empty())
-    {
-      d::min_area_rectangle(polygons[i], rectangle_rotation[i], longer[i], shorter[i]);
-      shorter_sides.push_back(shorter[i]);
-    }
-  const d::Grid grid = d::make_grid(width, height, spacing, shorter_sides);
-  // Far above the rounding of coordinates up to the input's and the sheet's (a few units in the
-  // last place). A guard of one cell was measured to cost 2 to 7 points of utilisation, and a sheet
-  // more for the strips, for nothing: the exact checks pass with this one.
-  const double guard = 1e-9 * ((std::max)(width, height) + largest_coordinate);
-
-  std::vector<d::Piece_masks> pieces(n);
-  for(std::size_t i = 0; i < n; ++i)
-    if(!polygons[i].empty() &&
-       !d::make_piece_masks(polygons[i], rectangle_rotation[i], grid, guard, width, height, pieces[i]))
-    {
-      result.outcome = Nesting_result::Outcome::PIECE_TOO_LARGE;
-      result.too_large_piece = i;
-      result.too_large_width = longer[i];
-      result.too_large_height = shorter[i];
-      return result;
-    }
-
-  const std::size_t sheets = d::place_on_sheets(polygons, pieces, d::placement_order(polygons), grid, result);
-  result.number_of_sheets = (std::max)(sheets, std::size_t(n > 0 ? 1 : 0));
+  std::vector<pn::Piece> pieces;
+  std::vector<std::size_t> polygon_of_piece;
+  std::vector<double> longer, shorter;
+  for(std::size_t i = 0; i < polygons.size(); ++i)
+  {
+    if(polygons[i].empty())
+      continue;
+    double rotation = 0, l = 0, s = 0;
+    d::min_area_rectangle(polygons[i], rotation, l, s);
+    pn::Piece piece;
+    piece.rings = { polygons[i] };
+    piece.rotations = d::candidate_rotations(rotation);
+    pieces.push_back(std::move(piece));
+    polygon_of_piece.push_back(i);
+    longer.push_back(l);
+    shorter.push_back(s);
+  }
+  pn::Container container;
+  container.width = width;
+  container.height = height;
+  pn::Nesting_settings settings;
+  settings.spacing = spacing;
+  settings.evaluations = d::pattern_evaluations;
+  const pn::Nested_pieces nested = pn::nest_pieces(pieces, container, settings);
+  if(!nested.placed)
+  {
+    result.outcome = Nesting_result::Outcome::PIECE_TOO_LARGE;
+    result.too_large_piece = polygon_of_piece[nested.too_large_piece];
+    result.too_large_width = longer[nested.too_large_piece];
+    result.too_large_height = shorter[nested.too_large_piece];
+    return result;
+  }
+  result.sheet.assign(polygons.size(), 0);
+  result.rotation.assign(polygons.size(), 0);
+  result.translation.assign(polygons.size(), Point_2d{ { 0, 0 } });
+  for(std::size_t k = 0; k < pieces.size(); ++k)
+  {
+    const std::size_t i = polygon_of_piece[k];
+    result.sheet[i] = nested.sheet[k];
+    // The same expression as make_rotation()'s for any angle but the quarter turns, whose exact
+    // cosines differ from std::cos's by far less than the masks' guard.
+    result.rotation[i] = pieces[k].rotations[nested.rotation[k]].degrees * (CGAL_PI / 180);
+    result.translation[i] = nested.translation[k];
+  }
+  result.number_of_sheets = (std::max)(nested.number_of_sheets, std::size_t(polygons.empty() ? 0 : 1));
   result.outcome = Nesting_result::Outcome::PLACED;
   return result;
 }

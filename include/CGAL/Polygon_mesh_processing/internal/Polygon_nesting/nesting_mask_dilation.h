@@ -8,11 +8,11 @@
 // inside its sheet. Dilating the placed mask once, rather than every candidate mask at each try,
 // leaves the search of positions as it is without spacing.
 
-#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_MASK_DILATION_H
-#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_MASK_DILATION_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_MASK_DILATION_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_MASK_DILATION_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/nesting_bit_rows.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/nesting_raster_mask.h>
+#include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/nesting_bit_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/nesting_raster_mask.h>
 
 #include <cstddef>
 #include <vector>
@@ -20,8 +20,8 @@
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Cut_pattern {
-namespace sheet_nesting_detail {
+namespace Polygon_nesting {
+namespace raster {
 
 // The mask dilated by k cells (the spacing), in rows of `words` words for cells -k .. width + k - 1
 // and rows -k .. height + k - 1: each span widened by k cells on both sides, then each row ORed
@@ -50,10 +50,10 @@ inline std::vector<Word> dilated(const Rotated_mask& mask, int k, int& words)
   return grown;
 }
 
-} // namespace sheet_nesting_detail
-} // namespace Cut_pattern
+} // namespace raster
+} // namespace Polygon_nesting
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_MASK_DILATION_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_MASK_DILATION_H

@@ -14,11 +14,11 @@
 // coordinates' magnitude) far above the rounding of the rotated and translated coordinates, so the
 // polygon that place() returns stays inside its cells.
 
-#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_RASTER_MASK_H
-#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_RASTER_MASK_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_RASTER_MASK_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_RASTER_MASK_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/nesting_bit_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/nesting_piece.h>
+#include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/nesting_bit_rows.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,30 +31,8 @@
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Cut_pattern {
-namespace sheet_nesting_detail {
-
-// The same expression in the masks and in place(), so that both see the same rotated coordinates.
-inline Point_2d rotate(const Point_2d& p, double cosine, double sine)
-{
-  return { { cosine * p[0] - sine * p[1], sine * p[0] + cosine * p[1] } };
-}
-
-inline void rotated_box(const Polyline_2d& polygon, double rotation, double& min_x, double& min_y,
-                        double& max_x, double& max_y)
-{
-  const double cosine = std::cos(rotation), sine = std::sin(rotation);
-  min_x = min_y = std::numeric_limits<double>::infinity();
-  max_x = max_y = -min_x;
-  for(const Point_2d& p : polygon)
-  {
-    const Point_2d r = rotate(p, cosine, sine);
-    min_x = (std::min)(min_x, r[0]);
-    max_x = (std::max)(max_x, r[0]);
-    min_y = (std::min)(min_y, r[1]);
-    max_y = (std::max)(max_y, r[1]);
-  }
-}
+namespace Polygon_nesting {
+namespace raster {
 
 struct Cell_span
 {
@@ -66,7 +44,7 @@ struct Cell_span
 // rotated coordinates.
 struct Rotated_mask
 {
-  double rotation = 0;
+  Rotation rotation;
   double origin_x = 0, origin_y = 0;
   int width = 0, height = 0;            // in cells
   std::vector<Cell_span> spans;         // the marked cells, longest spans first (likeliest to collide)
@@ -75,6 +53,8 @@ struct Rotated_mask
   std::vector<Cell_span> filter_spans;  // a few rows' longest spans, spread over the mask
   std::vector<std::pair<int, int> > filter_columns; // (length, column) of a few columns' longest runs
   std::size_t number_of_cells = 0;
+  std::vector<Word> dilated;            // the mask dilated by the spacing (nesting_mask_dilation.h),
+  int dilated_words = 0;                // made once, as every placement of the mask marks it
 };
 
 struct Grid
@@ -87,11 +67,11 @@ struct Grid
 
 // The mask's rotation, origin and size in cells: the box of the rotated polygon grown by the
 // guard; false when it is larger than the grid.
-inline bool frame_mask(const Polyline_2d& polygon, double rotation, const Grid& grid, double guard,
+inline bool frame_mask(const Polyline_2d& outer, const Rotation& rotation, const Grid& grid, double guard,
                        Rotated_mask& mask)
 {
   double min_x, min_y, max_x, max_y;
-  rotated_box(polygon, rotation, min_x, min_y, max_x, max_y);
+  rotated_box(outer, rotation, min_x, min_y, max_x, max_y);
   mask.rotation = rotation;
   mask.origin_x = min_x - guard;
   mask.origin_y = min_y - guard;
@@ -133,50 +113,53 @@ struct Mask_raster
   std::vector<Word> cells;
 };
 
-// (b) The part of each edge of the rotated polygon `q` within each strip. On the way, the
-// crossings of the scanlines (the strip bottoms are lines 2j, the strip tops 2j + 1), half-open in
-// y so that each line has an even number: returned as (line, x).
+// (b) The part of each edge of the rotated rings (outer boundary and holes) within each strip. On
+// the way, the crossings of the scanlines (the strip bottoms are lines 2j, the strip tops 2j + 1),
+// half-open in y so that each line has an even number: returned as (line, x).
 inline std::vector<std::pair<std::size_t, double> > mark_edge_parts(Mask_raster& raster,
-                                                                    const std::vector<Point_2d>& q)
+                                                                    const std::vector<Polyline_2d>& rings)
 {
   std::vector<std::pair<std::size_t, double> > crossings;
   const Rotated_mask& mask = raster.mask;
   const double cell = raster.cell, guard = raster.guard;
-  const std::size_t n = q.size();
-  for(std::size_t i = 0; i < n; ++i)
+  for(const Polyline_2d& q : rings)
   {
-    const Point_2d& a = q[i];
-    const Point_2d& b = q[(i + 1) % n];
-    const double low = (std::min)(a[1], b[1]), high = (std::max)(a[1], b[1]);
-    const double left = (std::min)(a[0], b[0]), right = (std::max)(a[0], b[0]);
-    auto x_at = [&](double y) {
-      return (std::min)(right, (std::max)(left, a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1])));
-    };
-    const int j_first = raster.clamp_strip(std::floor((low - guard - mask.origin_y) / cell) - 1);
-    const int j_last = raster.clamp_strip(std::floor((high + guard - mask.origin_y) / cell) + 1);
-    for(int j = j_first; j <= j_last; ++j)
+    const std::size_t n = q.size();
+    for(std::size_t i = 0; i < n; ++i)
     {
-      const double bottom = raster.strip_bottom(j), top = raster.strip_top(j);
-      const double from_y = (std::max)(low, bottom), to_y = (std::min)(high, top);
-      if(from_y > to_y)
-        continue;
-      if(high == low)
+      const Point_2d& a = q[i];
+      const Point_2d& b = q[(i + 1) % n];
+      const double low = (std::min)(a[1], b[1]), high = (std::max)(a[1], b[1]);
+      const double left = (std::min)(a[0], b[0]), right = (std::max)(a[0], b[0]);
+      auto x_at = [&](double y) {
+        return (std::min)(right, (std::max)(left, a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1])));
+      };
+      const int j_first = raster.clamp_strip(std::floor((low - guard - mask.origin_y) / cell) - 1);
+      const int j_last = raster.clamp_strip(std::floor((high + guard - mask.origin_y) / cell) + 1);
+      for(int j = j_first; j <= j_last; ++j)
       {
-        raster.mark(j, left, right);
-        continue;
+        const double bottom = raster.strip_bottom(j), top = raster.strip_top(j);
+        const double from_y = (std::max)(low, bottom), to_y = (std::min)(high, top);
+        if(from_y > to_y)
+          continue;
+        if(high == low)
+        {
+          raster.mark(j, left, right);
+          continue;
+        }
+        const double x0 = x_at(from_y), x1 = x_at(to_y);
+        raster.mark(j, (std::min)(x0, x1), (std::max)(x0, x1));
+        if(low <= bottom && bottom < high)
+          crossings.emplace_back(2 * std::size_t(j), x_at(bottom));
+        if(low <= top && top < high)
+          crossings.emplace_back(2 * std::size_t(j) + 1, x_at(top));
       }
-      const double x0 = x_at(from_y), x1 = x_at(to_y);
-      raster.mark(j, (std::min)(x0, x1), (std::max)(x0, x1));
-      if(low <= bottom && bottom < high)
-        crossings.emplace_back(2 * std::size_t(j), x_at(bottom));
-      if(low <= top && top < high)
-        crossings.emplace_back(2 * std::size_t(j) + 1, x_at(top));
     }
   }
   return crossings;
 }
 
-// (a) The spans of the scanlines inside the polygon; the crossings bucketed by line (a counting
+// (a) The spans of the scanlines inside the piece (even-odd over its rings); the crossings bucketed by line (a counting
 // sort), then sorted along each line.
 inline void mark_scanline_spans(Mask_raster& raster, const std::vector<std::pair<std::size_t, double> >& crossings)
 {
@@ -291,20 +274,21 @@ inline void choose_filters(Rotated_mask& mask, const std::vector<Cell_span>& lon
                    [](const std::pair<int, int>& s, const std::pair<int, int>& t) { return s.first > t.first; });
 }
 
-// The conservative mask of `polygon` rotated by `rotation`, each point grown by `guard` in x and y;
-// false when it is larger than the grid.
-inline bool make_mask(const Polyline_2d& polygon, double rotation, const Grid& grid, double guard,
-                      Rotated_mask& mask)
+// The conservative mask of the piece `rings` (outer boundary first, then its holes) rotated by
+// `rotation`, each point grown by `guard` in x and y; false when it is larger than the grid. The
+// argument of the header holds with holes too: the scanline spans are inside the region by the
+// even-odd rule over all rings, and a vertical segment leaves the region through an edge of any
+// ring. Cells that lie entirely inside a hole stay free, so other pieces may go there.
+inline bool make_mask(const std::vector<Polyline_2d>& rings, const Rotation& rotation, const Grid& grid,
+                      double guard, Rotated_mask& mask)
 {
-  if(!frame_mask(polygon, rotation, grid, guard, mask))
+  if(rings.empty() || !frame_mask(rings.front(), rotation, grid, guard, mask))
     return false;
-  const double cosine = std::cos(rotation), sine = std::sin(rotation);
-  std::vector<Point_2d> q;
-  q.reserve(polygon.size());
-  for(const Point_2d& p : polygon)
-    q.push_back(rotate(p, cosine, sine));
+  std::vector<Polyline_2d> rotated;
+  for(const Polyline_2d& ring : rings)
+    rotated.push_back(place(ring, rotation, Point_2d{ { 0, 0 } }));
   Mask_raster raster(mask, grid.cell, guard);
-  mark_scanline_spans(raster, mark_edge_parts(raster, q));
+  mark_scanline_spans(raster, mark_edge_parts(raster, rotated));
   std::vector<Cell_span> longest_of_row;
   std::vector<int> tallest_of_column;
   collect_runs(raster, mask, longest_of_row, tallest_of_column);
@@ -313,10 +297,10 @@ inline bool make_mask(const Polyline_2d& polygon, double rotation, const Grid& g
   return true;
 }
 
-} // namespace sheet_nesting_detail
-} // namespace Cut_pattern
+} // namespace raster
+} // namespace Polygon_nesting
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_RASTER_MASK_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_RASTER_MASK_H

@@ -14,12 +14,12 @@
 // in [a, b]" query whose answer tells how far right the piece must jump. Free vertical runs per
 // sheet column rule out columns the same way.
 
-#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_OCCUPANCY_SHEET_H
-#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_OCCUPANCY_SHEET_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_OCCUPANCY_SHEET_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_OCCUPANCY_SHEET_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/nesting_bit_rows.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/nesting_mask_dilation.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/nesting_raster_mask.h>
+#include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/nesting_bit_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/nesting_mask_dilation.h>
+#include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/nesting_raster_mask.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -29,8 +29,8 @@
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Cut_pattern {
-namespace sheet_nesting_detail {
+namespace Polygon_nesting {
+namespace raster {
 
 // Runs of free cells as bits, to test 64 positions of a span at once: in level l (0..6) of a
 // row, bit x is set when the cells x .. x + 2^l - 1 are all free.
@@ -260,8 +260,11 @@ inline bool find_position(const Sheet& sheet, const Grid& grid, const Rotated_ma
 inline void occupy(Sheet& sheet, const Grid& grid, const Rotated_mask& mask, int x, int y)
 {
   const int k = grid.dilation;
-  int grown_words = 0;
-  const std::vector<Word> grown = dilated(mask, k, grown_words);
+  int grown_words = mask.dilated_words;
+  std::vector<Word> made;
+  if(mask.dilated.empty())
+    made = dilated(mask, k, grown_words);
+  const std::vector<Word>& grown = mask.dilated.empty() ? made : mask.dilated;
   const long long shift_x = (long long)(x) - k;
   const Word last_word_bits = grid.columns % 64 ? (Word(1) << (grid.columns % 64)) - 1 : ~Word(0);
   const std::size_t words_per_column = std::size_t(column_words(grid));
@@ -305,10 +308,10 @@ inline void occupy(Sheet& sheet, const Grid& grid, const Rotated_mask& mask, int
       longest_free_run(&sheet.occupied_columns[std::size_t(column) * words_per_column], grid.rows);
 }
 
-} // namespace sheet_nesting_detail
-} // namespace Cut_pattern
+} // namespace raster
+} // namespace Polygon_nesting
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_OCCUPANCY_SHEET_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_OCCUPANCY_SHEET_H

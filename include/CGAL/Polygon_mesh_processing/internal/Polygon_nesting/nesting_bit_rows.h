@@ -8,8 +8,8 @@
 // The scans of one word (lowest and highest set bit, number of set bits) are the package's shared
 // ones, in Developable_common/bit_operations.h.
 
-#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_BIT_ROWS_H
-#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_BIT_ROWS_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_BIT_ROWS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_BIT_ROWS_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/bit_operations.h>
 
@@ -18,8 +18,8 @@
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Cut_pattern {
-namespace sheet_nesting_detail {
+namespace Polygon_nesting {
+namespace raster {
 
 using Developable_common::Word;
 using Developable_common::highest_bit;
@@ -119,10 +119,10 @@ inline int longest_free_run(const Word* row, int columns)
   return (std::max)(longest, run);
 }
 
-} // namespace sheet_nesting_detail
-} // namespace Cut_pattern
+} // namespace raster
+} // namespace Polygon_nesting
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_NESTING_BIT_ROWS_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_NESTING_BIT_ROWS_H
