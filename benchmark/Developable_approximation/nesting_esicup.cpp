@@ -29,6 +29,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,8 @@ struct Instance
 Instance read_instance(const std::string& file)
 {
   std::ifstream in(file);
+  if(!in)
+    throw std::runtime_error("cannot read " + file);
   const nlohmann::json json = nlohmann::json::parse(in);
   Instance instance;
   instance.name = json.at("name").get<std::string>();
@@ -113,8 +116,8 @@ void write_layout(const std::string& file, const Instance& instance, const PMP::
 
 int main(int argc, char** argv)
 {
-  std::size_t evaluations = 300;
-  double cells_per_piece = 40;
+  std::size_t evaluations = 0; // 0: per instance, see below
+  double cells_per_piece = 80;
   bool sheets = false;
   std::string layouts = "nesting_layouts";
   std::vector<std::string> files;
@@ -150,10 +153,23 @@ int main(int argc, char** argv)
   std::vector<Instance> instances;
   for(const std::string& file : files)
   {
-    const Instance instance = read_instance(file);
+    Instance instance;
+    try
+    {
+      instance = read_instance(file);
+    }
+    catch(const std::exception& e)
+    {
+      std::printf("%s: %s\n", file.c_str(), e.what());
+      all_exact = false;
+      continue;
+    }
     PMP::Polygon_nesting_options options = PMP::Polygon_nesting_options::strip(instance.strip_height);
     options.allowed_rotations = instance.orientations;
-    options.number_of_evaluations = evaluations;
+    // A layout costs about the number of pieces times a placement: 60 000 placements per instance
+    // (at most 4 000 layouts) keep each within a minute on the 2 shared cores it was measured on.
+    options.number_of_evaluations =
+      evaluations > 0 ? evaluations : (std::min)(std::size_t(4000), std::size_t(60000) / instance.copies.size());
     options.cells_per_piece = cells_per_piece;
     const auto start = std::chrono::steady_clock::now();
     const PMP::Polygon_nesting_result result = PMP::nest_polygons(instance.copies, options);
@@ -188,7 +204,8 @@ int main(int argc, char** argv)
       const double side = 1.5 * instance.strip_height;
       PMP::Polygon_nesting_options options = PMP::Polygon_nesting_options::sheets(side, side);
       options.allowed_rotations = instance.orientations;
-      options.number_of_evaluations = evaluations;
+      options.number_of_evaluations =
+        evaluations > 0 ? evaluations : (std::min)(std::size_t(4000), std::size_t(60000) / instance.copies.size());
       options.cells_per_piece = cells_per_piece;
       const auto start = std::chrono::steady_clock::now();
       const PMP::Polygon_nesting_result result = PMP::nest_polygons(instance.copies, options);

@@ -24,7 +24,8 @@ set(DEVELOPABLE_LIBRARY_TESTS
 set(DEVELOPABLE_HEADER_ONLY_TESTS
   test_named_parameters_and_result
   test_hostile_input
-  test_sheet_nesting)
+  test_sheet_nesting
+  test_polygon_nesting)
 if(TARGET CGAL::Developable_approximation_library)
   set(developable_library CGAL::Developable_approximation_library)
 else()

@@ -51,13 +51,30 @@ struct Nesting_result
   explicit operator bool() const { return outcome == Outcome::PLACED; }
 };
 
+namespace sheet_nesting_detail {
+
+// The nesting turns quarter turns exactly (make_rotation()); a rotation in radians comes back to
+// its quarter turn when it is within half the snapping distance of candidate_rotations() (which
+// snaps degrees within 1e-7 of a multiple of 90), so that place() and the nesting agree on the
+// coordinates of a piece that fits its sheet only exactly (no guard then absorbs a difference).
+inline Polygon_nesting::Rotation rotation_of_radians(double radians)
+{
+  const double degrees = radians * (180 / CGAL_PI), quarter = 90 * std::round(degrees / 90);
+  if(std::abs(degrees - quarter) < 0.5e-7)
+    return Polygon_nesting::make_rotation(quarter);
+  Polygon_nesting::Rotation r;
+  r.degrees = degrees;
+  r.cosine = std::cos(radians);
+  r.sine = std::sin(radians);
+  return r;
+}
+
+} // namespace sheet_nesting_detail
+
 // Applies a placement to a polygon.
 inline Polyline_2d place(const Polyline_2d& polygon, double rotation, const Point_2d& translation)
 {
-  Polygon_nesting::Rotation r;
-  r.cosine = std::cos(rotation);
-  r.sine = std::sin(rotation);
-  return Polygon_nesting::place(polygon, r, translation);
+  return Polygon_nesting::place(polygon, sheet_nesting_detail::rotation_of_radians(rotation), translation);
 }
 
 namespace sheet_nesting_detail {
@@ -105,6 +122,8 @@ inline std::vector<Polygon_nesting::Rotation> candidate_rotations(double rectang
     double degrees = std::remainder(rectangle_rotation * (180 / CGAL_PI) + 45.0 * eighth, 360.0);
     if(degrees <= -180)
       degrees += 360;
+    if(std::abs(degrees - 90 * std::round(degrees / 90)) < 1e-7)
+      degrees = 90 * std::round(degrees / 90);
     rotations.push_back(Polygon_nesting::make_rotation(degrees));
   }
   return rotations;
@@ -176,8 +195,7 @@ inline Nesting_result nest_on_sheets(const std::vector<Polyline_2d>& polygons, d
   {
     const std::size_t i = polygon_of_piece[k];
     result.sheet[i] = nested.sheet[k];
-    // The same expression as make_rotation()'s for any angle but the quarter turns, whose exact
-    // cosines differ from std::cos's by far less than the masks' guard.
+    // place() computes the same cosines from it (rotation_of_radians()).
     result.rotation[i] = pieces[k].rotations[nested.rotation[k]].degrees * (CGAL_PI / 180);
     result.translation[i] = nested.translation[k];
   }

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -48,6 +49,17 @@ struct Layout
   long long sum_of_tops = 0;  // of every piece, in rows (sheet s counts s times the grid's rows more)
   bool complete = false;      // every piece placed within the grid's sheets (see Bottom_left_fill::place_in_order)
 };
+
+// The cost as one number (for the search's acceptance test): the sheets, then the last top, then
+// the sum of the tops scaled into [0, 1).
+inline double scalar_cost(const Layout& layout, const Grid& grid)
+{
+  if(!layout.complete)
+    return std::numeric_limits<double>::infinity();
+  const double rows = double(grid.rows) + 1, n = double(layout.placements.size()) + 1;
+  return double(layout.number_of_sheets) * rows + double(layout.last_top) +
+         double(layout.sum_of_tops) / (n * rows * (double(layout.number_of_sheets) + 1));
+}
 
 inline bool better(const Layout& a, const Layout& b)
 {
@@ -96,16 +108,35 @@ public:
   const Grid& grid() const { return grid_; }
   const Piece_masks& masks(std::size_t piece) const { return masks_[piece]; }
 
-  // The layout of the pieces placed in `order` (a permutation of the pieces).
-  Layout place_in_order(const std::vector<std::size_t>& order) const
+  // A layout being made: the first `placed` pieces of an order are on `sheets`.
+  struct Fill_state
   {
     Layout layout;
-    layout.placements.assign(pieces_.size(), Placement());
     std::vector<Sheet> sheets;
-    std::vector<long long> top;
-    layout.complete = true;
-    for(std::size_t i : order)
+    std::vector<long long> top; // per sheet
+    std::size_t placed = 0;
+  };
+
+  Fill_state start() const
+  {
+    Fill_state state;
+    state.layout.placements.assign(pieces_.size(), Placement());
+    state.layout.complete = true;
+    return state;
+  }
+
+  // Places order[state.placed] .. order[until - 1], each in the best of its rotations, or in mask
+  // `forced[i]` when piece i has it (`forced` may be empty: none forced). False, with the layout
+  // marked incomplete, when a piece does not fit within `most_sheets` sheets.
+  bool place_next(Fill_state& state, const std::vector<std::size_t>& order, const std::vector<std::size_t>& forced,
+                  std::size_t until) const
+  {
+    Layout& layout = state.layout;
+    std::vector<Sheet>& sheets = state.sheets;
+    std::vector<long long>& top = state.top;
+    for(; state.placed < until; ++state.placed)
     {
+      const std::size_t i = order[state.placed];
       const Piece_masks& piece = masks_[i];
       if(piece.alone)
       {
@@ -130,7 +161,8 @@ public:
         }
         Position best;
         std::size_t best_mask = 0;
-        for(std::size_t m = 0; m < piece.masks.size(); ++m)
+        const bool force = !forced.empty() && forced[i] < piece.masks.size();
+        for(std::size_t m = force ? forced[i] : 0; m < (force ? forced[i] + 1 : piece.masks.size()); ++m)
           if(find_position(sheets[s], grid_, piece.masks[m], best))
             best_mask = m;
         if(!best.found)
@@ -146,16 +178,31 @@ public:
         placed = true;
       }
     }
-    layout.number_of_sheets = sheets.size();
-    layout.last_top = top.empty() ? 0 : top.back();
+    return true;
+  }
+
+  // The finished layout of a state that placed every piece (or an incomplete one).
+  static Layout finish(Fill_state&& state)
+  {
+    Layout layout = std::move(state.layout);
+    layout.number_of_sheets = state.sheets.size();
+    layout.last_top = state.top.empty() ? 0 : state.top.back();
     return layout;
   }
 
+  // The layout of the pieces placed in `order` (a permutation of the pieces).
+  Layout place_in_order(const std::vector<std::size_t>& order, const std::vector<std::size_t>& forced = {}) const
+  {
+    Fill_state state = start();
+    place_next(state, order, forced, order.size());
+    return finish(std::move(state));
+  }
+
 private:
-  static Layout incomplete(Layout& layout)
+  static bool incomplete(Layout& layout)
   {
     layout.complete = false;
-    return layout;
+    return false;
   }
 
   bool make_piece_masks(const Piece& piece, Piece_masks& out) const

@@ -186,8 +186,37 @@ inline Nested_pieces nest_on_sheets(const std::vector<Piece>& pieces, double wid
   return out;
 }
 
+// Whether some rotation of a (turned) piece gets a mask as wide as the strip's grid at most: the
+// computation of frame_mask(), with the guard.
+inline bool fits_strip_grid(const Piece& turned, const Grid& grid, double guard)
+{
+  for(const Rotation& r : turned.rotations)
+  {
+    double min_x, min_y, max_x, max_y;
+    rotated_box(turned.rings.front(), r, min_x, min_y, max_x, max_y);
+    const double origin = min_x - guard;
+    if(std::floor((max_x + guard - origin) / grid.cell) + 1 <= grid.columns)
+      return true;
+  }
+  return false;
+}
+
+// The rotation in which a piece is at most as high as the strip, exactly; or its rotations' count.
+inline std::size_t exact_fit_rotation(const Piece& piece, double strip_height)
+{
+  for(std::size_t r = 0; r < piece.rotations.size(); ++r)
+  {
+    double min_x, min_y, max_x, max_y;
+    rotated_box(piece.rings.front(), piece.rotations[r], min_x, min_y, max_x, max_y);
+    if(max_y - min_y <= strip_height)
+      return r;
+  }
+  return piece.rotations.size();
+}
+
 // The strip, as a sheet turned a quarter (see the header's comment): its length grows (doubles)
-// until every piece fits.
+// until every piece fits. A piece that fits the strip's height only exactly, not once rounded out
+// to cells, is laid after the others, beside them (`exact_fits`: its index and rotation).
 inline Nested_pieces nest_along_strip(const std::vector<Piece>& pieces, double strip_height,
                                       const Nesting_settings& settings)
 {
@@ -205,41 +234,71 @@ inline Nested_pieces nest_along_strip(const std::vector<Piece>& pieces, double s
     longest = (std::max)(longest, (std::max)(max_x - min_x, max_y - min_y));
   }
   const double cell = choose_cell(turned, strip_height, strip_height, settings.cells_per_piece);
-  double length = 2 * total_area / strip_height + longest + settings.spacing + 4 * cell;
-  for(;; length *= 2)
+  std::vector<std::size_t> rastered;                         // indices of the pieces nested on the grid
+  std::vector<std::pair<std::size_t, std::size_t> > exact_fits; // (piece, rotation)
+  out.sheet.assign(pieces.size(), 0);
+  out.rotation.assign(pieces.size(), 0);
+  out.translation.assign(pieces.size(), Point_2d{ { 0, 0 } });
+  double guard = 0;
+  for(double length = 2 * total_area / strip_height + longest + settings.spacing + 4 * cell;; length *= 2)
   {
     const Grid grid = make_grid(strip_height, length, settings.spacing, cell);
-    Bottom_left_fill fill(turned, grid, guard_for(turned, strip_height, length), strip_height, length, 1);
-    out.too_large_piece = fill.make_masks();
-    if(out.too_large_piece < pieces.size())
+    guard = guard_for(turned, strip_height, length);
+    rastered.clear();
+    exact_fits.clear();
+    std::vector<Piece> on_grid;
+    for(std::size_t i = 0; i < pieces.size(); ++i)
     {
-      // Too long for the strip's length is not too large: only its height is fixed.
-      bool too_high = true;
-      for(const Rotation& r : turned[out.too_large_piece].rotations)
+      if(fits_strip_grid(turned[i], grid, guard))
       {
-        double min_x, min_y, max_x, max_y;
-        rotated_box(turned[out.too_large_piece].rings.front(), r, min_x, min_y, max_x, max_y);
-        too_high = too_high && !(max_x - min_x + 2 * cell <= strip_height);
+        rastered.push_back(i);
+        on_grid.push_back(turned[i]);
+        continue;
       }
-      if(too_high)
+      const std::size_t r = exact_fit_rotation(pieces[i], strip_height);
+      if(r == pieces[i].rotations.size())
+      {
+        out.too_large_piece = i;
         return out;
-      continue;
+      }
+      exact_fits.emplace_back(i, r);
     }
-    const Layout layout = search_order(fill, turned, settings.evaluations);
+    if(on_grid.empty())
+      break;
+    Bottom_left_fill fill(on_grid, grid, guard, strip_height, length, 1);
+    if(fill.make_masks() < on_grid.size())
+      continue; // a piece longer than this length: double it
+    const Layout layout = search_order(fill, on_grid, settings.evaluations);
     if(!layout.complete)
       continue;
-    keep_layout(layout, out);
+    // Back to the strip's frame: placed = R(-90) (R(r) R(90) p + t') + (0, H) = R(r) p + (t'y, H - t'x).
+    for(std::size_t k = 0; k < rastered.size(); ++k)
+    {
+      const Placement& placement = layout.placements[k];
+      out.rotation[rastered[k]] = placement.rotation;
+      out.translation[rastered[k]] = { { placement.translation[1], strip_height - placement.translation[0] } };
+    }
     break;
   }
-  // Back to the strip's frame: placed = R(-90) (R(r) R(90) p + t') + (0, H) = R(r) p + (t'y, H - t'x).
-  for(Point_2d& t : out.translation)
-    t = { { t[1], strip_height - t[0] } };
   out.strip_length = 0;
-  for(std::size_t i = 0; i < pieces.size(); ++i)
-    for(const Point_2d& p :
-        place(pieces[i].rings.front(), pieces[i].rotations[out.rotation[i]], out.translation[i]))
+  for(std::size_t i : rastered)
+    for(const Point_2d& p : place(pieces[i].rings.front(), pieces[i].rotations[out.rotation[i]], out.translation[i]))
       out.strip_length = (std::max)(out.strip_length, p[0]);
+  for(const std::pair<std::size_t, std::size_t>& fit : exact_fits)
+  {
+    const Piece& piece = pieces[fit.first];
+    double min_x, min_y, max_x, max_y;
+    rotated_box(piece.rings.front(), piece.rotations[fit.second], min_x, min_y, max_x, max_y);
+    // -min_y puts the lowest point at 0 exactly and the highest at the rounded height, <= H; the
+    // guard keeps the spacing despite the rounding of the sum.
+    const double start = out.strip_length > 0 ? out.strip_length + settings.spacing + guard : 0;
+    out.rotation[fit.first] = fit.second;
+    out.translation[fit.first] = { { start - min_x, -min_y } };
+    for(const Point_2d& p : place(piece.rings.front(), piece.rotations[fit.second], out.translation[fit.first]))
+      out.strip_length = (std::max)(out.strip_length, p[0]);
+  }
   out.number_of_sheets = 1;
+  out.placed = true;
   return out;
 }
 
