@@ -4,14 +4,17 @@
 //   nesting_esicup [--evaluations N] [--cells-per-piece C] [--layouts DIR] [--sheets] [instance.json ...]
 //
 // Without instance files it reads ../shared/data/nesting/*.json (run it from the repository root)
-// or /work/shared/data/nesting/*.json. Per instance it prints the number of copies, the density
-// (total item area / (strip height x strip length)), the best-known density (the table of the
-// instances' README), their difference, the layouts evaluated, the seconds, and whether the exact
-// check passed. With --sheets it also nests each instance's copies on square sheets of side 1.5 x
-// the strip height (a second table: sheets and density). The layouts go to DIR/<name>.json:
-// {"name", "strip_height", "strip_length", "density", "placements": [{"item", "copy", "rotation",
-// "shape": [[x, y], ...]}]}, the shape rotated then translated. Exit code 1 if a layout fails the
-// exact check.
+// or /work/shared/data/nesting/*.json. Defaults: N = min(4000, 60000 / copies) layouts per
+// instance (a deterministic budget), C = 100 cells across the median piece, DIR = nesting_layouts.
+// Per instance it prints the number of copies, the density (total item area / (strip height x
+// strip length)), the best-known density (the table of the instances' README), their difference,
+// the layouts evaluated, the seconds, and whether the exact check passed. With --sheets it also
+// nests each instance's copies on sheets as high as the strip and half as long as its best-known
+// layout (which would fill two of them), a second table: sheets and density (the last sheet counts
+// whole). The layouts go to DIR/<name>.json: {"name", "strip_height", "strip_length", "density",
+// "placements": [{"item", "copy", "rotation", "x", "y", "shape": [[x, y], ...]}]}, the rotation in
+// degrees, (x, y) the translation, the shape rotated then translated. Exit code 1 if a layout fails
+// the exact check or an instance cannot be read or nested.
 
 #include <CGAL/Polygon_mesh_processing/nest_polygons.h>
 #include <CGAL/Polygon_mesh_processing/internal/Polygon_nesting/exact_layout_check.h>
@@ -23,6 +26,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -117,7 +121,7 @@ void write_layout(const std::string& file, const Instance& instance, const PMP::
 int main(int argc, char** argv)
 {
   std::size_t evaluations = 0; // 0: per instance, see below
-  double cells_per_piece = 80;
+  double cells_per_piece = 100; // against 80: +0.2 point of density on average (-0.8 to +1.0)
   bool sheets = false;
   std::string layouts = "nesting_layouts";
   std::vector<std::string> files;
@@ -197,12 +201,19 @@ int main(int argc, char** argv)
 
   if(sheets)
   {
-    std::printf("\nSheets of side 1.5 x the strip height:\n%-10s %6s %7s %8s %8s %s\n", "instance", "copies",
-                "sheets", "density", "seconds", "exact check");
+    std::printf("\nSheets of strip height x half the best-known length (2 sheets at the best-known density):\n"
+                "%-10s %6s %9s %7s %8s %8s %s\n", "instance", "copies", "sheet", "sheets", "density", "seconds",
+                "exact check");
     for(const Instance& instance : instances)
     {
-      const double side = 1.5 * instance.strip_height;
-      PMP::Polygon_nesting_options options = PMP::Polygon_nesting_options::sheets(side, side);
+      const auto known = best_known.find(instance.name);
+      if(known == best_known.end())
+        continue;
+      double total_area = 0;
+      for(const Polygon& p : instance.copies)
+        total_area += std::abs(CGAL::to_double(p.area()));
+      const double height = instance.strip_height, width = total_area / (known->second / 100 * height) / 2;
+      PMP::Polygon_nesting_options options = PMP::Polygon_nesting_options::sheets(width, height);
       options.allowed_rotations = instance.orientations;
       options.number_of_evaluations =
         evaluations > 0 ? evaluations : (std::min)(std::size_t(4000), std::size_t(60000) / instance.copies.size());
@@ -215,9 +226,11 @@ int main(int argc, char** argv)
         std::printf("%-10s refused: %s\n", instance.name.c_str(), PMP::to_string(result.status));
         continue;
       }
-      const pn::Exact_layout_check check = pn::check_layout_exactly(placed_rings(instance, result), result.sheet, side, side, 0);
+      const pn::Exact_layout_check check =
+        pn::check_layout_exactly(placed_rings(instance, result), result.sheet, width, height, 0);
       all_exact = all_exact && check.valid();
-      std::printf("%-10s %6zu %7zu %7.1f%% %8.2f %s\n", instance.name.c_str(), instance.copies.size(),
+      const std::string sheet = std::to_string(int(std::round(width))) + "x" + std::to_string(int(std::round(height)));
+      std::printf("%-10s %6zu %9s %7zu %7.1f%% %8.2f %s\n", instance.name.c_str(), instance.copies.size(), sheet.c_str(),
                   result.number_of_sheets, 100 * result.density, seconds, check.valid() ? "passed" : "FAILED");
     }
   }

@@ -29,9 +29,13 @@ namespace Polygon_mesh_processing {
  */
 struct Polygon_nesting_options
 {
-  /// sheets of `sheet_width` x `sheet_height`, as many as needed; or a strip of `strip_height`
-  enum class Container { SHEETS, STRIP };
   /// the kind of container
+  enum class Container
+  {
+    SHEETS, ///< sheets of `sheet_width` x `sheet_height`, as many as needed
+    STRIP   ///< a strip of `strip_height`, as short as possible
+  };
+  /// sheets or a strip
   Container container = Container::SHEETS;
   /// the sheets' size, both finite and \f$ > 0 \f$ with `SHEETS`
   double sheet_width = 0, sheet_height = 0;

@@ -56,10 +56,11 @@ namespace Polygon_mesh_processing {
  *   same on the two pieces that meet there, placed inside each piece along the seam, sized to it;
  * - `SHEET`: the sheets, side by side, on which the pieces are nested without overlap.
  *
- * Nesting places the pieces, largest first, at the lowest and then leftmost free place of the
- * first sheet where they fit, turned to their minimum-area bounding rectangle or a quarter turn
- * of it; it never mirrors a piece. Pieces are kept at least `piece_spacing` apart (the test is
- * conservative, on a fine grid, so pieces never overlap). Glue tabs have 45-degree ends and go on
+ * Nesting (as `nest_polygons()` does) places the pieces at the lowest and then leftmost free place
+ * of the first sheet where they fit, gaps between pieces included, turned to their minimum-area
+ * bounding rectangle or an eighth turn of it, in an order that a short search improves; it never
+ * mirrors a piece. Pieces are kept at least `piece_spacing` apart (the test is conservative, on a
+ * fine grid, so pieces never overlap). Glue tabs have 45-degree ends and go on
  * one of the two pieces of each seam, where they do not overlap the piece itself.
  *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`

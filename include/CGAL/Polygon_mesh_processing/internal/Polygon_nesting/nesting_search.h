@@ -118,12 +118,56 @@ inline Genome neighbour(const Genome& genome, const raster::Bottom_left_fill& fi
   return next;
 }
 
-// The best layout found in `evaluations` placements (at least the greedy orders'). The search
-// keeps a neighbour when its layout is no worse than the current one (the cost as one number,
-// raster::scalar_cost()), and restarts from the best when it is stuck (iterated local search).
-// Late acceptance hill climbing (Burke and Bykov, 2017: keep a neighbour no worse than the layout
-// of h steps before) was measured on the ESICUP instances with h = 20 to 1000: 0.5 to 2 points of
-// density less than this plain acceptance.
+// Improves `best`, the layout of `genome`, in `evaluations` placements; `genome` becomes the
+// best one's. The search keeps a neighbour when its layout is no worse than the current one (the
+// cost as one number, raster::scalar_cost()), and restarts from the best when it is stuck
+// (iterated local search). Late acceptance hill climbing (Burke and Bykov, 2017: keep a neighbour
+// no worse than the layout of h steps before) was measured on the ESICUP instances with h = 20 to
+// 1000: 0.5 to 2 points of density less than this plain acceptance.
+inline void improve(const raster::Bottom_left_fill& fill, std::size_t evaluations, std::uint64_t seed, Genome& genome,
+                    raster::Layout& best)
+{
+  const std::size_t n = genome.order.size();
+  Genome current = genome;
+  double current_cost = raster::scalar_cost(best, fill.grid());
+  std::size_t last_improvement = 0;
+  // Restarts after this many layouts without a better one, from the best shaken by `kick` moves.
+  // Measured on the ESICUP instances (4 000 layouts): 0.5 to 2 points of density more than without
+  // restarts, with patience 100 to 400 and kicks of 2 to 5 moves alike.
+  const std::size_t patience = (std::max)(std::size_t(100), 8 * n), kick = (std::max)(std::size_t(3), n / 8);
+  Split_mix_64 random(seed);
+  for(std::size_t done = 0; done < evaluations && n > 1; ++done)
+  {
+    Genome candidate;
+    const bool restart = done - last_improvement >= patience;
+    if(restart)
+    {
+      // Stuck: start again from the best order, shaken by a few moves, whatever its cost.
+      candidate = genome;
+      for(std::size_t k = 0; k < kick; ++k)
+        candidate = neighbour(candidate, fill, random);
+      last_improvement = done;
+    }
+    else
+      candidate = neighbour(current, fill, random);
+    raster::Layout layout = fill.place_in_order(candidate.order, candidate.forced);
+    const double cost = raster::scalar_cost(layout, fill.grid());
+    if(restart || cost <= current_cost)
+    {
+      current = std::move(candidate);
+      current_cost = cost;
+      if(raster::better(layout, best))
+      {
+        best = std::move(layout);
+        genome = current;
+        last_improvement = done;
+      }
+    }
+  }
+}
+
+// The best layout found in `evaluations` placements (at least the greedy orders'), from the best
+// greedy order.
 inline raster::Layout search_order(const raster::Bottom_left_fill& fill, const std::vector<Piece>& pieces,
                                    std::size_t evaluations, std::uint64_t seed = 20260101)
 {
@@ -142,44 +186,8 @@ inline raster::Layout search_order(const raster::Bottom_left_fill& fill, const s
       current.order = order;
     }
   }
-  if(!best.complete || n < 2 || done >= evaluations)
-    return best;
-  double current_cost = raster::scalar_cost(best, fill.grid());
-  Genome best_genome = current;
-  std::size_t last_improvement = done;
-  // Restarts after this many layouts without a better one, from the best shaken by `kick` moves.
-  // Measured on the ESICUP instances (4 000 layouts): 0.5 to 2 points of density more than without
-  // restarts, with patience 100 to 400 and kicks of 2 to 5 moves alike.
-  const std::size_t patience = (std::max)(std::size_t(100), 8 * n), kick = (std::max)(std::size_t(3), n / 8);
-  Split_mix_64 random(seed);
-  for(; done < evaluations; ++done)
-  {
-    Genome candidate;
-    const bool restart = done - last_improvement >= patience;
-    if(restart)
-    {
-      // Stuck: start again from the best order, shaken by a few moves, whatever its cost.
-      candidate = best_genome;
-      for(std::size_t k = 0; k < kick; ++k)
-        candidate = neighbour(candidate, fill, random);
-      last_improvement = done;
-    }
-    else
-      candidate = neighbour(current, fill, random);
-    raster::Layout layout = fill.place_in_order(candidate.order, candidate.forced);
-    const double cost = raster::scalar_cost(layout, fill.grid());
-    if(restart || cost <= current_cost)
-    {
-      current = std::move(candidate);
-      current_cost = cost;
-      if(raster::better(layout, best))
-      {
-        best = std::move(layout);
-        best_genome = current;
-        last_improvement = done;
-      }
-    }
-  }
+  if(best.complete && n > 1 && done < evaluations)
+    improve(fill, evaluations - done, seed, current, best);
   return best;
 }
 

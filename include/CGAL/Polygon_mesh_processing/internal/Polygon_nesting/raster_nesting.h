@@ -20,11 +20,16 @@
 //   of the parts' sums, and their intersections with the others' for every candidate: each of
 //   these is exact (Epeck) and costs milliseconds per pair, so a layout of 100 pieces costs seconds
 //   and a local search that evaluates hundreds of layouts is out of reach in the time allowed.
-// - Fast enough to search: one layout of the ESICUP instances (12 to 99 pieces) takes 5 to 60 ms
-//   at the default resolution, so a few hundred orders are tried within seconds.
-// - The price: each piece is rounded out to whole cells (about one cell per side). At 40 or more
-//   cells across the median piece that costs a few points of density; the benchmark
-//   (nesting_esicup.cpp) reports it against the best-known layouts.
+// - Fast enough to search: one layout of the ESICUP instances takes 0.2 ms (fu, 12 pieces) to
+//   10 ms (shirts, 99 pieces) at 40 cells across the median piece, 0.7 to 57 ms at 100, so
+//   hundreds to thousands of orders are tried within seconds.
+// - The price: each piece is rounded out to whole cells (about one cell per side), a few points of
+//   density at 40 cells across the median piece. The benchmark (nesting_esicup.cpp) reports the
+//   densities against the best-known layouts: 7 to 10 points below them at 100 cells, 9 to 15
+//   points with the greedy order alone.
+// - Tried and dropped: strip-length shrinking (cut the strip 1 % shorter and search an order that
+//   fits every piece, leaving out those that do not fit) gained nothing for the same budget: the
+//   smallest piece never fitted a strip even two cells shorter.
 // - libnest2d (Debian 12) was tried before: its NFP placer throws on plain rectangles and its
 //   bottom-left placer returns overlapping pieces.
 //
