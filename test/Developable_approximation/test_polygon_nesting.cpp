@@ -235,8 +235,9 @@ void hole_filled()
     strip.piece_spacing = spacing;
     const Result along = PMP::nest_polygons(pieces, strip);
     if(valid_layout(pieces, along, strip, strip.allowed_rotations, "strip, spacing " + std::to_string(spacing)))
-      DA_CHECK_MSG(along.strip_length <= 99.5 + 1e-9, "spacing " << spacing << ": strip length " << along.strip_length
-                                                          << ", expected 99.5 (the square in the hole)");
+      // (99.5 and the masks' guard, a few 1e-7: the square beside the frame would make it 150.)
+      DA_CHECK_MSG(along.strip_length < 99.5 + 1e-5, "spacing " << spacing << ": strip length " << along.strip_length
+                                                             << ", expected 99.5 (the square in the hole)");
   }
 }
 

@@ -9,8 +9,9 @@
 // and the four turns halfway between (eight in all). The flattening leaves pieces in arbitrary
 // orientations; the min-area rectangle is where their box is tightest, and long pieces then lie
 // along the axes; the diagonal ones let pieces fill the corners that the others leave.
-// The search's budget is small (pattern_evaluations below): the cut pattern must stay fast on a
-// few hundred pieces.
+// The search's budget is bounded (pattern_evaluations below): the cut pattern must stay fast on a
+// few hundred pieces. Its objective on sheets (bottom_left_fill.h): fewer sheets, then less on the
+// last one, so that the search fills the others.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_SHEET_NESTING_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_SHEET_NESTING_H
@@ -79,8 +80,15 @@ inline Polyline_2d place(const Polyline_2d& polygon, double rotation, const Poin
 
 namespace sheet_nesting_detail {
 
-// Layouts the search evaluates: measured on the cut patterns of the meshes of the tests.
-const std::size_t pattern_evaluations = 24;
+// Layouts the search evaluates: 3600 placements of a piece, 2 to 50 layouts, so that the time
+// stays about the same whatever the number of pieces; none once the pieces are on as few sheets
+// as their area allows. Measured on the cut_patterns benchmark (72 to 220 pieces in 8 rotations):
+// 100 layouts took fandisk's tabbed pattern from 4 A3 sheets to 3 (material 44.6 % to 59.5 %),
+// no other pattern lost a sheet with 24 or 100.
+inline std::size_t pattern_evaluations(std::size_t pieces)
+{
+  return (std::max)(std::size_t(2), (std::min)(std::size_t(50), std::size_t(3600) / (std::max)(pieces, std::size_t(1))));
+}
 
 // The rotation (radians) that makes the min-area enclosing rectangle axis-parallel, and that
 // rectangle's sides (longer first).
@@ -178,7 +186,8 @@ inline Nesting_result nest_on_sheets(const std::vector<Polyline_2d>& polygons, d
   container.height = height;
   pn::Nesting_settings settings;
   settings.spacing = spacing;
-  settings.evaluations = d::pattern_evaluations;
+  settings.evaluations = d::pattern_evaluations(pieces.size());
+  settings.stop_at_fewest_sheets = true;
   const pn::Nested_pieces nested = pn::nest_pieces(pieces, container, settings);
   if(!nested.placed)
   {

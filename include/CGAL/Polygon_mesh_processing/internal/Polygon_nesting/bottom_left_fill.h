@@ -9,9 +9,10 @@
 // the hole free), whenever that is lower than the top of the pile. The masks are made once; one
 // placement of an order is then what the local search (nesting_search.h) evaluates many times.
 //
-// The cost of a layout, compared lexicographically: the number of sheets, then the top of the last
-// sheet (for a strip, its length), then the sum of the tops of all pieces (a denser pile has lower
-// tops: the search can tell apart layouts of the same length, and moves on plateaus).
+// The cost of a layout, compared lexicographically: the number of sheets, then the area on the
+// last sheet (the less, the fuller the others: the way to one sheet less), then the top of the
+// last sheet (for a strip, its length), then the sum of the tops of all pieces (a denser pile has
+// lower tops: the search can tell apart layouts of the same length, and moves on plateaus).
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_BOTTOM_LEFT_FILL_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_POLYGON_NESTING_BOTTOM_LEFT_FILL_H
@@ -45,20 +46,22 @@ struct Layout
 {
   std::vector<Placement> placements; // per piece
   std::size_t number_of_sheets = 0;
+  double last_sheet_area = 0; // of the pieces on the last sheet
   long long last_top = 0;     // the top row of the last sheet's pieces
   long long sum_of_tops = 0;  // of every piece, in rows (sheet s counts s times the grid's rows more)
   bool complete = false;      // every piece placed within the grid's sheets (see Bottom_left_fill::place_in_order)
 };
 
-// The cost as one number (for the search's acceptance test): the sheets, then the last top, then
-// the sum of the tops scaled into [0, 1).
-inline double scalar_cost(const Layout& layout, const Grid& grid)
+// The cost as one number (for the search's acceptance test), in the same order: `sheet_area` (of a
+// sheet, which holds at most that much) weighs the last sheet's area between the sheets and the
+// last top; the sum of the tops is scaled into [0, 1).
+inline double scalar_cost(const Layout& layout, const Grid& grid, double sheet_area)
 {
   if(!layout.complete)
     return std::numeric_limits<double>::infinity();
   const double rows = double(grid.rows) + 1, n = double(layout.placements.size()) + 1;
-  return double(layout.number_of_sheets) * rows + double(layout.last_top) +
-         double(layout.sum_of_tops) / (n * rows * (double(layout.number_of_sheets) + 1));
+  return double(layout.number_of_sheets) * rows * (rows + 1) + rows * (layout.last_sheet_area / sheet_area) +
+         double(layout.last_top) + double(layout.sum_of_tops) / (n * rows * (double(layout.number_of_sheets) + 1));
 }
 
 inline bool better(const Layout& a, const Layout& b)
@@ -67,6 +70,8 @@ inline bool better(const Layout& a, const Layout& b)
     return a.complete;
   if(a.number_of_sheets != b.number_of_sheets)
     return a.number_of_sheets < b.number_of_sheets;
+  if(a.last_sheet_area != b.last_sheet_area)
+    return a.last_sheet_area < b.last_sheet_area;
   if(a.last_top != b.last_top)
     return a.last_top < b.last_top;
   return a.sum_of_tops < b.sum_of_tops;
@@ -92,7 +97,10 @@ public:
   Bottom_left_fill(const std::vector<Piece>& pieces, const Grid& grid, double guard, double width, double height,
                    std::size_t most_sheets)
     : pieces_(pieces), grid_(grid), guard_(guard), width_(width), height_(height), most_sheets_(most_sheets)
-  {}
+  {
+    for(const Piece& piece : pieces)
+      areas_.push_back(piece_area(piece));
+  }
 
   // The masks of every piece; the index of the first piece that fits the sheet in none of its
   // rotations, or the number of pieces.
@@ -106,6 +114,7 @@ public:
   }
 
   const Grid& grid() const { return grid_; }
+  double sheet_area() const { return width_ * height_; }
   const Piece_masks& masks(std::size_t piece) const { return masks_[piece]; }
 
   // A layout being made: the first `placed` pieces of an order are on `sheets`.
@@ -114,6 +123,7 @@ public:
     Layout layout;
     std::vector<Sheet> sheets;
     std::vector<long long> top; // per sheet
+    std::vector<double> area;   // per sheet
     std::size_t placed = 0;
   };
 
@@ -134,6 +144,7 @@ public:
     Layout& layout = state.layout;
     std::vector<Sheet>& sheets = state.sheets;
     std::vector<long long>& top = state.top;
+    std::vector<double>& area = state.area;
     for(; state.placed < until; ++state.placed)
     {
       const std::size_t i = order[state.placed];
@@ -146,6 +157,7 @@ public:
         layout.placements[i].sheet = sheets.size();
         sheets.push_back(full_sheet());
         top.push_back(grid_.rows);
+        area.push_back(areas_[i]);
         layout.sum_of_tops += (long long)(sheets.size()) * grid_.rows;
         continue;
       }
@@ -158,6 +170,7 @@ public:
             return incomplete(layout);
           sheets.push_back(empty_sheet(grid_));
           top.push_back(0);
+          area.push_back(0);
         }
         Position best;
         std::size_t best_mask = 0;
@@ -174,6 +187,7 @@ public:
         placement.rotation = piece.rotation_of_mask[best_mask];
         placement.translation = { { best.x * grid_.cell - mask.origin_x, best.y * grid_.cell - mask.origin_y } };
         top[s] = (std::max)(top[s], (long long)(best.top));
+        area[s] += areas_[i];
         layout.sum_of_tops += (long long)(s) * grid_.rows + best.top;
         placed = true;
       }
@@ -187,6 +201,7 @@ public:
     Layout layout = std::move(state.layout);
     layout.number_of_sheets = state.sheets.size();
     layout.last_top = state.top.empty() ? 0 : state.top.back();
+    layout.last_sheet_area = state.area.empty() ? 0 : state.area.back();
     return layout;
   }
 
@@ -241,6 +256,7 @@ private:
   double guard_, width_, height_;
   std::size_t most_sheets_;
   std::vector<Piece_masks> masks_;
+  std::vector<double> areas_;
 };
 
 } // namespace raster

@@ -129,7 +129,7 @@ inline void improve(const raster::Bottom_left_fill& fill, std::size_t evaluation
 {
   const std::size_t n = genome.order.size();
   Genome current = genome;
-  double current_cost = raster::scalar_cost(best, fill.grid());
+  double current_cost = raster::scalar_cost(best, fill.grid(), fill.sheet_area());
   std::size_t last_improvement = 0;
   // Restarts after this many layouts without a better one, from the best shaken by `kick` moves.
   // Measured on the ESICUP instances (4 000 layouts): 0.5 to 2 points of density more than without
@@ -151,7 +151,7 @@ inline void improve(const raster::Bottom_left_fill& fill, std::size_t evaluation
     else
       candidate = neighbour(current, fill, random);
     raster::Layout layout = fill.place_in_order(candidate.order, candidate.forced);
-    const double cost = raster::scalar_cost(layout, fill.grid());
+    const double cost = raster::scalar_cost(layout, fill.grid(), fill.sheet_area());
     if(restart || cost <= current_cost)
     {
       current = std::move(candidate);
@@ -167,9 +167,10 @@ inline void improve(const raster::Bottom_left_fill& fill, std::size_t evaluation
 }
 
 // The best layout found in `evaluations` placements (at least the greedy orders'), from the best
-// greedy order.
+// greedy order; with `enough_sheets` > 0, none once a layout has that many sheets or fewer.
 inline raster::Layout search_order(const raster::Bottom_left_fill& fill, const std::vector<Piece>& pieces,
-                                   std::size_t evaluations, std::uint64_t seed = 20260101)
+                                   std::size_t evaluations, std::size_t enough_sheets = 0,
+                                   std::uint64_t seed = 20260101)
 {
   const std::size_t n = pieces.size();
   raster::Layout best;
@@ -186,6 +187,8 @@ inline raster::Layout search_order(const raster::Bottom_left_fill& fill, const s
       current.order = order;
     }
   }
+  if(enough_sheets > 0 && best.complete && best.number_of_sheets <= enough_sheets)
+    return best;
   if(best.complete && n > 1 && done < evaluations)
     improve(fill, evaluations - done, seed, current, best);
   return best;

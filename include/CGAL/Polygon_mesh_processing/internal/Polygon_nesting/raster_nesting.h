@@ -70,6 +70,9 @@ struct Nesting_settings
   // choose_cell()); 0: the sheets' grid of 1024 or 2048 cells along the longer side.
   double cells_per_piece = 0;
   std::size_t evaluations = 1; // layouts the search evaluates (1: the greedy order by area only)
+  // On sheets: no search once the pieces are on as few sheets as their area allows (the cut
+  // pattern's choice: its measure of material counts the last sheet whole).
+  bool stop_at_fewest_sheets = false;
 };
 
 struct Nested_pieces
@@ -187,7 +190,15 @@ inline Nested_pieces nest_on_sheets(const std::vector<Piece>& pieces, double wid
   out.too_large_piece = fill.make_masks();
   if(out.too_large_piece < pieces.size())
     return out;
-  keep_layout(search_order(fill, pieces, settings.evaluations), out);
+  std::size_t fewest = 0;
+  if(settings.stop_at_fewest_sheets)
+  {
+    double total_area = 0;
+    for(const Piece& piece : pieces)
+      total_area += piece_area(piece);
+    fewest = (std::max)(std::size_t(1), std::size_t(std::ceil(total_area / (width * height) * (1 - 1e-12))));
+  }
+  keep_layout(search_order(fill, pieces, settings.evaluations, fewest), out);
   return out;
 }
 
