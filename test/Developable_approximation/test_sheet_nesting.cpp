@@ -260,7 +260,7 @@ bool same_bits(const Result& a, const Result& b)
 
 // The raster is conservative: a piece w wide may cover floor(w / cell) + 1 cells, so tiles exactly
 // W/k wide could need k cells more than a row has. The cells are at most 1/1024 of the sheet's
-// longer side (sheet_nesting.h: 1024 or 2048 cells along it, fewer along the shorter side only
+// longer side (Polygon_nesting/raster_nesting.h: 1024 or 2048 cells along it, fewer along the shorter side only
 // when that is finer): tiles one such cell narrower and lower than W/k x H/m fit k x m to a sheet.
 void equal_rectangles_tile_sheets()
 {
