@@ -92,7 +92,9 @@ struct Polygon_nesting_options
  * at the position whose top (for a strip: whose end) is lowest, then leftmost, which also fills
  * gaps and holes; a piece that fits no sheet opens a new one, so the sheets before the last are
  * filled first. The search then swaps and moves polygons in the order, keeping the changes that
- * make the layout no worse (fewer sheets, a lower last sheet, a shorter strip), for
+ * make the layout no worse (fewer sheets, then less area on the last sheet, so that the others
+ * are full, then a lower last sheet; or a shorter strip), and restarting from the best layout when
+ * it is stuck, for
  * `options.number_of_evaluations` layouts. The raster rounds each polygon out by about a cell on
  * each side, which costs density in proportion to `1 / options.cells_per_piece`.
  *
