@@ -75,11 +75,12 @@ namespace Polygon_mesh_processing {
  * grey, the labels as text (searchable, at their cap height); lines have fixed widths on paper
  * (0.2 mm for a cut) and the pieces are not filled.
  *
- * Nesting keeps the pieces `sheet_margin` off the sheet's edges and places them, largest first, at
- * the lowest and then leftmost free place of the first sheet where they fit, turned to their minimum-area bounding rectangle
- * or a quarter turn
- * of it; it never mirrors a piece. Pieces are kept at least `piece_spacing` apart (the test is
- * conservative, on a fine grid, so pieces never overlap). Glue tabs have 45-degree ends and go on
+ * Nesting (as `nest_polygons()` does) keeps the pieces `sheet_margin` off the sheet's edges and
+ * places them at the lowest and then leftmost free place of the first sheet where they fit, gaps
+ * between pieces included, turned to their minimum-area bounding rectangle or an eighth turn of
+ * it, in an order that a short search improves; it never mirrors a piece. Pieces are kept at least
+ * `piece_spacing` apart (the test is conservative, on a fine grid, so pieces never overlap). Glue
+ * tabs have 45-degree ends and go on
  * one of the two pieces of each seam, where they do not overlap the piece itself.
  *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
