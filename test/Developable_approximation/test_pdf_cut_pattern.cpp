@@ -301,9 +301,10 @@ void test_fold_layer()
   const Image image = render("pdf_roof.pdf", 1, 254); // 10 pixels per mm
   const std::size_t brown = image.count(&Image::brown), green = image.count(&Image::green);
   const std::size_t drawn = mountains == 1 ? brown : green, other = mountains == 1 ? green : brown;
-  // Along 100 mm, a line 0.25 mm (2.5 pixels) wide covers at most 2500 pixels; dash-dot (5, 1.5,
-  // 1, 1.5 mm) and dashed (3, 1.5) cover 67 % of it.
-  DA_CHECK_MSG(drawn > 1000 && drawn < 2000 && other == 0,
+  // Along 100 mm, a line 0.25 mm (2.5 pixels) wide covers 2500 pixels, and up to 4500 with its
+  // antialiased fringe when the nesting turns it off the axes; dash-dot (5, 1.5, 1, 1.5 mm) and
+  // dashed (3, 1.5) cover 67 % of it: at most 3000.
+  DA_CHECK_MSG(drawn > 1000 && drawn < 3000 && other == 0,
                std::to_string(drawn) + " pixels of the fold's colour, " + std::to_string(other) + " of the other fold layer's");
 }
 

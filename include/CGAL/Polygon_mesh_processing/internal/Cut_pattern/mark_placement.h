@@ -110,7 +110,7 @@ inline std::size_t place_marks(const Flat_piece& piece, const std::vector<Seam_r
   const Point_2d middle = number.position;
   const double largest = (std::min)(5 * minimum_height, (std::max)(number.height, minimum_height));
   bool placed = false;
-  for(double h = largest; !placed && h >= minimum_height * 0.999; h *= 0.8)
+  for(double h = largest; !placed && h >= minimum_height * 0.999 && h > 0; h *= 0.8)
   {
     number.height = (std::max)(h, minimum_height);
     placed = layout.place(number, { middle }, middle, false, false) >= 0;

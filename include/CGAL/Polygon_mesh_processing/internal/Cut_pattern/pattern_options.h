@@ -64,8 +64,8 @@ struct Pattern_options
   double glue_tab_width = 0;
   double piece_spacing = 0;
   double sheet_margin = 0;        // no piece nearer the sheet's edge
-  double minimum_text_height = 0; // no text smaller (cap height)
-  double cut_line_tolerance = 0;  // the simplified cut lines stay this close to the outlines
+  double minimum_text_height = 2; // no text smaller (cap height); the defaults are those of a pattern in mm
+  double cut_line_tolerance = 0.2; // the simplified cut lines stay this close to the outlines
   double maximum_edge_strain = 0.005; // and this close, relative to the chord that replaces them
   Cut_pattern_pdf_page pdf_page = Cut_pattern_pdf_page::SHEET; // PDF only
 };
