@@ -901,19 +901,25 @@ PMP::Cut_pattern_result write_pattern(const fs::path& file, const Pieces& pieces
       throw std::invalid_argument("--size: the model has no extent to scale");
     for(Mesh::Vertex_index v : scaled.vertices())
       scaled.point(v) = K::Point_3(factor * scaled.point(v).x(), factor * scaled.point(v).y(), factor * scaled.point(v).z());
-    auto scaled_uv = scaled.property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
-    for(Mesh::Halfedge_index h : scaled.halfedges())
-      scaled_uv[h] = K::Point_2(factor * scaled_uv[h].x(), factor * scaled_uv[h].y());
     mesh = &scaled;
+  }
+  // The maps of the copy, found by name (add_property_map() finds an existing one, in CGAL 5 and 6).
+  auto patch = pieces.patch;
+  auto seam = pieces.seam;
+  auto uv = pieces.uv;
+  if(o.size > 0)
+  {
+    patch = scaled.add_property_map<Mesh::Face_index, int>("f:patch").first;
+    seam = scaled.add_property_map<Mesh::Edge_index, bool>("e:seam").first;
+    uv = scaled.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+    for(Mesh::Halfedge_index h : scaled.halfedges())
+      uv[h] = K::Point_2(factor * uv[h].x(), factor * uv[h].y());
   }
   double tab_width = 0;
   if(o.tabs)
     tab_width = o.tab_width > 0 ? o.tab_width
                 : o.sheet_width > 0 ? 0.015 * (std::min)(o.sheet_width, o.sheet_height)
                                     : 0.01 * factor * std::sqrt(pieces.area);
-  const auto patch = mesh->property_map<Mesh::Face_index, int>("f:patch").first;
-  const auto seam = mesh->property_map<Mesh::Edge_index, bool>("e:seam").first;
-  const auto uv = mesh->property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   // The library's defaults where an option is not given: a parameter given as -1 is refused.
   const double spacing = o.spacing, margin = o.margin, text_height = o.text_height, tolerance = o.tolerance;
   auto np = PMP::parameters::length_unit_in_millimeters(unit_in_mm).sheet_width(o.sheet_width).sheet_height(o.sheet_height)
