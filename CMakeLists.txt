@@ -133,7 +133,7 @@ if(DEVELOPABLE_APPROXIMATION_BUILD_LIBRARY)
   # without warning.
   if(DEVELOPABLE_APPROXIMATION_SANITIZE)
     target_compile_options(CGAL_Developable_approximation_library PRIVATE
-                           -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+                           -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
   endif()
   if(DEVELOPABLE_APPROXIMATION_WARNINGS_AS_ERRORS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(CGAL_Developable_approximation_library PRIVATE -Wall -Wextra -Wshadow -Werror)
@@ -170,7 +170,10 @@ endif()
 # What is built below (not the users' code): sanitizers on request, and no warning from the
 # package's headers with GCC's or Clang's usual warnings.
 if(DEVELOPABLE_APPROXIMATION_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -fno-sanitize=vptr: CGAL's Arrangement_2 (under minkowski_sum_2() and the Boolean operations)
+  # iterates its faces through a base-class pointer downcast to the derived face, which UBSan's vptr
+  # check reports in CGAL's own header (Arrangement_2_iterators.h); every other check stays on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 if(DEVELOPABLE_APPROXIMATION_WARNINGS_AS_ERRORS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
