@@ -30,7 +30,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -58,20 +57,29 @@ bool read_cut_paths(const std::string& svg, std::vector<CGAL::Polygon_2<K> >& pa
   if(begin == std::string::npos || end == std::string::npos)
     return (problem = "no CUT layer").empty();
   const std::string layer = svg.substr(begin, end - begin);
-  const std::regex path(" d=\"M ([^\"]*) Z\"");
-  const std::regex point("(-?[0-9.eE+-]+|nan|inf|-nan|-inf),(-?[0-9.eE+-]+|nan|inf|-nan|-inf)");
-  for(auto it = std::sregex_iterator(layer.begin(), layer.end(), path); it != std::sregex_iterator(); ++it)
+  // Parsed by hand: std::regex recurses per character and overflows the stack on long paths.
+  for(std::size_t at = layer.find(" d=\"M "); at != std::string::npos; at = layer.find(" d=\"M ", at))
   {
-    const std::string d = (*it)[1];
+    at += 6;
+    const std::size_t close = layer.find(" Z\"", at);
+    if(close == std::string::npos)
+      return (problem = "a cut path is not closed").empty();
     CGAL::Polygon_2<K> polygon;
-    for(auto q = std::sregex_iterator(d.begin(), d.end(), point); q != std::sregex_iterator(); ++q)
+    std::string d = layer.substr(at, close - at);
+    for(char& c : d)
+      if(c == ',' || c == 'L')
+        c = ' ';
+    std::istringstream in(d);
+    std::string x_text, y_text;
+    while(in >> x_text >> y_text)
     {
-      const double x = std::strtod((*q)[1].str().c_str(), nullptr), y = std::strtod((*q)[2].str().c_str(), nullptr);
+      const double x = std::strtod(x_text.c_str(), nullptr), y = std::strtod(y_text.c_str(), nullptr);
       if(!std::isfinite(x) || !std::isfinite(y))
         return (problem = "a coordinate is not finite").empty();
       polygon.push_back(K::Point_2(x, y));
     }
     paths.push_back(polygon);
+    at = close;
   }
   return true;
 }
