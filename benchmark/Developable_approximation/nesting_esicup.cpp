@@ -3,8 +3,8 @@
 //
 //   nesting_esicup [--evaluations N] [--cells-per-piece C] [--layouts DIR] [--sheets] [instance.json ...]
 //
-// Without instance files it reads ../shared/data/nesting/*.json (run it from the repository root)
-// or /work/shared/data/nesting/*.json. Defaults: N = min(4000, 60000 / copies) layouts per
+// Without instance files it reads ../shared/data/nesting/*.json (run it from the repository root
+// or its build folder: ../../shared). Defaults: N = min(4000, 60000 / copies) layouts per
 // instance (a deterministic budget), C = 100 cells across the median piece, DIR = nesting_layouts.
 // Per instance it prints the number of copies, the density (total item area / (strip height x
 // strip length)), the best-known density (the table of the instances' README), their difference,
@@ -116,6 +116,23 @@ void write_layout(const std::string& file, const Instance& instance, const PMP::
   std::ofstream(file) << json.dump(1) << "\n";
 }
 
+// Nests the copies of `instance` in `options`' container at its orientations, within the budget
+// (`evaluations` layouts, or by default 60 000 placements per instance, at most 4 000 layouts: a
+// layout costs about the number of pieces times a placement, and this keeps each instance within a
+// minute on the 2 shared cores it was measured on); `seconds` is the time it took.
+PMP::Polygon_nesting_result timed_nesting(const Instance& instance, PMP::Polygon_nesting_options options,
+                                          std::size_t evaluations, double cells_per_piece, double& seconds)
+{
+  options.allowed_rotations = instance.orientations;
+  options.number_of_evaluations =
+    evaluations > 0 ? evaluations : (std::min)(std::size_t(4000), std::size_t(60000) / instance.copies.size());
+  options.cells_per_piece = cells_per_piece;
+  const auto start = std::chrono::steady_clock::now();
+  const PMP::Polygon_nesting_result result = PMP::nest_polygons(instance.copies, options);
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -140,7 +157,7 @@ int main(int argc, char** argv)
       files.push_back(arg);
   }
   if(files.empty())
-    for(const char* dir : { "../shared/data/nesting", "/work/shared/data/nesting" })
+    for(const char* dir : { "../shared/data/nesting", "../../shared/data/nesting" })
       if(std::filesystem::is_directory(dir))
       {
         for(const auto& entry : std::filesystem::directory_iterator(dir))
@@ -168,16 +185,10 @@ int main(int argc, char** argv)
       all_exact = false;
       continue;
     }
-    PMP::Polygon_nesting_options options = PMP::Polygon_nesting_options::strip(instance.strip_height);
-    options.allowed_rotations = instance.orientations;
-    // A layout costs about the number of pieces times a placement: 60 000 placements per instance
-    // (at most 4 000 layouts) keep each within a minute on the 2 shared cores it was measured on.
-    options.number_of_evaluations =
-      evaluations > 0 ? evaluations : (std::min)(std::size_t(4000), std::size_t(60000) / instance.copies.size());
-    options.cells_per_piece = cells_per_piece;
-    const auto start = std::chrono::steady_clock::now();
-    const PMP::Polygon_nesting_result result = PMP::nest_polygons(instance.copies, options);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double seconds = 0;
+    const PMP::Polygon_nesting_result result =
+      timed_nesting(instance, PMP::Polygon_nesting_options::strip(instance.strip_height), evaluations, cells_per_piece,
+                    seconds);
     if(!result)
     {
       std::printf("%-10s refused: %s\n", instance.name.c_str(), PMP::to_string(result.status));
@@ -213,14 +224,9 @@ int main(int argc, char** argv)
       for(const Polygon& p : instance.copies)
         total_area += std::abs(CGAL::to_double(p.area()));
       const double height = instance.strip_height, width = total_area / (known->second / 100 * height) / 2;
-      PMP::Polygon_nesting_options options = PMP::Polygon_nesting_options::sheets(width, height);
-      options.allowed_rotations = instance.orientations;
-      options.number_of_evaluations =
-        evaluations > 0 ? evaluations : (std::min)(std::size_t(4000), std::size_t(60000) / instance.copies.size());
-      options.cells_per_piece = cells_per_piece;
-      const auto start = std::chrono::steady_clock::now();
-      const PMP::Polygon_nesting_result result = PMP::nest_polygons(instance.copies, options);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      double seconds = 0;
+      const PMP::Polygon_nesting_result result = timed_nesting(
+        instance, PMP::Polygon_nesting_options::sheets(width, height), evaluations, cells_per_piece, seconds);
       if(!result)
       {
         std::printf("%-10s refused: %s\n", instance.name.c_str(), PMP::to_string(result.status));

@@ -590,8 +590,8 @@ void test_refusals()
   Mesh quads = developable_test::make_cube<Point>(1, false);
   refused(PMP::write_assembly_map("map_refused.svg", quads, quads.add_property_map<Mesh::Face_index, int>("f:patch", 0).first),
           PMP::Assembly_map_status::NOT_TRIANGLE_MESH, "map_refused.svg", "quads");
-  refused(PMP::write_assembly_map("/nonexistent/folder/map.svg", cube, patch), PMP::Assembly_map_status::WRITE_FAILED,
-          "/nonexistent/folder/map.svg", "an unwritable folder");
+  refused(PMP::write_assembly_map("no_such_folder/map.svg", cube, patch), PMP::Assembly_map_status::WRITE_FAILED,
+          "no_such_folder/map.svg", "an unwritable folder");
 
   // Far or degenerate geometry is drawn, not refused, and the file's coordinates stay finite.
   for(double far : { 1e300, 1e308 })

@@ -16,6 +16,7 @@
 // Usage: test_cut_pattern PYTHON READ_DXF_SCRIPT READ_SVG_SCRIPT (PYTHON: Debian's, with ezdxf)
 
 #include "developable_test_meshes.h"
+#include "polygons_meet.h"
 
 #include <CGAL/Polygon_mesh_processing/merge_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
@@ -222,18 +223,6 @@ void test_dxf_with_allowance_on_sheets()
   check_labels(labels_of(json), r, "DXF");
 }
 
-// Whether two simple polygons share a point, with exact predicates: an edge of one crosses or
-// touches an edge of the other, or one lies inside the other.
-template <typename K>
-bool polygons_intersect(const CGAL::Polygon_2<K>& a, const CGAL::Polygon_2<K>& b)
-{
-  for(auto e = a.edges_begin(); e != a.edges_end(); ++e)
-    for(auto f = b.edges_begin(); f != b.edges_end(); ++f)
-      if(CGAL::do_intersect(*e, *f))
-        return true;
-  return a.bounded_side(b[0]) != CGAL::ON_UNBOUNDED_SIDE || b.bounded_side(a[0]) != CGAL::ON_UNBOUNDED_SIDE;
-}
-
 // Exact test of the nesting on the pattern as the writers get it.
 void test_nesting_has_no_overlap()
 {
@@ -273,8 +262,7 @@ void test_nesting_has_no_overlap()
     std::size_t overlaps = 0;
     for(std::size_t i = 0; i < polygons.size(); ++i)
       for(std::size_t j = i + 1; j < polygons.size(); ++j)
-        if(pattern.pieces[i].sheet == pattern.pieces[j].sheet && CGAL::do_overlap(polygons[i].bbox(), polygons[j].bbox()) &&
-           polygons_intersect(polygons[i], polygons[j]))
+        if(pattern.pieces[i].sheet == pattern.pieces[j].sheet && developable_test::polygons_meet(polygons[i], polygons[j]))
           ++overlaps;
     DA_CHECK_MSG(simple, "every cut line is a simple polygon");
     DA_CHECK_MSG(inside, "every piece lies inside its sheet");
@@ -596,7 +584,7 @@ void test_marks_allowance_and_margin()
   std::size_t overlapping = 0;
   for(std::size_t i = 0; i < boxes.size(); ++i)
     for(std::size_t j = i + 1; j < boxes.size(); ++j)
-      overlapping += CGAL::do_overlap(boxes[i].bbox(), boxes[j].bbox()) && polygons_intersect(boxes[i], boxes[j]);
+      overlapping += developable_test::polygons_meet(boxes[i], boxes[j]);
   DA_CHECK_MSG(smallest >= 2 - 1e-9 && std::abs(r.smallest_text_height - smallest) < 1e-9,
                "smallest text " + std::to_string(smallest) + " mm (reported " + std::to_string(r.smallest_text_height) +
                  ", minimum 2 mm)");

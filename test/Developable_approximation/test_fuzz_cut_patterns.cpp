@@ -18,6 +18,7 @@
 #include "developable_test_meshes.h"
 #include "flat_pieces_checker.h"
 #include "hostile_meshes.h"
+#include "polygons_meet.h"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
@@ -84,17 +85,6 @@ bool read_cut_paths(const std::string& svg, std::vector<CGAL::Polygon_2<K> >& pa
   return true;
 }
 
-bool polygons_meet(const CGAL::Polygon_2<K>& a, const CGAL::Polygon_2<K>& b)
-{
-  if(!CGAL::do_overlap(a.bbox(), b.bbox()))
-    return false;
-  for(auto e = a.edges_begin(); e != a.edges_end(); ++e)
-    for(auto f = b.edges_begin(); f != b.edges_end(); ++f)
-      if(CGAL::do_intersect(*e, *f))
-        return true;
-  return a.bounded_side(b[0]) != CGAL::ON_UNBOUNDED_SIDE || b.bounded_side(a[0]) != CGAL::ON_UNBOUNDED_SIDE;
-}
-
 // What is wrong with a written SVG of `pieces` pieces ("" if nothing).
 std::string check_svg(const std::string& file, std::size_t pieces)
 {
@@ -109,7 +99,7 @@ std::string check_svg(const std::string& file, std::size_t pieces)
       return "a cut path is not a simple polygon";
   for(std::size_t i = 0; i < paths.size(); ++i)
     for(std::size_t j = i + 1; j < paths.size(); ++j)
-      if(polygons_meet(paths[i], paths[j]))
+      if(developable_test::polygons_meet(paths[i], paths[j]))
         return "cut paths " + std::to_string(i) + " and " + std::to_string(j) + " meet";
   return "";
 }

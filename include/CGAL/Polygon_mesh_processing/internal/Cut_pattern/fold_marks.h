@@ -113,16 +113,8 @@ inline std::vector<Fold_line> fold_lines_of(const Flat_piece& piece)
 // and to the piece's number as the seam marks are.
 inline Pattern_text fold_angle_label(const Fold_line& line, double piece_label_height)
 {
-  double walked = 0;
-  std::size_t i = 0;
-  while(i + 2 < line.points.size() && walked + distance(line.points[i], line.points[i + 1]) < line.length / 2)
-    walked += distance(line.points[i], line.points[i + 1]), ++i;
-  const Point_2d& a = line.points[i];
-  const Point_2d& b = line.points[i + 1];
-  const double l = distance(a, b);
-  const double t = l > 0 ? (std::min)(1., (std::max)(0., (line.length / 2 - walked) / l)) : 0.;
-  const Point_2d direction = { { l > 0 ? (b[0] - a[0]) / l : 1., l > 0 ? (b[1] - a[1]) / l : 0. } };
-  const Point_2d middle = { { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) } };
+  Point_2d middle, direction;
+  point_on_polyline(line.points, line.length / 2, middle, direction);
   // Beside the line, so that the text does not sit on the dashes.
   return label_along(std::to_string(int(std::lround(line.angle))) + "\xC2\xB0", middle, direction, line.length,
                      piece_label_height, 0.9);

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Where the texts of a piece go so that each can be read: inside the piece's outline, clear of the
-// fold lines, and apart from each other, each at least the minimum cap height.
+// fold lines, and apart from each other, each at least the minimum cap height. The outline and
+// the lines are tested with CGAL's exact predicates (do_intersect(), bounded_side_2()).
 //
 // A text is a box (its cap height times the box model below) placed by candidates in order: first
 // where it labels (a seam code along its seam, a fold's angle beside its fold, the number in the
@@ -21,6 +22,10 @@
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_LABEL_LAYOUT_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
+
+#include <CGAL/Bbox_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
 
 #include <algorithm>
 #include <array>
@@ -66,37 +71,16 @@ inline std::array<Point_2d, 4> text_box(const Pattern_text& label)
 
 namespace label_layout_detail {
 
-inline double cross(const Point_2d& o, const Point_2d& a, const Point_2d& b)
-{
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 
-// Whether segments ab and cd share a point (touching counts).
-inline bool segments_meet(const Point_2d& a, const Point_2d& b, const Point_2d& c, const Point_2d& d)
-{
-  if((std::max)(a[0], b[0]) < (std::min)(c[0], d[0]) || (std::max)(c[0], d[0]) < (std::min)(a[0], b[0]) ||
-     (std::max)(a[1], b[1]) < (std::min)(c[1], d[1]) || (std::max)(c[1], d[1]) < (std::min)(a[1], b[1]))
-    return false;
-  const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
-  return ((d1 <= 0 && d2 >= 0) || (d1 >= 0 && d2 <= 0)) && ((d3 <= 0 && d4 >= 0) || (d3 >= 0 && d4 <= 0));
-}
+inline Kernel::Point_2 point(const Point_2d& p) { return Kernel::Point_2(p[0], p[1]); }
 
 inline bool inside_convex(const std::array<Point_2d, 4>& box, const Point_2d& p)
 {
   for(int i = 0; i < 4; ++i)
-    if(cross(box[i], box[(i + 1) % 4], p) < 0)
+    if(CGAL::orientation(point(box[i]), point(box[(i + 1) % 4]), point(p)) == CGAL::RIGHT_TURN)
       return false;
   return true;
-}
-
-inline bool inside_polygon(const Polyline_2d& polygon, const Point_2d& p)
-{
-  bool inside = false;
-  for(std::size_t i = 0, n = polygon.size(), j = n - 1; i < n; j = i++)
-    if((polygon[i][1] > p[1]) != (polygon[j][1] > p[1]) &&
-       p[0] < (polygon[j][0] - polygon[i][0]) * (p[1] - polygon[i][1]) / (polygon[j][1] - polygon[i][1]) + polygon[i][0])
-      inside = !inside;
-  return inside;
 }
 
 // Whether two boxes share a point (separating axis test on their four edge normals).
@@ -135,13 +119,14 @@ class Label_layout
 public:
   // `outline`: the piece's outline, closed; `obstacles`: open polylines no text may cross (folds).
   Label_layout(const Polyline_2d& outline, const std::vector<Polyline_2d>& obstacles)
-    : m_outline(outline)
   {
+    for(const Point_2d& p : outline)
+      m_outline.push_back(label_layout_detail::point(p));
     for(std::size_t i = 0, n = outline.size(); i < n; ++i)
-      m_segments.push_back({ { outline[i], outline[(i + 1) % n] } });
+      m_segments.push_back(Segment(label_layout_detail::point(outline[i]), label_layout_detail::point(outline[(i + 1) % n])));
     for(const Polyline_2d& line : obstacles)
       for(std::size_t i = 0; i + 1 < line.size(); ++i)
-        m_segments.push_back({ { line[i], line[i + 1] } });
+        m_segments.push_back(Segment(label_layout_detail::point(line[i]), label_layout_detail::point(line[i + 1])));
     m_low = m_high = outline.empty() ? Point_2d{ { 0, 0 } } : outline.front();
     for(const Point_2d& p : outline)
       for(int c = 0; c < 2; ++c)
@@ -164,18 +149,21 @@ public:
         low[c] = (std::min)(low[c], corner[c]);
         high[c] = (std::max)(high[c], corner[c]);
       }
-    for(const std::array<Point_2d, 2>& s : m_segments)
+    const CGAL::Bbox_2 bounds(low[0], low[1], high[0], high[1]);
+    std::array<Segment, 4> sides;
+    for(int i = 0; i < 4; ++i)
+      sides[i] = Segment(d::point(box[i]), d::point(box[(i + 1) % 4]));
+    for(const Segment& s : m_segments)
     {
-      if((std::max)(s[0][0], s[1][0]) < low[0] || (std::min)(s[0][0], s[1][0]) > high[0] ||
-         (std::max)(s[0][1], s[1][1]) < low[1] || (std::min)(s[0][1], s[1][1]) > high[1])
+      if(!CGAL::do_overlap(bounds, s.bbox()))
         continue;
-      if(d::inside_convex(box, s[0]))
+      if(d::inside_convex(box, { { s.source().x(), s.source().y() } }))
         return false;
-      for(int i = 0; i < 4; ++i)
-        if(d::segments_meet(box[i], box[(i + 1) % 4], s[0], s[1]))
+      for(const Segment& side : sides)
+        if(CGAL::do_intersect(side, s))
           return false;
     }
-    if(!d::inside_polygon(m_outline, label.position))
+    if(!inside(label.position))
       return false;
     for(const std::array<Point_2d, 4>& other : m_boxes)
       if(d::boxes_meet(box, other))
@@ -234,7 +222,7 @@ private:
       m_grid.clear();
       for(double x = m_low[0] + step / 2; x < m_high[0]; x += step)
         for(double y = m_low[1] + step / 2; y < m_high[1]; y += step)
-          if(label_layout_detail::inside_polygon(m_outline, Point_2d{ { x, y } }))
+          if(inside(Point_2d{ { x, y } }))
             m_grid.push_back({ { x, y } });
     }
     std::vector<std::pair<double, std::size_t> > order;
@@ -252,8 +240,16 @@ private:
     return nearest;
   }
 
-  const Polyline_2d& m_outline;
-  std::vector<std::array<Point_2d, 2> > m_segments;
+  typedef label_layout_detail::Kernel::Segment_2 Segment;
+
+  bool inside(const Point_2d& p) const
+  {
+    return CGAL::bounded_side_2(m_outline.begin(), m_outline.end(), label_layout_detail::point(p)) ==
+           CGAL::ON_BOUNDED_SIDE;
+  }
+
+  std::vector<label_layout_detail::Kernel::Point_2> m_outline;
+  std::vector<Segment> m_segments;
   std::vector<std::array<Point_2d, 4> > m_boxes;
   Point_2d m_low, m_high;
   double m_grid_step = 0;

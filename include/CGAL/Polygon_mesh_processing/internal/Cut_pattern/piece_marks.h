@@ -151,6 +151,34 @@ inline void point_along(const Polyline_2d& outline, const Seam_run& run, double 
   direction = { 1, 0 };
 }
 
+// The point at arc length `s` along an open polyline, and the direction of its side there.
+inline void point_on_polyline(const Polyline_2d& line, double s, Point_2d& point, Point_2d& direction)
+{
+  point = line.front();
+  direction = { { 1, 0 } };
+  for(std::size_t i = 0; i + 1 < line.size(); ++i)
+  {
+    const double l = distance(line[i], line[i + 1]);
+    if(l > 0)
+    {
+      const double t = (std::min)(1., s / l);
+      point = { { line[i][0] + t * (line[i + 1][0] - line[i][0]), line[i][1] + t * (line[i + 1][1] - line[i][1]) } };
+      direction = { { (line[i + 1][0] - line[i][0]) / l, (line[i + 1][1] - line[i][1]) / l } };
+      if(s <= l)
+        return;
+    }
+    s -= l;
+  }
+}
+
+inline double polyline_length(const Polyline_2d& line)
+{
+  double length = 0;
+  for(std::size_t i = 0; i + 1 < line.size(); ++i)
+    length += distance(line[i], line[i + 1]);
+  return length;
+}
+
 // Text upright on the sheet: angles in (-pi/2, pi/2].
 inline double upright(double angle)
 {
