@@ -45,7 +45,9 @@ set(CLI_SOURCE "examples/Developable_approximation/developable_approximation_cli
 # SOURCE_DIR): developable_approximation() in settings_from_named_parameters() (settings.h); the
 # pieces read face_index_map in faces_in_index_order() (indexed_triangle_mesh.h), the refinement and
 # the merging their other parameters in read_refinement_input() (refinement_input.h);
-# write_cut_pattern() reads the pattern's sizes in pattern_parameters() (pattern_options.h).
+# make_cut_pattern() reads the pattern's sizes in pattern_parameters() (pattern_options.h) and its
+# maps in pattern_from_mesh.h, write_cut_pattern() its pages in pdf_page_parameter() (pdf_pages.h;
+# its overload for a mesh takes those of both and is documented without a list of its own).
 set(READ_SOURCES_developable_approximation
   "${PMP_DIR}/internal/Developable_approximation/settings.h")
 set(READ_SOURCES_segment_developable_patches
@@ -67,9 +69,12 @@ set(READ_SOURCES_merge_developable_patches
   "${PMP_DIR}/internal/Developable_patches/fold_settings.h"
   "${PMP_DIR}/internal/Developable_patches/refinement_input.h"
   "${PMP_DIR}/internal/Developable_patches/sharp_edge_seams.h")
-set(READ_SOURCES_write_cut_pattern
+set(READ_SOURCES_make_cut_pattern
+  "${PMP_DIR}/internal/Cut_pattern/pattern_from_mesh.h"
   "${PMP_DIR}/internal/Cut_pattern/pattern_options.h"
   "${PMP_DIR}/internal/Developable_patches/fold_settings.h")
+set(READ_SOURCES_write_cut_pattern
+  "${PMP_DIR}/internal/Cut_pattern/pdf_pages.h")
 
 # CGAL's tags and the names of their parameters (the member functions of CGAL's parameter packs).
 set(CGAL_TAG_vertex_point vertex_point_map)

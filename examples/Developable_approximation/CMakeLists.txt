@@ -196,6 +196,20 @@ add_test(NAME cli_non_manifold_vertex COMMAND ${cli} --quiet --iterations 3 "${C
                                               "${CMAKE_CURRENT_BINARY_DIR}/cli_non_manifold_vertex.off")
 set_tests_properties(cli_non_manifold_vertex PROPERTIES PASS_REGULAR_EXPRESSION
                      "Repaired [^\n]*non_manifold_vertex\\.off, which is not a valid polygon mesh as written: read it as a polygon soup of 11 points and 16 polygons, then 1 non-manifold vertex duplicated \\(1 vertex added\\)\nRead [^\n]*: 12 vertices, 16 faces\n.*Done: 3 iterations.*\nWrote [^\n]*cli_non_manifold_vertex\\.off\n")
+# --report with --pattern: where each piece went (number, sheet, rotation, translation).
+add_test(NAME cli_pattern_report COMMAND ${cli} --quiet --iterations 3 --pattern cli_pattern_report.svg --sheet 300x200
+                                         --size 300 --report cli_pattern_report.json "${meshes}/fandisk.off"
+                                         cli_pattern_report.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_pattern_report PROPERTIES FIXTURES_SETUP cli_pattern_report_file)
+find_program(PYTHON3_EXECUTABLE python3)
+if(PYTHON3_EXECUTABLE)
+  add_test(NAME cli_pattern_report_places_pieces
+           COMMAND "${PYTHON3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_pattern_report.py" cli_pattern_report.json
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(cli_pattern_report_places_pieces PROPERTIES FIXTURES_REQUIRED cli_pattern_report_file
+                       PASS_REGULAR_EXPRESSION "pattern report: [1-9][0-9]* pieces placed")
+endif()
 # --report: the figures of the summary as JSON, checked by Python's JSON parser, in a file whose
 # name needs escaping in JSON (a quote and a backslash).
 set(cli_report "${CMAKE_CURRENT_BINARY_DIR}/cli_report_\"quoted\"\\.json")

@@ -20,6 +20,7 @@
 #include <CGAL/Polygon_mesh_processing/refine_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
+#include <CGAL/Polygon_mesh_processing/make_cut_pattern.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
 #include <CGAL/Polygon_mesh_processing/write_assembly_map.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -881,9 +882,10 @@ std::string write_pieces(const fs::path& file, const Pieces& pieces, const std::
   return "";
 }
 
-// --pattern: the cut pattern of the pieces, written to `file` (nesting the pieces on the sheets
-// is part of it, and may fail: a piece larger than the sheet).
-PMP::Cut_pattern_result write_pattern(const fs::path& file, const Pieces& pieces, const Options& o)
+// --pattern: the cut pattern of the pieces, placed (`placed`, for the report) and written to
+// `file` (nesting the pieces on the sheets is part of it, and may fail: a piece larger than the sheet).
+PMP::Cut_pattern_result write_pattern(const fs::path& file, const Pieces& pieces, const Options& o,
+                                      PMP::Cut_pattern& placed)
 {
   const double unit_in_mm = o.unit == "mm" ? 1. : o.unit == "cm" ? 10. : o.unit == "m" ? 1000. : 25.4;
   // --size: the pieces scaled (a copy: the other outputs keep the model's size), so that the
@@ -924,11 +926,14 @@ PMP::Cut_pattern_result write_pattern(const fs::path& file, const Pieces& pieces
   const double spacing = o.spacing, margin = o.margin, text_height = o.text_height, tolerance = o.tolerance;
   auto np = PMP::parameters::length_unit_in_millimeters(unit_in_mm).sheet_width(o.sheet_width).sheet_height(o.sheet_height)
               .seam_allowance(o.allowance).glue_tab_width(tab_width).edge_is_constrained_map(seam)
-              .fold_angle(o.fold_angle).maximum_edge_strain(o.max_strain)
-              .pdf_page(o.pdf_page == "a4" ? PMP::Cut_pattern_pdf_page::A4
-                        : o.pdf_page == "letter" ? PMP::Cut_pattern_pdf_page::LETTER : PMP::Cut_pattern_pdf_page::SHEET);
+              .fold_angle(o.fold_angle).maximum_edge_strain(o.max_strain);
+  const PMP::Cut_pattern_pdf_page page = o.pdf_page == "a4"       ? PMP::Cut_pattern_pdf_page::A4
+                                         : o.pdf_page == "letter" ? PMP::Cut_pattern_pdf_page::LETTER
+                                                                  : PMP::Cut_pattern_pdf_page::SHEET;
+  // The pattern made, then written: the report gives where each piece went.
   auto write = [&](const auto& parameters) {
-    return PMP::write_cut_pattern(file.string(), *mesh, patch, uv, parameters);
+    const PMP::Cut_pattern_result made = PMP::make_cut_pattern(*mesh, patch, uv, placed, parameters);
+    return made ? PMP::write_cut_pattern(file.string(), placed, PMP::parameters::pdf_page(page)) : made;
   };
   auto with_tolerance = [&](const auto& parameters) {
     return tolerance >= 0 ? write(parameters.cut_line_tolerance(tolerance)) : write(parameters);
@@ -960,6 +965,7 @@ struct Results
   bool no_folds = false; // --no-folds
   bool has_pattern = false;
   PMP::Cut_pattern_result pattern;
+  PMP::Cut_pattern placed_pattern; // every piece's placement
   double pattern_seconds = 0;
   bool has_assembly_map = false;
   PMP::Assembly_map_result assembly_map;
@@ -1204,6 +1210,25 @@ std::string summary_json(const Results& r)
                           { "mountain_fold_lines", w.number_of_mountain_fold_lines },
                           { "valley_fold_lines", w.number_of_valley_fold_lines },
                           { "seconds", number(r.pattern_seconds) } };
+    // Per piece: its number, and where and how it was placed (sheet = R(rotation) flat + translation).
+    nlohmann::ordered_json placed = nlohmann::ordered_json::array();
+    for(std::size_t k = 0; k < r.placed_pattern.pieces.size() && k < w.pieces.size(); ++k)
+    {
+      const PMP::Cut_pattern_piece& piece = r.placed_pattern.pieces[k];
+      const PMP::Cut_pattern_piece_report& figures = w.pieces[k];
+      placed.push_back({ { "patch", piece.patch },
+                         { "number", piece.number },
+                         { "sheet", piece.sheet },
+                         { "rotation_degrees", number(piece.rotation * 180 / CGAL_PI) },
+                         { "translation", { number(piece.translation[0]), number(piece.translation[1]) } },
+                         { "cut_area", number(figures.cut_area) },
+                         { "flat_area", number(figures.flat_area) },
+                         { "outline_vertices", figures.outline_vertices },
+                         { "outline_turns", number(figures.outline_turns) },
+                         { "tabs", figures.number_of_tabs },
+                         { "crowded_marks", piece.number_of_crowded_marks } });
+    }
+    report["pattern"]["pieces"] = placed;
   }
   nlohmann::ordered_json written = nlohmann::ordered_json::array();
   for(const fs::path& file : r.written)
@@ -1370,7 +1395,7 @@ int run(int argc, char* argv[])
   if(!o.pattern.empty())
   {
     const auto pattern_start = std::chrono::steady_clock::now();
-    r.pattern = write_pattern(pattern_file, pieces, o);
+    r.pattern = write_pattern(pattern_file, pieces, o, r.placed_pattern);
     r.pattern_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - pattern_start).count();
     if(!r.pattern)
     {

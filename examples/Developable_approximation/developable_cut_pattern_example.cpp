@@ -1,6 +1,8 @@
 // From a mesh to something a person can make: the mesh made piecewise developable, cut into flat
 // pieces within a strain bound, and written as cut patterns: an SVG with glue tabs for card
 // (papercraft) and a DXF with a seam allowance for a laser or knife cutter, both nested on sheets.
+// The cutter's pattern is made in memory first (make_cut_pattern()): a program that drives its
+// own machine reads the placed cut lines there; here it measures their length.
 // Usage: developable_cut_pattern_example [mesh [size_in_mm]]
 //   (default: CGAL's demo mesh elephant.off, scaled to 300 mm)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -8,11 +10,13 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/developable_approximation.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/make_cut_pattern.h>
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -59,13 +63,32 @@ int main(int argc, char* argv[])
   std::cout << flat.number_of_patches << " pieces, largest edge strain " << 100 * flat.max_edge_strain << " %\n";
 
   // Papercraft: A4 sheets (millimetres, the mesh's unit), 5 mm glue tabs.
-  const PMP::Cut_pattern_result card = PMP::write_cut_pattern(
+  PMP::Cut_pattern_result card = PMP::write_cut_pattern(
     "cut_pattern_tabs.svg", mesh, patch, uv,
     PMP::parameters::sheet_width(297).sheet_height(210).glue_tab_width(5).edge_is_constrained_map(seam));
-  // A cutter: 600 x 400 mm sheets, 3 mm seam allowance, 2 mm between pieces.
-  const PMP::Cut_pattern_result cutter = PMP::write_cut_pattern(
-    "cut_pattern_allowance.dxf", mesh, patch, uv,
+  // A cutter: 600 x 400 mm sheets, 3 mm seam allowance, 2 mm between pieces; placed in memory,
+  // then written.
+  PMP::Cut_pattern placed;
+  PMP::Cut_pattern_result cutter = PMP::make_cut_pattern(
+    mesh, patch, uv, placed,
     PMP::parameters::sheet_width(600).sheet_height(400).seam_allowance(3).piece_spacing(2).edge_is_constrained_map(seam));
+  if(cutter)
+  {
+    double cut_length = 0; // what the knife travels, sheet by sheet the same
+    for(const PMP::Cut_pattern_piece& piece : placed.pieces)
+      for(std::size_t i = 0; i < piece.cut_line.size(); ++i)
+      {
+        const auto& a = piece.cut_line[i];
+        const auto& b = piece.cut_line[(i + 1) % piece.cut_line.size()];
+        cut_length += std::hypot(b[0] - a[0], b[1] - a[1]);
+      }
+    std::cout << "Cut lines: " << cut_length / 1000 << " m\n";
+    for(const PMP::Cut_pattern_piece& piece : placed.pieces)
+      if(piece.number == 1)
+        std::cout << "Piece 1 (the first to assemble) is patch " << piece.patch << ", on sheet " << piece.sheet + 1
+                  << ", turned by " << piece.rotation * 180 / CGAL_PI << " degrees\n";
+    cutter = PMP::write_cut_pattern("cut_pattern_allowance.dxf", placed);
+  }
   for(const PMP::Cut_pattern_result* r : { &card, &cutter })
   {
     if(!*r)

@@ -95,6 +95,13 @@ target_link_libraries(test_cut_pattern PRIVATE CGAL::Developable_approximation C
 add_test(NAME test_cut_pattern
          COMMAND test_cut_pattern ${DEVELOPABLE_APPROXIMATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/read_dxf_pattern.py ${CMAKE_CURRENT_SOURCE_DIR}/read_svg_pattern.py)
 list(APPEND DEVELOPABLE_TESTS test_cut_pattern)
+# The placed pattern in memory (make_cut_pattern()), the writers on it, the assembly order.
+add_executable(test_cut_pattern_in_memory test_cut_pattern_in_memory.cpp)
+target_include_directories(test_cut_pattern_in_memory PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(test_cut_pattern_in_memory PRIVATE CGAL::Developable_approximation CGAL::Data)
+add_test(NAME test_cut_pattern_in_memory
+         COMMAND test_cut_pattern_in_memory ${DEVELOPABLE_APPROXIMATION_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/read_svg_pattern.py)
+list(APPEND DEVELOPABLE_TESTS test_cut_pattern_in_memory)
 
 # The PDF cut patterns, read back by poppler (poppler-utils: pdfinfo, pdftotext, pdftoppm). The
 # setup installs poppler-utils: a missing program is passed as ...-NOTFOUND, and the test fails.

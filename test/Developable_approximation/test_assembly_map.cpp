@@ -61,7 +61,8 @@ struct Read_face
 };
 struct Read_label
 {
-  std::size_t patch = 0;
+  std::size_t number = 0; // as written
+  std::size_t patch = 0;  // the patch id of that number (Assembly_map_result::piece_numbers)
   double x = 0, y = 0, font = 0;
   bool leader = false; // beside the model, with a line from (anchor_x, anchor_y) on the piece
   double anchor_x = 0, anchor_y = 0;
@@ -90,7 +91,7 @@ std::vector<std::array<double, 2> > read_path(const std::string& d)
   return points;
 }
 
-std::vector<Read_view> read_map(const std::string& file)
+std::vector<Read_view> read_map(const std::string& file, const std::vector<std::size_t>& piece_numbers)
 {
   std::ifstream in(file);
   std::vector<Read_view> views;
@@ -140,7 +141,8 @@ std::vector<Read_view> read_map(const std::string& file)
       // The writer puts the baseline 0.36 em below the centre of the digits.
       l.font = std::stod(m[3]);
       l.y = std::stod(m[2]) - 0.36 * l.font;
-      l.patch = std::stoul(m[4]);
+      l.number = std::stoul(m[4]);
+      l.patch = std::size_t(std::find(piece_numbers.begin(), piece_numbers.end(), l.number) - piece_numbers.begin());
       l.leader = pending_leader;
       l.anchor_x = anchor_x;
       l.anchor_y = anchor_y;
@@ -218,7 +220,7 @@ void test_cube_views()
   DA_CHECK_EQ(r.number_of_pieces, std::size_t(6));
   DA_CHECK_EQ(r.number_of_labelled_pieces, std::size_t(6));
   DA_CHECK_MSG(renders("map_cube.svg"), "rsvg-convert renders it to a PNG");
-  const std::vector<Read_view> views = read_map("map_cube.svg");
+  const std::vector<Read_view> views = read_map("map_cube.svg", r.piece_numbers);
   DA_CHECK_EQ(views.size(), r.views.size());
   const struct
   {
@@ -279,7 +281,7 @@ void test_hidden_behind_a_slanted_face()
   auto patch = patches_of(m, 2);
   const PMP::Assembly_map_result r = PMP::write_assembly_map("map_hidden.svg", m, patch);
   DA_CHECK_MSG(bool(r), "written: " << r.message);
-  const std::vector<Read_view> views = read_map("map_hidden.svg");
+  const std::vector<Read_view> views = read_map("map_hidden.svg", r.piece_numbers);
   const Read_view* front = view_named(views, "front");
   const Read_view* back = view_named(views, "back");
   DA_CHECK(front != nullptr && back != nullptr);
@@ -439,7 +441,7 @@ void test_exact_order()
 // on it; every piece numbered or reported.
 void check_numbers(const std::string& file, const PMP::Assembly_map_result& r, std::size_t& leaders)
 {
-  const std::vector<Read_view> views = read_map(file);
+  const std::vector<Read_view> views = read_map(file, r.piece_numbers);
   std::set<std::size_t> numbered, on_pieces;
   std::vector<std::size_t> beside;
   std::size_t labels = 0, overlapping = 0, off_piece = 0, small = 0, leader_off = 0;
@@ -458,11 +460,11 @@ void check_numbers(const std::string& file, const PMP::Assembly_map_result& r, s
       numbered.insert(a.patch);
       ++labels;
       small += a.font < AM::smallest_label_font - 0.01;
-      const AM::Map_label box_a = AM::label_box(a.patch, a.font);
+      const AM::Map_label box_a = AM::label_box(a.patch, a.number, a.font);
       for(std::size_t j = 0; j < i; ++j)
       {
         const Read_label& b = v.labels[j];
-        const AM::Map_label box_b = AM::label_box(b.patch, b.font);
+        const AM::Map_label box_b = AM::label_box(b.patch, b.number, b.font);
         overlapping += std::abs(a.x - b.x) < box_a.half_width + box_b.half_width - 0.02 &&
                        std::abs(a.y - b.y) < box_a.half_height + box_b.half_height - 0.02;
       }
@@ -530,7 +532,7 @@ void test_seams_are_borders()
   auto patch = patches_of(cube, 12); // one piece
   const PMP::Assembly_map_result whole = PMP::write_assembly_map("map_one_piece.svg", cube, patch);
   std::size_t borders = 0;
-  for(const Read_view& v : read_map("map_one_piece.svg"))
+  for(const Read_view& v : read_map("map_one_piece.svg", whole.piece_numbers))
     borders += v.borders;
   DA_CHECK_MSG(bool(whole) && borders == 0, "a closed cube in one piece has no border (" << borders << ")");
   auto seam = cube.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
@@ -549,7 +551,7 @@ void test_seams_are_borders()
   const PMP::Assembly_map_result cut =
     PMP::write_assembly_map("map_one_piece.svg", cube, patch, PMP::parameters::edge_is_constrained_map(seam));
   borders = 0;
-  const std::vector<Read_view> views = read_map("map_one_piece.svg");
+  const std::vector<Read_view> views = read_map("map_one_piece.svg", cut.piece_numbers);
   for(const Read_view& v : views)
     borders += v.borders;
   // Each axis view but the top and the bottom sees two vertical edges, on its silhouette; each

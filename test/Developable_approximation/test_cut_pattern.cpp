@@ -123,7 +123,7 @@ void check_labels(const std::vector<std::string>& labels, const PMP::Cut_pattern
     ++count[l];
   bool numbers = true, codes = true;
   for(const auto& piece : r.pieces)
-    numbers = numbers && count[std::to_string(piece.patch)] >= 1;
+    numbers = numbers && count[std::to_string(piece.number)] >= 1;
   std::size_t code_count = 0;
   for(const auto& entry : count)
     if(!entry.first.empty() && std::isalpha(static_cast<unsigned char>(entry.first[0])))

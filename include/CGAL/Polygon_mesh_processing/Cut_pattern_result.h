@@ -73,6 +73,8 @@ struct Cut_pattern_piece_report
 {
   /// the patch id of the piece
   std::size_t patch = 0;
+  /// the number written on it, from 1, in an order to assemble the pieces (see `write_cut_pattern()`)
+  std::size_t number = 0;
   /// the sheet it is nested on, from 0
   std::size_t sheet = 0;
   /// the area of the 3D patch

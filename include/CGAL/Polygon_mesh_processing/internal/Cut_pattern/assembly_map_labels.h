@@ -34,6 +34,7 @@ namespace Cut_pattern {
 struct Map_label
 {
   std::size_t patch = 0;
+  std::size_t number = 0; // the piece's number (assembly_order.h), the text written
   double u = 0, v = 0;   // the centre of the text on the page, mm
   double font_size = 0;  // mm
   double half_width = 0, half_height = 0; // of the box the text takes, with its white outline
@@ -43,14 +44,15 @@ struct Map_label
 
 constexpr double smallest_label_font = 3.2, largest_label_font = 9;
 
-// The box of the number `patch` at font size `font` (sans-serif digits are about 0.6 em wide,
-// their height 0.72 em; the white outline adds 0.15 em around).
-inline Map_label label_box(std::size_t patch, double font)
+// The box of `number`, of the piece `patch`, at font size `font` (sans-serif digits are about
+// 0.6 em wide, their height 0.72 em; the white outline adds 0.15 em around).
+inline Map_label label_box(std::size_t patch, std::size_t number, double font)
 {
   Map_label label;
   label.patch = patch;
+  label.number = number;
   label.font_size = font;
-  label.half_width = 0.5 * (0.6 * font * double(std::to_string(patch).size()) + 0.3 * font);
+  label.half_width = 0.5 * (0.6 * font * double(std::to_string(number).size()) + 0.3 * font);
   label.half_height = 0.5 * (0.72 * font + 0.3 * font);
   return label;
 }
@@ -70,12 +72,13 @@ struct Piece_visibility
 };
 
 // The numbers of the pieces seen on the view of `r`, placed as described above, inside the page
-// rectangle [left, right] x [top, bottom]; `patch_of` gives each face's patch id.
+// rectangle [left, right] x [top, bottom]; `patch_of` gives each face's patch id, `numbers` each
+// patch id's number.
 inline std::vector<Map_label> place_labels(const View_raster& r, const std::vector<Index>& patch_of,
-                                           std::size_t number_of_patches, double left, double top, double right,
-                                           double bottom, Piece_visibility& seen)
+                                           const std::vector<std::size_t>& numbers, double left, double top,
+                                           double right, double bottom, Piece_visibility& seen)
 {
-  const std::size_t size = r.face.size();
+  const std::size_t size = r.face.size(), number_of_patches = numbers.size();
   seen.piece.assign(size, no_index);
   std::vector<Index>& piece = seen.piece;
   for(std::size_t i = 0; i < size; ++i)
@@ -192,7 +195,7 @@ inline std::vector<Map_label> place_labels(const View_raster& r, const std::vect
   std::vector<std::size_t> candidates;
   for(std::size_t p = 0; p < number_of_patches; ++p)
   {
-    const Map_label smallest = label_box(p, smallest_label_font);
+    const Map_label smallest = label_box(p, numbers[p], smallest_label_font);
     if(largest_part[p] != no_index &&
        double(seen.largest[p]) * sample_area >= 2 * smallest.half_width * smallest.half_height)
       candidates.push_back(p);
@@ -225,7 +228,7 @@ inline std::vector<Map_label> place_labels(const View_raster& r, const std::vect
     const double sized = (std::min)(largest_label_font, (std::max)(smallest_label_font, 0.3 * std::sqrt(area)));
     for(double font : { sized, smallest_label_font })
     {
-      Map_label label = label_box(p, font);
+      Map_label label = label_box(p, numbers[p], font);
       const int needed = int(3 * label.half_height / r.pixel);
       bool found = false;
       for(std::size_t i : samples)

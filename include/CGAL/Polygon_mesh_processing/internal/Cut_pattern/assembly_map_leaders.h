@@ -42,15 +42,16 @@ inline bool segment_meets_box(double u0, double v0, double u1, double v1, const 
   return false;
 }
 
-// Places the number of `patch` beside the model of the view of `r`, joined to its anchor (see
+// Places `number`, of `patch`, beside the model of the view of `r`, joined to its anchor (see
 // above), inside [left, right] x [top, bottom] and clear of `placed`, to which it is added.
 // Returns false if there is no such place.
-inline bool place_leader_label(const View_raster& r, const Piece_visibility& seen, std::size_t patch, double left,
-                               double top, double right, double bottom, std::vector<Map_label>& placed)
+inline bool place_leader_label(const View_raster& r, const Piece_visibility& seen, std::size_t patch,
+                               std::size_t number, double left, double top, double right, double bottom,
+                               std::vector<Map_label>& placed)
 {
   const std::size_t a = seen.anchor[patch];
   const double au = r.u_of(int(a % std::size_t(r.width))), av = r.v_of(int(a / std::size_t(r.width)));
-  Map_label label = label_box(patch, smallest_label_font);
+  Map_label label = label_box(patch, number, smallest_label_font);
   label.leader = true;
   label.anchor_u = au;
   label.anchor_v = av;

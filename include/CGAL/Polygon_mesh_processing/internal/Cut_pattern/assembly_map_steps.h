@@ -6,7 +6,7 @@
 // ids and its seams to the file. Per view: the faces projected on the page, the z-buffer that
 // says what is seen (assembly_map_visibility.h), the seen faces in an exact drawing order
 // (assembly_map_depth_order.h), lit and coloured per piece (assembly_map_colours.h), the piece
-// numbers placed (assembly_map_labels.h); then the numbers of the pieces too small for them on
+// numbers (assembly_order.h, as the cut pattern numbers them) placed (assembly_map_labels.h); then the numbers of the pieces too small for them on
 // every view are placed beside the model (assembly_map_leaders.h), and the page is written
 // (assembly_map_svg.h).
 
@@ -21,6 +21,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_leaders.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_svg.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_views.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_order.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_visibility.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
@@ -109,6 +110,7 @@ bool make_and_write_assembly_map(const Assembly_map_input& in, const std::string
   result.number_of_pieces = 0;
   for(char h : has_faces)
     result.number_of_pieces += std::size_t(h);
+  result.piece_numbers = assembly_numbers(in.mesh, in.patch_of, in.number_of_patches);
 
   const Page_layout page = lay_out_page(m.points, used, standard_views());
   const std::vector<std::array<unsigned char, 3> > borders = piece_border_flags(in);
@@ -152,7 +154,7 @@ bool make_and_write_assembly_map(const Assembly_map_input& in, const std::string
     view.polygons = back_to_front(triangles, drawn, flags, split);
     colour_and_group(triangles, in.patch_of, colours, view);
     Piece_visibility seen;
-    view.labels = place_labels(raster, in.patch_of, in.number_of_patches, frame.left, frame.top,
+    view.labels = place_labels(raster, in.patch_of, result.piece_numbers, frame.left, frame.top,
                                frame.left + frame.width, frame.top + frame.height, seen);
 
     Assembly_map_view_report report;
@@ -191,8 +193,8 @@ bool make_and_write_assembly_map(const Assembly_map_input& in, const std::string
     for(std::size_t k : by_size)
     {
       const View_frame& f = views[k].frame;
-      if(place_leader_label(rasters[k], visibility[k], p, f.left, f.top, f.left + f.width, f.top + f.height,
-                            views[k].labels))
+      if(place_leader_label(rasters[k], visibility[k], p, result.piece_numbers[p], f.left, f.top, f.left + f.width,
+                            f.top + f.height, views[k].labels))
       {
         labelled[p] = 1;
         break;

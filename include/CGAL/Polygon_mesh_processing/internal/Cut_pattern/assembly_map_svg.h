@@ -168,7 +168,7 @@ inline void write_view(Svg_text& svg, const Drawn_view& view, std::size_t index,
     svg.number(label.u) << "\" y=\"";
     svg.number(label.v + 0.36 * label.font_size) << "\" font-size=\"";
     svg.number(label.font_size) << "\" stroke-width=\"";
-    svg.number(0.3 * label.font_size) << "\">" << std::to_string(label.patch) << "</text>\n";
+    svg.number(0.3 * label.font_size) << "\">" << std::to_string(label.number) << "</text>\n";
   }
   svg << "</g>\n";
 }

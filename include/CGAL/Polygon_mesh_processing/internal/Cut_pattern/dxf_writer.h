@@ -147,7 +147,7 @@ struct Dxf_drawing
 
 inline double sheet_x(const Pattern& pattern, std::size_t k)
 {
-  return static_cast<double>(k) * (pattern.sheet_width + pattern.sheet_gap);
+  return static_cast<double>(k) * (pattern.sheet_width + sheet_gap(pattern));
 }
 
 // The unit's codes; false if the unit is none of mm, cm, m, in.
@@ -218,7 +218,7 @@ inline std::string prepare_drawing(const Pattern& pattern, Dxf_drawing& drawing)
 {
   if(!set_unit(pattern.unit, drawing))
     return "the unit '" + pattern.unit + "' is none of mm, cm, m, in";
-  const double w = pattern.sheet_width, h = pattern.sheet_height, gap = pattern.sheet_gap;
+  const double w = pattern.sheet_width, h = pattern.sheet_height, gap = sheet_gap(pattern);
   if(pattern.number_of_sheets > 0 || !pattern.pieces.empty())
   {
     if(!(std::isfinite(w) && w > 0 && std::isfinite(h) && h > 0))

@@ -7,13 +7,14 @@
 // outline the user's flat position of each corner (the halfedge map filled by
 // unfold_developable_patches()), with, for each side, the mesh edge it comes from and the patch
 // on the other side. That edge is what pairs the two sides of a seam, so that both get the same
-// mark. And the folds inside each piece, found as the pieces functions find them
+// mark. The pieces' numbers, in an order to assemble them (assembly_order.h). And the folds inside each piece, found as the pieces functions find them
 // (Developable_patches/fold_lines.h), with the flat positions of their ends.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_FLAT_PIECES_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_FLAT_PIECES_H
 
 #include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_order.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_lines.h>
@@ -48,6 +49,7 @@ struct Flat_fold
 struct Flat_piece
 {
   std::size_t patch = 0;
+  std::size_t number = 0;                 // its number on the pattern, from 1 (assembly_order.h)
   Polyline_2d outline;                    // closed, counterclockwise
   std::vector<std::size_t> side_edge;     // per outline side i (from vertex i to i+1): the mesh edge
   std::vector<std::size_t> side_neighbor; // per side: the patch across it, or no_patch on the mesh border
@@ -88,6 +90,7 @@ bool extract_flat_pieces(const TriangleMesh& tmesh, const FacePatchMap& face_pat
     return point;
   };
 
+  const std::vector<std::size_t> numbers = assembly_numbers(input, patches.patch_of, patches.faces.size());
   pieces.clear();
   patches_impl::Local_patch local;
   patches_impl::Patch_outline outline;
@@ -104,6 +107,7 @@ bool extract_flat_pieces(const TriangleMesh& tmesh, const FacePatchMap& face_pat
                       "reports is_disk; a closed surface must be cut by seams)");
     Flat_piece piece;
     piece.patch = p;
+    piece.number = numbers[p];
     piece.area_3d = scale * scale * outline.area;
     for(const patches_impl::Outline_side& side : outline.sides)
     {

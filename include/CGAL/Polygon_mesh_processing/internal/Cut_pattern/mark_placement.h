@@ -78,7 +78,7 @@ inline std::size_t place_marks(const Flat_piece& piece, const std::vector<Seam_r
   std::size_t crowded = 0;
 
   // The number: at the middle of its chord, as large as fits there within [1, 5] minimum heights.
-  Pattern_text number = piece_number_label(piece.outline, piece.patch);
+  Pattern_text number = piece_number_label(piece.outline, piece.number);
   const Point_2d middle = number.position;
   const double largest = (std::min)(5 * minimum_height, (std::max)(number.height, minimum_height));
   bool placed = false;

@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/fold_marks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/mark_placement.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_options.h>
+#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pattern_report.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/piece_marks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/seam_simplification.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/sheet_nesting.h>
@@ -86,6 +87,7 @@ inline bool make_pattern_piece(const Flat_piece& piece, const std::vector<Seam_r
                                Pattern_piece& out, Cut_pattern_result& result)
 {
   out.patch = piece.patch;
+  out.number = piece.number;
   out.outline = piece.outline;
   out.area_3d = piece.area_3d;
   out.outline_area = std::abs(signed_area(piece.outline));
@@ -106,11 +108,12 @@ inline bool make_pattern_piece(const Flat_piece& piece, const std::vector<Seam_r
       if(tab_width[r] > 0)
         out.fold_lines.push_back(run_polyline(piece.outline, runs[r]));
   }
+  for(double w : tab_width)
+    out.number_of_tabs += w > 0;
   const std::vector<Fold_line> folds = fold_lines_of(piece);
   for(const Fold_line& line : folds)
     (line.mountain ? out.mountain_folds : out.valley_folds).push_back(line.points);
-  result.number_of_crowded_marks += place_marks(piece, runs, folds, options.minimum_text_height, out);
-  result.number_of_leaders += out.leaders.size();
+  out.number_of_crowded_marks = place_marks(piece, runs, folds, options.minimum_text_height, out);
   return true;
 }
 
@@ -156,40 +159,17 @@ inline void choose_sheet(const Pattern& pattern, const Pattern_options& options,
                    2 * options.sheet_margin;
 }
 
-// How the outline of a piece reads: its vertices, those that turn by more than 10 degrees (and
-// against the outline, reflex), and its total turning in full turns (1 for a convex outline).
-inline void report_outline_turns(const Polyline_2d& outline, Cut_pattern_piece_report& report)
+// Moves every part of each piece where the nesting put its cut line (inside the sheet's margin).
+inline bool place_pieces(const Nesting_result& nesting, double margin, Pattern& pattern, Cut_pattern_result& result)
 {
-  const std::size_t n = outline.size();
-  report.outline_vertices = n;
-  double turning = 0;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const Point_2d& a = outline[(i + n - 1) % n];
-    const Point_2d& b = outline[i];
-    const Point_2d& c = outline[(i + 1) % n];
-    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - b[0], vy = c[1] - b[1];
-    const double turn = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy) * 180 / CGAL_PI;
-    report.outline_sharp_turns += std::abs(turn) > 10;
-    report.outline_reflex_turns += turn < -10;
-    turning += std::abs(turn);
-  }
-  report.outline_turns = turning / 360;
-}
-
-// Moves every part of each piece where the nesting put its cut line (inside the sheet's margin),
-// and reports the pieces.
-inline bool place_pieces(const Nesting_result& nesting, double margin,
-                         const std::vector<std::vector<double> >& tab_width, Pattern& pattern,
-                         Cut_pattern_result& result)
-{
-  result.pieces.clear();
   for(std::size_t k = 0; k < pattern.pieces.size(); ++k)
   {
     Pattern_piece& piece = pattern.pieces[k];
     const double rotation = nesting.rotation[k];
     const Point_2d shift = { nesting.translation[k][0] + margin, nesting.translation[k][1] + margin };
     piece.sheet = nesting.sheet[k];
+    piece.rotation = rotation;
+    piece.translation = shift;
     piece.cut_line = place(piece.cut_line, rotation, shift);
     piece.outline = place(piece.outline, rotation, shift);
     // Turned and moved in floating point, an outline whose vertices nearly touch may touch.
@@ -202,50 +182,14 @@ inline bool place_pieces(const Nesting_result& nesting, double margin,
         fold = place(fold, rotation, shift);
     for(Pattern_text& label : piece.labels)
     {
-      if(result.smallest_text_height == 0 || label.height < result.smallest_text_height)
-        result.smallest_text_height = label.height;
       label.position = place(Polyline_2d(1, label.position), rotation, shift).front();
       label.angle = upright(label.angle + rotation);
     }
-    Cut_pattern_piece_report report;
-    report.patch = piece.patch;
-    report.sheet = piece.sheet;
-    report.area_3d = piece.area_3d;
-    report.flat_area = piece.outline_area;
-    report.cut_area = std::abs(signed_area(piece.cut_line));
-    report_outline_turns(piece.outline, report);
-    for(double w : tab_width[k])
-      report.number_of_tabs += w > 0;
-    result.number_of_tabs += report.number_of_tabs;
-    report.number_of_mountain_fold_lines = piece.mountain_folds.size();
-    report.number_of_valley_fold_lines = piece.valley_folds.size();
-    result.number_of_mountain_fold_lines += report.number_of_mountain_fold_lines;
-    result.number_of_valley_fold_lines += report.number_of_valley_fold_lines;
-    result.pieces.push_back(report);
   }
   return true;
 }
 
-// The material figures: the utilisation of all sheets and of the full ones (all but the last),
-// and the fewest sheets the pieces' area could fit on.
-inline void report_material(const Pattern& pattern, Cut_pattern_result& result)
-{
-  const double sheet_area = pattern.sheet_width * pattern.sheet_height;
-  double total_area = 0, area_on_full_sheets = 0;
-  for(const Cut_pattern_piece_report& piece : result.pieces)
-  {
-    total_area += piece.cut_area;
-    if(piece.sheet + 1 < pattern.number_of_sheets)
-      area_on_full_sheets += piece.cut_area;
-  }
-  const double sheets = double(pattern.number_of_sheets);
-  result.material_utilisation = total_area / (sheets * sheet_area);
-  result.full_sheet_utilisation = pattern.number_of_sheets > 1 ? area_on_full_sheets / ((sheets - 1) * sheet_area)
-                                                                : result.material_utilisation;
-  result.sheets_lower_bound = static_cast<std::size_t>((std::max)(1., std::ceil(total_area / sheet_area - 1e-9)));
-}
-
-// Fills `pattern` (placed) and the counts of `result`.
+// Fills `pattern` (placed) and the figures of `result`.
 inline bool assemble_pattern(const std::vector<Flat_piece>& given_pieces, const Pattern_options& options,
                              Pattern& pattern, Cut_pattern_result& result)
 {
@@ -256,9 +200,10 @@ inline bool assemble_pattern(const std::vector<Flat_piece>& given_pieces, const 
 
   std::size_t number_of_marks = 0;
   std::vector<std::vector<Seam_run> > runs = find_seam_runs(given_pieces, number_of_marks);
-  result.number_of_seam_marks = number_of_marks;
+  pattern = Pattern();
+  pattern.number_of_seam_marks = number_of_marks;
   std::vector<Flat_piece> pieces = given_pieces;
-  result.longest_mate_mismatch = simplify_seams(pieces, runs, options.cut_line_tolerance, options.maximum_edge_strain);
+  pattern.longest_mate_mismatch = simplify_seams(pieces, runs, options.cut_line_tolerance, options.maximum_edge_strain);
   const std::vector<std::vector<double> > tab_width = choose_tabs(pieces, runs, number_of_marks, options.glue_tab_width);
   pattern.pieces.assign(pieces.size(), Pattern_piece());
   for(std::size_t k = 0; k < pieces.size(); ++k)
@@ -293,16 +238,10 @@ inline bool assemble_pattern(const std::vector<Flat_piece>& given_pieces, const 
   pattern.sheet_width = width;
   pattern.sheet_height = height;
   pattern.number_of_sheets = nesting.number_of_sheets;
-  pattern.sheet_gap = 0.05 * width;
   pattern.unit = options.unit;
-  if(!place_pieces(nesting, margin, tab_width, pattern, result))
+  if(!place_pieces(nesting, margin, pattern, result))
     return false;
-  result.number_of_pieces = pattern.pieces.size();
-  result.number_of_sheets = pattern.number_of_sheets;
-  result.sheet_width = width;
-  result.sheet_height = height;
-  result.unit = options.unit;
-  report_material(pattern, result);
+  report_pattern(pattern, result);
   return true;
 }
 

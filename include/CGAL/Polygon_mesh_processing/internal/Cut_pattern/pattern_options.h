@@ -46,14 +46,7 @@ struct Pattern_parameters
   double minimum_text_height = -1; // not given: 2 mm
   double cut_line_tolerance = -1;  // not given: 0.2 mm
   double maximum_edge_strain = 0.005; // the strain budget: bounds the simplification per chord
-  Cut_pattern_pdf_page pdf_page = Cut_pattern_pdf_page::SHEET;
 };
-
-// The length of one unit of the pattern ("mm", "cm", "m" or "in") in millimetres.
-inline double millimeters_per_unit(const std::string& unit)
-{
-  return unit == "cm" ? 10. : unit == "m" ? 1000. : unit == "in" ? 25.4 : 1.;
-}
 
 // In the pattern's unit, as the pattern is made.
 struct Pattern_options
@@ -67,7 +60,6 @@ struct Pattern_options
   double minimum_text_height = 2; // no text smaller (cap height); the defaults are those of a pattern in mm
   double cut_line_tolerance = 0.2; // the simplified cut lines stay this close to the outlines
   double maximum_edge_strain = 0.005; // and this close, relative to the chord that replaces them
-  Cut_pattern_pdf_page pdf_page = Cut_pattern_pdf_page::SHEET; // PDF only
 };
 
 template <typename NamedParameters>
@@ -87,7 +79,6 @@ Pattern_parameters pattern_parameters(const NamedParameters& np)
   p.minimum_text_height = choose_parameter(get_parameter(np, np_tags::minimum_text_height), p.minimum_text_height);
   p.cut_line_tolerance = choose_parameter(get_parameter(np, np_tags::cut_line_tolerance), p.cut_line_tolerance);
   p.maximum_edge_strain = choose_parameter(get_parameter(np, np_tags::maximum_edge_strain), p.maximum_edge_strain);
-  p.pdf_page = choose_parameter(get_parameter(np, np_tags::pdf_page), p.pdf_page);
   return p;
 }
 
@@ -115,11 +106,9 @@ inline std::string invalid_size(const Pattern_options& o, double spacing, double
   return "";
 }
 
-// The file's format from its extension, the pattern's unit, and the sizes in it; `scale` is the
-// length of a mesh unit in the pattern's unit. Returns false, with `result` set, if anything is
-// out of range.
-inline bool make_pattern_options(const std::string& filename, const Pattern_parameters& p, Pattern_format& format,
-                                 Pattern_options& options, double& scale, Cut_pattern_result& result)
+// The file's format from its extension. Returns false, with `result` set, if the extension is
+// unknown or the build lacks the format's library.
+inline bool pattern_format(const std::string& filename, Pattern_format& format, Cut_pattern_result& result)
 {
   using Developable_common::refuse;
   const std::string extension = filename.size() >= 4 ? filename.substr(filename.size() - 4) : std::string();
@@ -132,10 +121,27 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
   else
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
                   "the cut pattern's file name must end in .svg, .dxf or .pdf, got \"" + filename + "\"");
-  if(p.pdf_page != Cut_pattern_pdf_page::SHEET && p.pdf_page != Cut_pattern_pdf_page::A4 &&
-     p.pdf_page != Cut_pattern_pdf_page::LETTER)
-    return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
-                  "named parameter pdf_page must be SHEET, A4 or LETTER, got " + std::to_string(int(p.pdf_page)));
+#ifndef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
+  if(format == Pattern_format::DXF)
+    return refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
+                  "DXF output needs dxflib (Debian: libdxflib-dev): link CGAL::Developable_approximation found with it, "
+                  "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB and link -ldxflib");
+#endif
+#ifndef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
+  if(format == Pattern_format::PDF)
+    return refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
+                  "PDF output needs cairo (Debian: libcairo2-dev): link CGAL::Developable_approximation found with it, "
+                  "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO and link the flags of pkg-config cairo-pdf");
+#endif
+  return true;
+}
+
+// The pattern's unit, and the sizes in it; `scale` is the length of a mesh unit in the pattern's
+// unit. Returns false, with `result` set, if anything is out of range.
+inline bool make_pattern_options(const Pattern_parameters& p, Pattern_options& options, double& scale,
+                                 Cut_pattern_result& result)
+{
+  using Developable_common::refuse;
   if(!(p.maximum_edge_strain > 0 && p.maximum_edge_strain < 1))
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER,
                   "named parameter maximum_edge_strain must be in (0, 1), got " + std::to_string(p.maximum_edge_strain));
@@ -154,18 +160,6 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
     invalid = "a seam allowance and glue tabs exclude each other: give one of seam_allowance, glue_tab_width";
   if(!invalid.empty())
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
-#ifndef CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB
-  if(format == Pattern_format::DXF)
-    return refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
-                  "DXF output needs dxflib (Debian: libdxflib-dev): link CGAL::Developable_approximation found with it, "
-                  "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_DXFLIB and link -ldxflib");
-#endif
-#ifndef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
-  if(format == Pattern_format::PDF)
-    return refuse(result, Cut_pattern_status::FORMAT_UNAVAILABLE,
-                  "PDF output needs cairo (Debian: libcairo2-dev): link CGAL::Developable_approximation found with it, "
-                  "or define CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO and link the flags of pkg-config cairo-pdf");
-#endif
 
   // A named unit writes the file in it; any other length writes millimetres.
   options.unit = "mm";
@@ -191,16 +185,21 @@ inline bool make_pattern_options(const std::string& filename, const Pattern_para
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
   options.piece_spacing = spacing >= 0 ? spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
   options.sheet_margin = margin >= 0 ? margin : options.piece_spacing;
-  options.minimum_text_height = text > 0 ? text : 2. / millimeters_per_unit(options.unit);
-  options.cut_line_tolerance = tolerance >= 0 ? tolerance : 0.2 / millimeters_per_unit(options.unit);
-  options.pdf_page = p.pdf_page;
-  // Given sheets that no PDF page can hold are refused before anything is computed; with one
-  // sheet sized to the pieces, or for the number of sheets, make_and_write_pattern() checks again.
-  Pdf_pages pages;
-  if(format == Pattern_format::PDF && options.sheet_width > 0 &&
-     !make_pdf_pages(options.sheet_width, options.sheet_height, 1, options.unit, options.pdf_page, pages, invalid))
-    return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
+  options.minimum_text_height = text > 0 ? text : 2. / millimetres_per_unit(options.unit);
+  options.cut_line_tolerance = tolerance >= 0 ? tolerance : 0.2 / millimetres_per_unit(options.unit);
   return true;
+}
+
+// Given sheets that no PDF page can hold are refused before anything is computed; with one sheet
+// sized to the pieces, or for the number of sheets, the PDF writer checks again.
+inline bool check_sheet_for_pdf(Pattern_format format, Cut_pattern_pdf_page pdf_page, const Pattern_options& options,
+                                Cut_pattern_result& result)
+{
+  Pdf_pages pages;
+  std::string invalid;
+  return format != Pattern_format::PDF || !(options.sheet_width > 0) ||
+         make_pdf_pages(options.sheet_width, options.sheet_height, 1, options.unit, pdf_page, pages, invalid) ||
+         Developable_common::refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
 }
 
 // Without a sheet nor a spacing given, the spacing is 0.5 % of the square root of the pieces' area

@@ -16,6 +16,10 @@
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_PDF_PAGES_H
 
 #include <CGAL/Polygon_mesh_processing/Cut_pattern_result.h>
+#include <CGAL/Polygon_mesh_processing/Developable_approximation_named_parameters.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
+
+#include <CGAL/Named_function_parameters.h>
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +41,23 @@ constexpr std::size_t pdf_most_pages = 10000;
 inline double millimetres_per_unit(const std::string& unit)
 {
   return unit == "cm" ? 10. : unit == "m" ? 1000. : unit == "in" ? 25.4 : 1.;
+}
+
+// The named parameter pdf_page, the only one of write_cut_pattern() of a pattern.
+template <typename NamedParameters>
+Cut_pattern_pdf_page pdf_page_parameter(const NamedParameters& np)
+{
+  return parameters::choose_parameter(parameters::get_parameter(np, Developable_common::internal_np::pdf_page),
+                                      Cut_pattern_pdf_page::SHEET);
+}
+
+inline bool check_pdf_page(Cut_pattern_pdf_page page, Cut_pattern_result& result)
+{
+  return page == Cut_pattern_pdf_page::SHEET || page == Cut_pattern_pdf_page::A4 ||
+         page == Cut_pattern_pdf_page::LETTER ||
+         Developable_common::refuse(result, Cut_pattern_status::INVALID_PARAMETER,
+                                    "named parameter pdf_page must be SHEET, A4 or LETTER, got " +
+                                      std::to_string(int(page)));
 }
 
 // Where the pages go: in millimetres, on the paper and on the sheet.

@@ -158,9 +158,9 @@ inline bool write_pattern_svg(const Pattern& pattern, const std::string& filenam
   const std::size_t sheets = (std::max)(std::size_t(1), pattern.number_of_sheets);
   Svg_frame frame;
   frame.mm = pattern.unit == "cm" ? 10. : pattern.unit == "m" ? 1000. : pattern.unit == "in" ? 25.4 : 1.;
-  frame.pitch = pattern.sheet_width + pattern.sheet_gap;
+  frame.pitch = pattern.sheet_width + sheet_gap(pattern);
   frame.height = pattern.sheet_height;
-  const double width = sheets * frame.pitch - pattern.sheet_gap;
+  const double width = sheets * frame.pitch - sheet_gap(pattern);
   const double line = 0.001 * frame.mm * (std::max)(pattern.sheet_width, pattern.sheet_height);
 
   std::ostringstream svg;
