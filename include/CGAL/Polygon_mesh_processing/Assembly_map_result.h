@@ -14,7 +14,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * Outcome of `write_assembly_map()`. Every value but `SUCCESS` means that no file was written.
  */
 enum class Assembly_map_status
@@ -29,7 +29,7 @@ enum class Assembly_map_status
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * Returns a short English name of `status`, such as `"write failed"`.
  */
 inline const char* to_string(Assembly_map_status status)
@@ -48,7 +48,7 @@ inline const char* to_string(Assembly_map_status status)
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * One view of an assembly map: what it shows.
  */
 struct Assembly_map_view_report
@@ -66,7 +66,7 @@ struct Assembly_map_view_report
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * What `write_assembly_map()` did. It converts to `true` exactly when the file was written;
  * otherwise `status` and `message` say why.
  */

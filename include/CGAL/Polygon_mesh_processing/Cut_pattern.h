@@ -16,7 +16,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * A text of a cut pattern (layer `LABEL`): a piece number, a seam code or a fold angle.
  */
 struct Cut_pattern_text
@@ -33,7 +33,7 @@ struct Cut_pattern_text
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * One piece of a cut pattern, placed on its sheet. Polygons and polylines are lists of points in
  * the sheet's frame \f$[0, W] \times [0, H]\f$, in the pattern's unit; closed polygons do not
  * repeat their first point.
@@ -82,7 +82,7 @@ struct Cut_pattern_piece
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * A placed cut pattern, as `make_cut_pattern()` computes it: the pieces nested on sheets of one
  * size, everything in the pattern's unit. `write_cut_pattern()` writes it (its SVG and DXF files
  * put sheet `k` at \f$ x = k\,(W + W/20) \f$; its PDF files give each sheet its own pages).

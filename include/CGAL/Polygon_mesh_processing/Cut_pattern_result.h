@@ -14,7 +14,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * Outcome of `write_cut_pattern()`. Every value but `SUCCESS` means that no file was written.
  */
 enum class Cut_pattern_status
@@ -32,7 +32,7 @@ enum class Cut_pattern_status
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * The pages of a PDF cut pattern (named parameter `pdf_page` of `write_cut_pattern()`).
  */
 enum class Cut_pattern_pdf_page
@@ -43,7 +43,7 @@ enum class Cut_pattern_pdf_page
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * Returns a short English name of `status`, such as `"piece too large"`.
  */
 inline const char* to_string(Cut_pattern_status status)
@@ -65,7 +65,7 @@ inline const char* to_string(Cut_pattern_status status)
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * One piece of a cut pattern: where it went and how large it is. Lengths are in the pattern's
  * unit (see `write_cut_pattern()`), areas in its square.
  */
@@ -95,7 +95,7 @@ struct Cut_pattern_piece_report
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * What `write_cut_pattern()` did. It converts to `true` exactly when the file was written;
  * otherwise `status` and `message` say why.
  */

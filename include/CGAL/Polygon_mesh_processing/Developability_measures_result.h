@@ -15,7 +15,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefMeasures
  * Outcome of `angle_defects()` and `angle_defect_statistics()`. Every value but `SUCCESS` means
  * that nothing was measured (and no value of the output map written).
  */
@@ -29,7 +29,7 @@ enum class Angle_defect_status
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefMeasures
  * Returns a short English name of `status`, such as `"invalid mesh"`.
  */
 inline const char* to_string(Angle_defect_status status)
@@ -46,7 +46,7 @@ inline const char* to_string(Angle_defect_status status)
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefMeasures
  * Statistics of the angle defects of the interior vertices of a mesh, as `angle_defects()` and
  * `angle_defect_statistics()` compute them. The <em>angle defect</em> of an interior vertex is
  * \f$ |2\pi - \sum_i \theta_i| \f$, where the \f$ \theta_i \f$ are the angles of its faces at the
@@ -86,7 +86,7 @@ struct Angle_defect_statistics
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefMeasures
  * Outcome of `surface_deviation()`. Every value but `SUCCESS` means that nothing was measured.
  */
 enum class Surface_deviation_status
@@ -102,7 +102,7 @@ enum class Surface_deviation_status
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefMeasures
  * Returns a short English name of `status`, such as `"degenerate reference"`.
  */
 inline const char* to_string(Surface_deviation_status status)
@@ -122,7 +122,7 @@ inline const char* to_string(Surface_deviation_status status)
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefMeasures
  * How far a mesh is from a reference surface, as `surface_deviation()` measures it. Distances are
  * in the units of the meshes' coordinates. It converts to `true` exactly when the distances were
  * measured; otherwise `status` and `message` say why, and every figure is 0.

@@ -24,7 +24,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefApproximation
  * The named-parameter pack returned by this package's parameter functions, such as
  * `CGAL::parameters::minimum_cone_angle()`. It is a `CGAL::Named_function_parameters` and offers
  * every member function of CGAL's packs plus this package's, so that one chain can mix both:
@@ -144,7 +144,7 @@ CGAL_DEVELOPABLE_MAP_PARAMETERS(CGAL_DEVELOPABLE_APPROXIMATION_DECLARE_MAP_FREE_
 /// \endcond
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefApproximation
  * An empty pack of this package's type: the way to start a chain with a \cgal parameter and go on
  * with this package's, e.g.
  * `CGAL::parameters::developable_approximation_parameters().number_of_iterations(50).minimum_cone_angle(5)`
@@ -160,7 +160,7 @@ developable_approximation_parameters()
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefApproximation
  * The <em>quality preset</em>: a result closer to the input than the paper's at the same or a
  * higher developable fraction. Compared with the defaults (the paper's parameters), the cone
  * angle stops at `minimum_cone_angle(5)`, the data term pulls toward the input

@@ -15,7 +15,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefApproximation
  * Outcome of `developable_approximation()`. Every value but `SUCCESS` means that the mesh was
  * left exactly as it was.
  */
@@ -32,7 +32,7 @@ enum class Developable_approximation_status
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefApproximation
  * Returns a short English name of `status`, such as `"invalid mesh"`.
  */
 inline const char* to_string(Developable_approximation_status status)
@@ -52,7 +52,7 @@ inline const char* to_string(Developable_approximation_status status)
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefApproximation
  * What `developable_approximation()` returns. It converts to `true` exactly when the mesh was
  * deformed; otherwise `status` and `message` say why nothing was changed.
  */
@@ -99,7 +99,7 @@ struct Developable_approximation_result
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefApproximation
  * What the visitor of `developable_approximation()` sees after each iteration. The visitor is a
  * callable `bool(const Developable_approximation_iteration&)`; returning `false` stops the run,
  * which then ends successfully with the mesh of that iteration.

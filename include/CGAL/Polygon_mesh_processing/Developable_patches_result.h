@@ -15,7 +15,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  * Outcome of `segment_developable_patches()` and `unfold_developable_patches()`. Every value but
  * `SUCCESS` means that no output map was written.
  */
@@ -30,7 +30,7 @@ enum class Developable_patches_status
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  * Returns a short English name of `status`, such as `"invalid mesh"`.
  */
 inline const char* to_string(Developable_patches_status status)
@@ -48,7 +48,7 @@ inline const char* to_string(Developable_patches_status status)
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  * How a patch was laid flat.
  */
 enum class Patch_unfolding_method
@@ -59,7 +59,7 @@ enum class Patch_unfolding_method
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  * One patch laid flat: its size and how much the flat piece differs from it. The <em>strain</em>
  * of an edge is \f$ |\ell_{2D} / \ell_{3D} - 1| \f$, its relative change of length (edges of zero
  * length are left out).
@@ -98,7 +98,7 @@ struct Developable_patch_report
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  * What `segment_developable_patches()` and `unfold_developable_patches()` return.
  */
 struct Developable_patches_result
@@ -147,7 +147,7 @@ struct Developable_patches_result
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  * What `refine_developable_patches()` returns. An <em>inner vertex</em> is an interior vertex of
  * the mesh all of whose faces are in one patch, with no user seam at it; its angle defect is
  * \f$ 2\pi \f$ minus the sum of its face angles, in radians.
@@ -190,7 +190,7 @@ struct Developable_refinement_result
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  * What `merge_developable_patches()` returns.
  */
 struct Developable_merging_result

@@ -14,7 +14,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * Outcome of `nest_polygons()`. Every value but `SUCCESS` means that no polygon was placed (the
  * per-polygon vectors of `Polygon_nesting_result` are empty).
  */
@@ -30,7 +30,7 @@ enum class Polygon_nesting_status
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * Returns a short English name of `status`, such as `"piece too large"`.
  */
 inline const char* to_string(Polygon_nesting_status status)
@@ -49,7 +49,7 @@ inline const char* to_string(Polygon_nesting_status status)
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * The layout that `nest_polygons()` computed. Polygon `i` is placed as
  * \f$ R(\mathrm{rotation}[i])\, p + \mathrm{translation}[i] \f$ for each of its points `p` (a
  * counterclockwise rotation about the origin, then a translation; never a mirror image), on sheet

@@ -20,7 +20,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefMeasures
  *
  * \brief computes the signed angle defect \f$ 2\pi - \sum_i \theta_i \f$ of every interior vertex
  * of `pmesh`, the discrete Gauss curvature at the vertex, in radians.
@@ -92,7 +92,7 @@ Angle_defect_statistics angle_defects(const PolygonMesh& pmesh, VertexAngleDefec
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefMeasures
  *
  * \brief measures how far `pmesh` is from developable: statistics of the angle defects
  * \f$ |2\pi - \sum_i \theta_i| \f$ of its interior vertices, and the share of them that are

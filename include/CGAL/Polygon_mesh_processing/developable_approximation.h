@@ -38,7 +38,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefApproximation
  *
  * \brief deforms `tmesh` into a nearby piecewise developable surface by Gauss image thinning.
  *

@@ -19,7 +19,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  *
  * \brief makes the flat pieces of `tmesh` into a cut pattern at true scale, placed on sheets:
  * every piece's cut line, outline, fold lines, marks and placement (`Cut_pattern`), which

@@ -33,7 +33,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  *
  * \brief turns the patches of `face_patch_map` into fewer, larger ones: moves the vertices of
  * `tmesh` so that every patch is developable inside (as `refine_developable_patches()` does), then

@@ -23,7 +23,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * The container and the search of `nest_polygons()`. A plain options struct rather than named
  * parameters: the rotations are a list, and the container is one of two kinds.
  */
@@ -76,7 +76,7 @@ struct Polygon_nesting_options
 };
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  *
  * \brief places `polygons` without overlap on as few sheets as possible, or along a strip as short
  * as possible, each turned by one of the allowed rotations (never mirrored).
@@ -184,7 +184,7 @@ Polygon_nesting_result nest_polygons(const PolygonRange& polygons, const Polygon
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * Returns `polygon` rotated by `rotation` degrees (counterclockwise, about the origin) then
  * translated by `translation`, computed in `double` with the expression that `nest_polygons()`
  * used, so that its guarantees hold for the returned coordinates (as they are, exactly).
@@ -201,7 +201,7 @@ CGAL::Polygon_2<K, C> place_nested_polygon(const CGAL::Polygon_2<K, C>& polygon,
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  * The same for a polygon with holes.
  */
 template <typename K, typename C>

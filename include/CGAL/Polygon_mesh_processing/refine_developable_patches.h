@@ -21,7 +21,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  *
  * \brief moves the vertices of `tmesh` so that every patch of `face_patch_map` becomes
  * developable inside: each <em>inner vertex</em> (an interior vertex all of whose faces are in one

@@ -31,7 +31,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  *
  * \brief cuts `tmesh` into patches that can each be made from a flat sheet: every patch is a
  * topological disk that unfolds without flipped triangles or self-overlap and with an edge-length

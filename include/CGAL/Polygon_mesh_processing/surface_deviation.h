@@ -34,7 +34,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefMeasures
  *
  * \brief measures how far the surface of `mesh` is from the surface of `reference`: the one-sided
  * and symmetric Hausdorff distances, within a chosen error, and the largest distance from a

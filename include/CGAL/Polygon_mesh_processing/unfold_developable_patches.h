@@ -33,7 +33,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPieces
  *
  * \brief lays every patch of `tmesh` flat, in the units of the mesh (true scale), and measures
  * each flat piece: its strain, flipped triangles, and whether its outline is a simple polygon.

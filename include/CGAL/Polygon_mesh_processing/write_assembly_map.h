@@ -33,7 +33,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  *
  * \brief writes to `filename` (SVG, extension `.svg`) a page of views of `tmesh` on which every
  * piece of `face_patch_map` is coloured and numbered with its patch id, the number that

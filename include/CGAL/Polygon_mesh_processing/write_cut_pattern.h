@@ -24,7 +24,7 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  *
  * \brief writes the placed cut pattern `pattern` (as `make_cut_pattern()` makes it) to `filename`,
  * at true scale: SVG (extension `.svg`), DXF (`.dxf`, AutoCAD 2000) or PDF (`.pdf`), for laser
@@ -99,7 +99,7 @@ Cut_pattern_result write_cut_pattern(const std::string& filename, const Cut_patt
 }
 
 /*!
- * \ingroup PkgDevelopableApproximationRef
+ * \ingroup PkgDevelopableApproximationRefPatterns
  *
  * \brief writes the flat pieces of `tmesh` to `filename` as a cut pattern: `make_cut_pattern()`
  * then `write_cut_pattern()` of the pattern, in one call.
