@@ -68,6 +68,10 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
+ * \pre `pmesh` is a valid polygon mesh (isolated vertices allowed) with at least one face and
+ * finite coordinates, and `angle_defect_threshold` is at least 0. All are checked before anything
+ * is computed: a call that breaks one is refused with a status and a message, and writes nothing.
+ *
  * \returns the statistics of the angle defects (`Angle_defect_statistics::number_of_interior_vertices`
  *          values were written), or a status other than `SUCCESS` and nothing written
  *
@@ -128,6 +132,10 @@ Angle_defect_statistics angle_defects(const PolygonMesh& pmesh, VertexAngleDefec
  *     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
+ *
+ * \pre `pmesh` is a valid polygon mesh (isolated vertices allowed) with at least one face and
+ * finite coordinates, and `angle_defect_threshold` is at least 0. All are checked before anything
+ * is computed: a call that breaks one is refused with a status and a message, and writes nothing.
  *
  * \returns the statistics, or a status other than `SUCCESS` and every figure 0
  *

@@ -246,6 +246,12 @@ namespace Polygon_mesh_processing {
  * `CGAL::parameters::minimum_cone_angle(5).number_of_iterations(200).vertex_is_constrained_map(m)`;
  * see `Developable_approximation_named_parameters`.
  *
+ * \pre `tmesh` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh()`, isolated vertices
+ * allowed) with at least one face and finite coordinates; every named parameter is in its range,
+ * `minimum_cone_angle` is at most `initial_cone_angle`, and with `position_weight` 0 every
+ * connected component has a constrained vertex. All are checked before anything is computed: a call
+ * that breaks one is refused with a status and a message, and writes nothing.
+ *
  * \returns a `Developable_approximation_result`, which converts to `true` exactly when the mesh
  *          was deformed
  *

@@ -171,6 +171,13 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
+ * \pre `tmesh` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh()`, isolated vertices
+ * allowed) with at least one face and finite coordinates; every patch id is in [0,
+ * `num_faces(tmesh)`), every patch is a topological disk with a finite, simple flat outline, every
+ * named parameter is in its range in mesh units and once converted to the pattern's unit, and every
+ * piece fits a sheet. All are checked (the last while the pieces are nested): a call that breaks
+ * one is refused with a status and a message, and `pattern` is left empty.
+ *
  * \returns the pattern's figures (pieces, sheets against the area bound, material used, marks,
  * seams, outlines: all computed from `pattern`, as `write_cut_pattern()` reports them); a status
  * other than `SUCCESS` and a message, with `pattern` empty, if a parameter is out of range (in mesh

@@ -109,6 +109,12 @@ struct Polygon_nesting_options
  * \param polygons the polygons to place
  * \param options the container, the spacing, the rotations and the search's budget
  *
+ * \pre every polygon's outer boundary and holes are simple, with at least 3 finite vertices, each
+ * hole strictly inside its boundary and apart from the other holes; the sheet or the strip has
+ * finite positive sides; the spacing is finite and at least 0; the allowed rotations are finite and
+ * not empty. All are checked before anything is computed: a call that breaks one is refused with a
+ * status and a message, and places nothing.
+ *
  * \returns the layout (`Polygon_nesting_result`): the sheet, rotation and translation of each
  * polygon, the number of sheets or the strip's length, and the density; on bad input a status
  * that says which and, for a polygon, which one, with nothing placed.

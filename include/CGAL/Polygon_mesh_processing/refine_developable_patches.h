@@ -126,6 +126,12 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
+ * \pre `tmesh` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh()`, isolated vertices
+ * allowed) with at least one face and finite coordinates; every patch id is in [0,
+ * `num_faces(tmesh)`), every named parameter is in its range and `face_index_map`, if given,
+ * numbers the faces from 0. All are checked before anything is computed: a call that breaks one is
+ * refused with a status and a message, and writes nothing.
+ *
  * \returns the number of steps, the largest inner defect before and after (for the whole mesh and
  * per patch), the number of inner vertices left above the bound and the largest deviation; a
  * status other than `SUCCESS` if the input is refused (no face, a face that is not a triangle, an

@@ -144,6 +144,11 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
+ * \pre `tmesh` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh()`, isolated vertices
+ * allowed) with at least one face and finite coordinates; `maximum_edge_strain` is in (0, 1) and
+ * `face_index_map`, if given, numbers the faces from 0. All are checked before anything is
+ * computed: a call that breaks one is refused with a status and a message, and writes nothing.
+ *
  * \returns the number of patches, the seam length, the strains and one report per patch; a status
  * other than `SUCCESS` if the input is refused (no face, a face that is not a triangle, an invalid
  * halfedge structure, a non-finite coordinate, a strain bound out of range, a face index map that

@@ -104,6 +104,12 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
+ * \pre both meshes are valid triangle meshes (isolated vertices allowed) with at least one face and
+ * finite coordinates whose squared distances do not overflow `double`, the reference's vertices are
+ * not all at one point, and `relative_hausdorff_error_bound` is positive and finite. All are
+ * checked before anything is computed: a call that breaks one is refused with a status and a
+ * message, and writes nothing.
+ *
  * \returns the distances, or a status other than `SUCCESS` and the reason
  *
  * \sa `angle_defect_statistics()`

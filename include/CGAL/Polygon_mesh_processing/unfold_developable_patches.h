@@ -123,6 +123,12 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
+ * \pre `tmesh` is a valid triangle mesh (`CGAL::is_valid_polygon_mesh()`, isolated vertices
+ * allowed) with at least one face and finite coordinates; every patch id of `face_patch_map` is in
+ * [0, `num_faces(tmesh)`), `maximum_edge_strain` is in (0, 1) and `face_index_map`, if given,
+ * numbers the faces from 0. All are checked before anything is computed: a call that breaks one is
+ * refused with a status and a message, and writes nothing.
+ *
  * \returns one report per patch id (a patch id with no face gets an empty report), the seam length
  * and the strains; a status other than `SUCCESS` if the input is refused (as by
  * `segment_developable_patches()`, or a patch id out of range), in which case `halfedge_uv_map` is

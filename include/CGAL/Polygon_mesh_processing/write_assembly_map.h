@@ -97,6 +97,11 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
+ * \pre `filename` ends in `.svg`, `tmesh` is a valid triangle mesh
+ * (`CGAL::is_valid_polygon_mesh()`, isolated vertices allowed) with at least one face and finite
+ * coordinates, and every patch id is in [0, `num_faces(tmesh)`). All are checked before anything is
+ * computed: a call that breaks one is refused with a status and a message, and writes nothing.
+ *
  * \returns the number of pieces, how many are numbered on some view, those seen but left without
  * a number (no room on them nor beside the model) and those seen nowhere, the page size, and a
  * report per view; a status other

@@ -71,6 +71,12 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
+ * \pre `filename` ends in `.svg`, `.dxf` or `.pdf` (with the library the format needs), and
+ * `pattern` can be written (a known unit, sheets of a finite positive size, as many sheets as its
+ * pieces use and not more than it has pieces, a cut line and an outline of at least 3 points per
+ * piece, finite coordinates, positive text heights). All are checked before anything is computed: a
+ * call that breaks one is refused with a status and a message, and writes nothing.
+ *
  * \returns the pattern's figures, computed from `pattern` as `make_cut_pattern()` computes them,
  * and `number_of_pages` (of a PDF file; 0 for SVG and DXF); a status other than `SUCCESS` and a
  * message if nothing was written: a file name without a known extension, a `pdf_page` out of its
@@ -108,6 +114,10 @@ Cut_pattern_result write_cut_pattern(const std::string& filename, const Cut_patt
  * refuses what either refuses, before anything is computed for what can be checked first (the
  * file's extension, the format's library, a given sheet too large for a PDF page). The figures it
  * returns are those of both.
+ *
+ * \pre the preconditions of `make_cut_pattern()`, and `filename` ends in `.svg`, `.dxf` or `.pdf`
+ * (with the library the format needs). All are checked: a call that breaks one is refused with a
+ * status and a message, and writes nothing.
  *
  * \sa `make_cut_pattern()`, `segment_developable_patches()`, `unfold_developable_patches()`
  */
