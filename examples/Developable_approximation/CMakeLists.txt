@@ -32,6 +32,12 @@ create_single_source_cgal_program("developable_approximation_constrained_polyhed
 target_link_libraries(developable_approximation_constrained_polyhedron PRIVATE CGAL::Developable_approximation)
 create_single_source_cgal_program("developable_cut_pattern_example.cpp")
 target_link_libraries(developable_cut_pattern_example PRIVATE ${developable_library})
+create_single_source_cgal_program("developable_measures_example.cpp")
+target_link_libraries(developable_measures_example PRIVATE CGAL::Developable_approximation)
+create_single_source_cgal_program("developable_pieces_example.cpp")
+target_link_libraries(developable_pieces_example PRIVATE ${developable_library})
+create_single_source_cgal_program("nest_polygons_example.cpp")
+target_link_libraries(nest_polygons_example PRIVATE CGAL::Developable_approximation)
 
 find_package(Boost QUIET COMPONENTS program_options)
 find_package(nlohmann_json 3 QUIET)
@@ -72,6 +78,16 @@ endif()
 set(cli $<TARGET_FILE:developable_approximation_cli>)
 add_test(NAME example_developable_approximation COMMAND developable_approximation_example "${meshes}/elephant.off"
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME example_developable_measures COMMAND developable_measures_example "${meshes}/elephant.off"
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(example_developable_measures PROPERTIES PASS_REGULAR_EXPRESSION
+                     "developable vertices [^\n]* % after[^\n]*\nHausdorff distance [0-9.e-]+ \\([0-9.e-]+ % of the diagonal\\)")
+add_test(NAME example_developable_pieces COMMAND developable_pieces_example "${meshes}/elephant.off"
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(example_developable_pieces PROPERTIES PASS_REGULAR_EXPRESSION
+                     "[0-9]+ patches merged into [1-9][0-9]? pieces[^\n]*\nWrote pieces_assembly_map\\.svg")
+add_test(NAME example_nest_polygons COMMAND nest_polygons_example WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(example_nest_polygons PROPERTIES PASS_REGULAR_EXPRESSION "17 parts on [12] sheets")
 add_test(NAME example_developable_cut_pattern COMMAND developable_cut_pattern_example "${meshes}/elephant.off" 300
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(example_developable_cut_pattern PROPERTIES PASS_REGULAR_EXPRESSION "Wrote cut_pattern_tabs.svg")

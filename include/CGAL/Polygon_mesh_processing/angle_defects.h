@@ -75,6 +75,8 @@ namespace Polygon_mesh_processing {
  * \returns the statistics of the angle defects (`Angle_defect_statistics::number_of_interior_vertices`
  *          values were written), or a status other than `SUCCESS` and nothing written
  *
+ * \cgalExample{Developable_approximation/developable_measures_example.cpp}
+ *
  * \sa `angle_defect_statistics()`
  */
 template <typename PolygonMesh, typename VertexAngleDefectMap,
@@ -138,6 +140,8 @@ Angle_defect_statistics angle_defects(const PolygonMesh& pmesh, VertexAngleDefec
  * is computed: a call that breaks one is refused with a status and a message, and writes nothing.
  *
  * \returns the statistics, or a status other than `SUCCESS` and every figure 0
+ *
+ * \cgalExample{Developable_approximation/developable_measures_example.cpp}
  *
  * \sa `angle_defects()`
  */

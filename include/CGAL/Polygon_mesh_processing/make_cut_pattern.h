@@ -186,6 +186,8 @@ namespace Polygon_mesh_processing {
  * patch id is out of range, a piece is not a disk or not simple (`INVALID_PIECE`), or a piece is
  * larger than the sheet (`PIECE_TOO_LARGE`: the message names it and gives its size).
  *
+ * \cgalExample{Developable_approximation/developable_cut_pattern_example.cpp}
+ *
  * \sa `write_cut_pattern()`, `segment_developable_patches()`, `unfold_developable_patches()`
  */
 template <typename TriangleMesh, typename FacePatchMap, typename HalfedgeUVMap,

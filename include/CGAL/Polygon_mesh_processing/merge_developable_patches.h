@@ -199,6 +199,8 @@ namespace Polygon_mesh_processing {
  * `refine_developable_patches()`, or a strain bound out of range), in which case neither `tmesh`
  * nor the maps are modified.
  *
+ * \cgalExample{Developable_approximation/developable_pieces_example.cpp}
+ *
  * \sa `segment_developable_patches()`, `refine_developable_patches()`, `unfold_developable_patches()`
  */
 template <typename TriangleMesh, typename FacePatchMap, typename EdgeIsSeamMap,

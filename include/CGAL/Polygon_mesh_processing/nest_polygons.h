@@ -118,6 +118,8 @@ struct Polygon_nesting_options
  * \returns the layout (`Polygon_nesting_result`): the sheet, rotation and translation of each
  * polygon, the number of sheets or the strip's length, and the density; on bad input a status
  * that says which and, for a polygon, which one, with nothing placed.
+ *
+ * \cgalExample{Developable_approximation/nest_polygons_example.cpp}
  */
 template <typename PolygonRange>
 Polygon_nesting_result nest_polygons(const PolygonRange& polygons, const Polygon_nesting_options& options)

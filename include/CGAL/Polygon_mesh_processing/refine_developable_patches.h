@@ -139,6 +139,8 @@ namespace Polygon_mesh_processing {
  * a patch id out of range, a face index map that is not a numbering of the faces), in which case
  * `tmesh` is not modified.
  *
+ * \cgalExample{Developable_approximation/developable_pieces_example.cpp}
+ *
  * \sa `segment_developable_patches()`, `unfold_developable_patches()`
  */
 template <typename TriangleMesh, typename FacePatchMap, typename NamedParameters = parameters::Default_named_parameters>

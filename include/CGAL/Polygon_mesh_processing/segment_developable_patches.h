@@ -154,6 +154,8 @@ namespace Polygon_mesh_processing {
  * halfedge structure, a non-finite coordinate, a strain bound out of range, a face index map that
  * is not a numbering of the faces), in which case the output maps are not written.
  *
+ * \cgalExample{Developable_approximation/developable_pieces_example.cpp}
+ *
  * \sa `unfold_developable_patches()`
  */
 template <typename TriangleMesh, typename FacePatchMap, typename EdgeIsSeamMap,

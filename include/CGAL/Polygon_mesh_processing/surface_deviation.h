@@ -112,6 +112,8 @@ namespace Polygon_mesh_processing {
  *
  * \returns the distances, or a status other than `SUCCESS` and the reason
  *
+ * \cgalExample{Developable_approximation/developable_measures_example.cpp}
+ *
  * \sa `angle_defect_statistics()`
  */
 template <typename TriangleMesh1, typename TriangleMesh2,

@@ -134,6 +134,8 @@ namespace Polygon_mesh_processing {
  * `segment_developable_patches()`, or a patch id out of range), in which case `halfedge_uv_map` is
  * not written.
  *
+ * \cgalExample{Developable_approximation/developable_pieces_example.cpp}
+ *
  * \sa `segment_developable_patches()`
  */
 template <typename TriangleMesh, typename FacePatchMap, typename HalfedgeUVMap,

@@ -111,6 +111,8 @@ namespace Polygon_mesh_processing {
  * file is written under a temporary name and renamed over `filename` when complete (an existing
  * file is replaced), so that no partial file is left.
  *
+ * \cgalExample{Developable_approximation/developable_pieces_example.cpp}
+ *
  * \sa `write_cut_pattern()`, `segment_developable_patches()`
  */
 template <typename TriangleMesh, typename FacePatchMap, typename NamedParameters = parameters::Default_named_parameters>

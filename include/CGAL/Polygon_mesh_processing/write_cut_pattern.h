@@ -89,6 +89,8 @@ namespace Polygon_mesh_processing {
  * (`WRITE_FAILED`). The file is written under a temporary name and renamed over `filename` when
  * complete (an existing file is replaced), so that no partial file is left.
  *
+ * \cgalExample{Developable_approximation/developable_cut_pattern_example.cpp}
+ *
  * \sa `make_cut_pattern()`, `write_assembly_map()`
  */
 template <typename NamedParameters = parameters::Default_named_parameters>
@@ -118,6 +120,8 @@ Cut_pattern_result write_cut_pattern(const std::string& filename, const Cut_patt
  * \pre the preconditions of `make_cut_pattern()`, and `filename` ends in `.svg`, `.dxf` or `.pdf`
  * (with the library the format needs). All are checked: a call that breaks one is refused with a
  * status and a message, and writes nothing.
+ *
+ * \cgalExample{Developable_approximation/developable_cut_pattern_example.cpp}
  *
  * \sa `make_cut_pattern()`, `segment_developable_patches()`, `unfold_developable_patches()`
  */
