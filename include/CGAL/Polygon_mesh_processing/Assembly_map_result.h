@@ -78,7 +78,7 @@ struct Assembly_map_result
   std::string message;
   /// the number of pieces (patches with faces)
   std::size_t number_of_pieces = 0;
-  /// per patch id: the number written on the piece, from 1, as `write_cut_pattern()` numbers it
+  /// per patch id: the number written on the piece, from 1, as `make_cut_pattern()` numbers it
   /// (in an order to assemble the pieces: see there); 0 for an id with no face
   std::vector<std::size_t> piece_numbers;
   /// the number of pieces whose number is written on at least one view

@@ -47,7 +47,7 @@ struct Cut_pattern_piece
 {
   /// the patch id of the piece (in `face_patch_map`)
   std::size_t patch = 0;
-  /// the number written on it, from 1, in an order to assemble the pieces (see `write_cut_pattern()`)
+  /// the number written on it, from 1, in an order to assemble the pieces (see `make_cut_pattern()`)
   std::size_t number = 0;
   /// the sheet it is placed on, from 0
   std::size_t sheet = 0;

@@ -1,7 +1,8 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Public types of write_cut_pattern(): the page layout of its PDF files, and what it reports.
+// Public types of make_cut_pattern() and write_cut_pattern(): the page layout of the PDF files, and
+// what both report.
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_CUT_PATTERN_RESULT_H
 #define CGAL_POLYGON_MESH_PROCESSING_CUT_PATTERN_RESULT_H
@@ -15,7 +16,8 @@ namespace Polygon_mesh_processing {
 
 /*!
  * \ingroup PkgDevelopableApproximationRefPatterns
- * Outcome of `write_cut_pattern()`. Every value but `SUCCESS` means that no file was written.
+ * Outcome of `make_cut_pattern()` and `write_cut_pattern()`. Every value but `SUCCESS` means that
+ * no pattern was made (`make_cut_pattern()` leaves it empty) and no file was written.
  */
 enum class Cut_pattern_status
 {
@@ -67,13 +69,13 @@ inline const char* to_string(Cut_pattern_status status)
 /*!
  * \ingroup PkgDevelopableApproximationRefPatterns
  * One piece of a cut pattern: where it went and how large it is. Lengths are in the pattern's
- * unit (see `write_cut_pattern()`), areas in its square.
+ * unit (see `make_cut_pattern()`), areas in its square.
  */
 struct Cut_pattern_piece_report
 {
   /// the patch id of the piece
   std::size_t patch = 0;
-  /// the number written on it, from 1, in an order to assemble the pieces (see `write_cut_pattern()`)
+  /// the number written on it, from 1, in an order to assemble the pieces (see `make_cut_pattern()`)
   std::size_t number = 0;
   /// the sheet it is nested on, from 0
   std::size_t sheet = 0;
@@ -96,12 +98,13 @@ struct Cut_pattern_piece_report
 
 /*!
  * \ingroup PkgDevelopableApproximationRefPatterns
- * What `write_cut_pattern()` did. It converts to `true` exactly when the file was written;
- * otherwise `status` and `message` say why.
+ * What `make_cut_pattern()` or `write_cut_pattern()` did, and the pattern's figures. It converts
+ * to `true` exactly when the pattern was made (and, for `write_cut_pattern()`, written); otherwise
+ * `status` and `message` say why.
  */
 struct Cut_pattern_result
 {
-  /// `SUCCESS`, or why nothing was written
+  /// `SUCCESS`, or why nothing was made or written
   Cut_pattern_status status = Cut_pattern_status::SUCCESS;
   /// a sentence saying what went wrong, empty on success
   std::string message;

@@ -36,9 +36,10 @@ namespace Polygon_mesh_processing {
  * \ingroup PkgDevelopableApproximationRefPatterns
  *
  * \brief writes to `filename` (SVG, extension `.svg`) a page of views of `tmesh` on which every
- * piece of `face_patch_map` is coloured and numbered with its patch id, the number that
- * `write_cut_pattern()` writes in the middle of the piece: an assembly map, which shows where each
- * cut piece goes on the model.
+ * piece of `face_patch_map` is coloured and numbered with the number that `make_cut_pattern()`
+ * gives it and the cut pattern writes in its middle (in an order to assemble the pieces;
+ * `Assembly_map_result::piece_numbers` lists them by patch id): an assembly map, which shows
+ * where each cut piece goes on the model.
  *
  * The page (in millimetres, about 430 mm wide) holds eight orthographic views, titled, in two rows:
  * front (seen from \f$ -y \f$), right (\f$ +x \f$), top (\f$ +z \f$) and an oblique view from the
