@@ -14,4 +14,13 @@ program="$build/examples/Developable_approximation/developable_approximation"
 meshes="$build/cgal_data/data/meshes"
 fig=doc/Developable_approximation/fig
 /usr/bin/python3 "$fig/make_teaser.py" "$program" "$meshes/elephant.off" "$fig/teaser_elephant.png"
-echo "Figures: $fig/teaser_elephant.png"
+echo "Figure: $fig/teaser_elephant.png"
+# The paper's figures are on the Stanford bunny, which the workplace's shared data has (CGAL's demo
+# data has none of its size); without it, the figure in the repository is kept.
+bunny=../shared/data/meshes/bunny.off
+if [ -f "$bunny" ]; then
+  /usr/bin/python3 "$fig/make_cone_angle_figure.py" "$program" "$bunny" "$fig/cone_angle_bunny.png"
+  echo "Figure: $fig/cone_angle_bunny.png"
+else
+  echo "Not remade: $fig/cone_angle_bunny.png (needs $bunny)"
+fi
