@@ -197,9 +197,8 @@ Cut_pattern_result make_cut_pattern(const TriangleMesh& tmesh, const FacePatchMa
                                     const NamedParameters& np = parameters::default_values())
 {
   Cut_pattern_result result;
-  internal::Cut_pattern::Pattern_options options;
   internal::Cut_pattern::pattern_from_mesh(tmesh, face_patch_map, halfedge_uv_map, np, nullptr,
-                                           Cut_pattern_pdf_page::SHEET, pattern, options, result);
+                                           Cut_pattern_pdf_page::SHEET, pattern, result);
   return result;
 }
 

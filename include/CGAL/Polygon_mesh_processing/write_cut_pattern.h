@@ -138,8 +138,7 @@ Cut_pattern_result write_cut_pattern(const std::string& filename, const Triangle
   if(!impl::pattern_format(filename, format, result) || !impl::check_pdf_page(pdf_page, result))
     return result;
   Cut_pattern pattern;
-  impl::Pattern_options options;
-  if(impl::pattern_from_mesh(tmesh, face_patch_map, halfedge_uv_map, np, &format, pdf_page, pattern, options, result))
+  if(impl::pattern_from_mesh(tmesh, face_patch_map, halfedge_uv_map, np, &format, pdf_page, pattern, result))
     impl::write_pattern(pattern, format, pdf_page, filename, result);
   return result;
 }

@@ -35,13 +35,11 @@ namespace Cut_pattern {
 
 // Fills `pattern` from the mesh; with `format` given, refuses first the sheets that its pages
 // (`pdf_page`) cannot hold, so that no work is done for a file that cannot be written. Returns false, with
-// `result` set and `pattern` empty, if anything is refused; `options` are those the pattern was
-// made with.
+// `result` set and `pattern` empty, if anything is refused.
 template <typename TriangleMesh, typename FacePatchMap, typename HalfedgeUVMap, typename NamedParameters>
 bool pattern_from_mesh(const TriangleMesh& tmesh, const FacePatchMap& face_patch_map,
                        const HalfedgeUVMap& halfedge_uv_map, const NamedParameters& np, const Pattern_format* format,
-                       Cut_pattern_pdf_page pdf_page, Pattern& pattern, Pattern_options& options,
-                       Cut_pattern_result& result)
+                       Cut_pattern_pdf_page pdf_page, Pattern& pattern, Cut_pattern_result& result)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -63,6 +61,7 @@ bool pattern_from_mesh(const TriangleMesh& tmesh, const FacePatchMap& face_patch
   if(!Developable_patches::fold_settings(np, folds, fold_error))
     return common::refuse(result, Cut_pattern_status::INVALID_PARAMETER, fold_error);
   const Pattern_parameters given = pattern_parameters(np);
+  Pattern_options options;
   double scale = 1;
   if(!make_pattern_options(given, options, scale, result) || (format && !check_sheet_for_pdf(*format, pdf_page, options, result)) ||
      !common::check_mesh<common::Faces_accepted::TRIANGLES>(tmesh, vpm, gt, "mesh", result))
