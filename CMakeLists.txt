@@ -98,8 +98,9 @@ else()
 endif()
 
 # PDF cut patterns (print-ready, on a page per sheet or on A4 or Letter tiles) use cairo's PDF
-# surface (Debian: libcairo2-dev), found through pkg-config; without it, write_cut_pattern()
-# refuses .pdf files with FORMAT_UNAVAILABLE.
+# surface, and PNG pictures its image surface (Debian: libcairo2-dev), found through pkg-config;
+# without it, write_cut_pattern() refuses .pdf files and write_developability_picture() .png files
+# with FORMAT_UNAVAILABLE.
 if(PKG_CONFIG_FOUND)
   pkg_check_modules(CAIRO QUIET IMPORTED_TARGET GLOBAL cairo-pdf)
 endif()
@@ -108,7 +109,7 @@ if(TARGET PkgConfig::CAIRO)
   target_compile_definitions(CGAL_Developable_approximation INTERFACE CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO)
   set(DEVELOPABLE_APPROXIMATION_WITH_CAIRO ON)
 else()
-  message(STATUS "Developable_approximation: cairo not found, cut patterns are not written as PDF.")
+  message(STATUS "Developable_approximation: cairo not found, cut patterns are not written as PDF, nor pictures as PNG.")
   set(DEVELOPABLE_APPROXIMATION_WITH_CAIRO OFF)
 endif()
 
@@ -123,7 +124,8 @@ if(DEVELOPABLE_APPROXIMATION_BUILD_LIBRARY)
   add_library(CGAL_Developable_approximation_library STATIC
     src/Developable_approximation/approximation_steps.cpp
     src/Developable_approximation/patches_steps.cpp
-    src/Developable_approximation/cut_pattern_steps.cpp)
+    src/Developable_approximation/cut_pattern_steps.cpp
+    src/Developable_approximation/measures_steps.cpp)
   add_library(CGAL::Developable_approximation_library ALIAS CGAL_Developable_approximation_library)
   target_link_libraries(CGAL_Developable_approximation_library PUBLIC CGAL_Developable_approximation)
   # (Its sources define CGAL_DEVELOPABLE_APPROXIMATION_BUILDING_LIBRARY themselves.)

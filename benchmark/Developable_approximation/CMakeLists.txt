@@ -3,7 +3,8 @@
 # meshes of ../shared/data are found; CGAL's demo meshes come through CGAL::data_file_path().
 find_package(Boost REQUIRED COMPONENTS program_options)
 foreach(benchmark developable_approximation_benchmark developable_approximation_quality
-                  developable_approximation_speed developable_approximation_setup developable_patches cut_patterns)
+                  developable_approximation_speed developable_approximation_setup developable_patches cut_patterns
+                  developability_picture)
   add_executable(${benchmark} ${benchmark}.cpp)
   target_link_libraries(${benchmark} PRIVATE CGAL::Developable_approximation CGAL::Data)
 endforeach()

@@ -1,12 +1,15 @@
-# Checks that the documentation lists exactly the named parameters and command-line options that
-# the code accepts. Needs nothing but CMake:
+# Checks that the documentation and the package's description list exactly what the code has:
+# the named parameters, the command-line options, this package's parameters, the public functions
+# and the CGAL packages the headers use. Needs nothing but CMake:
 #
 #   cmake -DSOURCE_DIR=<repository root> -P doc/Developable_approximation/check_documented_parameters.cmake
 #
 # Optional: -DCGAL_INCLUDE_DIR=<dir holding CGAL/> to read CGAL's list of named parameters
-# (CGAL/STL_Extension/internal/parameters_interface.h) for CGAL tags this script does not know.
+# (CGAL/STL_Extension/internal/parameters_interface.h) for CGAL tags this script does not know, and
+# the package of each CGAL header (see 5 below); /usr/include and /usr/local/include are also
+# searched.
 #
-# For each documented function of the public headers (include/CGAL/Polygon_mesh_processing/*.h)
+# 1. For each documented function of the public headers (include/CGAL/Polygon_mesh_processing/*.h)
 # whose reference documentation has a \cgalNamedParamsBegin list, three sets must be equal:
 #   (a) the named parameters the function reads: every get_parameter(np, TAG) in its own definition
 #       and in the files listed in READ_SOURCES_<function> below. A tag of this package is mapped
@@ -20,11 +23,32 @@
 #       doc/Developable_approximation/Developable_approximation.txt; the first backquoted word of a
 #       row is the parameter, and a column headed "Functions" limits a row to the functions named
 #       there as `f()`.
-# Also: every parameter of the X-macro list must be read by a documented function and be named in
-# PackageDescription.txt; and the options declared with add_options() in
+# Also: every parameter of the X-macro lists must be read by a documented function and be named in
+# PackageDescription.txt.
+#
+# 2. This package's parameters: the manual's list after the line `<!-- package parameters -->` (the
+# lines up to the next blank line; every `name` in backquotes, but not a function `f()`) must name
+# exactly the parameters of the X-macro lists, both ways.
+#
+# 3. The command-line options declared with add_options() in
 # examples/Developable_approximation/developable_approximation_cli.cpp (those with a help text;
 # entries without one are positional arguments) must be those of the manual's table after
 # `<!-- command-line options -->` (long and short forms).
+#
+# 4. The public functions, the documented functions of the public headers whose documentation has
+# a \cgalExample or a \cgalNamedParamsBegin (functions, not types), must each be named in
+# package_info/Developable_approximation/description.txt or long_description.txt.
+#
+# 5. package_info/Developable_approximation/dependencies (one CGAL package a line) must list exactly
+# the CGAL packages whose headers the package's headers include: every `#include <CGAL/...>` of a
+# file under include/ that names a header not in this repository. A CGAL header is mapped to its
+# package by the installed CGAL itself where possible: every installed CGAL header names its
+# source file in a `$URL: https://github.com/CGAL/cgal/blob/<version>/<Package>/include/CGAL/...$`
+# line, and <Package> is the package (CGAL's per-package source layout). A header that is not
+# installed (one of another CGAL version, included under #if) or has no such line is mapped by the
+# table CGAL_HEADER_PACKAGES below (header prefix=package, the longest prefix wins). A header that
+# neither knows is a difference: add it to the table. Only the direct includes count, not what
+# CGAL's headers include in turn (CGAL's own packages record their dependencies).
 #
 # On a difference, the script prints every one of them and fails (exit code 1).
 
@@ -40,6 +64,7 @@ set(NAMED_PARAMETERS_HEADER "${PMP_DIR}/internal/Developable_common/named_parame
 set(MANUAL "doc/Developable_approximation/Developable_approximation.txt")
 set(PACKAGE_DESCRIPTION "doc/Developable_approximation/PackageDescription.txt")
 set(CLI_SOURCE "examples/Developable_approximation/developable_approximation_cli.cpp")
+set(PACKAGE_INFO "package_info/Developable_approximation")
 
 # Where a function reads its named parameters besides its own definition (paths relative to
 # SOURCE_DIR): developable_approximation() in settings_from_named_parameters() (settings.h); the
@@ -85,6 +110,38 @@ set(CGAL_TAG_visitor visitor)
 set(CGAL_TAG_number_of_iterations number_of_iterations)
 set(CGAL_TAG_face_index face_index_map)
 set(CGAL_TAG_edge_is_constrained edge_is_constrained_map)
+
+# CGAL headers (prefixes) and their packages, for the headers that the installed CGAL does not map
+# (see 5 above): those of another CGAL version, or all of them where no CGAL is installed.
+set(CGAL_HEADER_PACKAGES
+  "CGAL/AABB_=AABB_tree"
+  "CGAL/Bbox_2.h=Kernel_23"
+  "CGAL/Boolean_set_operations_2=Boolean_set_operations_2"
+  "CGAL/Gps_=Boolean_set_operations_2"
+  "CGAL/Eigen_=Solver_interface"
+  "CGAL/Exact_predicates_=Kernel_23"
+  "CGAL/Kernel/=Kernel_23"
+  "CGAL/FPU.h=Number_types"
+  "CGAL/number_type_config.h=Number_types"
+  "CGAL/number_utils.h=Algebraic_foundations"
+  "CGAL/Iterator_range.h=STL_Extension"
+  "CGAL/Named_function_parameters.h=STL_Extension"
+  "CGAL/STL_Extension/=STL_Extension"
+  "CGAL/tags.h=STL_Extension"
+  "CGAL/Polygon_2=Polygon"
+  "CGAL/Polygon_with_holes_2.h=Polygon"
+  "CGAL/Polygon_mesh_processing/=Polygon_mesh_processing"
+  "CGAL/Simple_cartesian.h=Cartesian_kernel"
+  "CGAL/Spatial_sort_traits_adapter_3.h=Spatial_sorting"
+  "CGAL/hilbert_sort.h=Spatial_sorting"
+  "CGAL/Weights/=Weights"
+  "CGAL/boost/graph/=BGL"
+  "CGAL/box_intersection_d.h=Box_intersection_d"
+  "CGAL/convex_hull_2.h=Convex_hull_2"
+  "CGAL/min_quadrilateral_2.h=Bounding_volumes"
+  "CGAL/minkowski_sum_2.h=Minkowski_sum_2"
+  "CGAL/property_map.h=Property_map"
+  "CGAL/version.h=Installation")
 
 set(SCRIPT_FILE "${CMAKE_CURRENT_LIST_FILE}")
 set(ERRORS "")
@@ -201,6 +258,7 @@ endfunction()
 file(GLOB public_headers RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/${PMP_DIR}/*.h")
 list(SORT public_headers)
 set(FUNCTIONS "")
+set(PUBLIC_FUNCTIONS "")
 set(ALL_READ "")
 foreach(header IN LISTS public_headers)
   read_source("${header}" rest)
@@ -226,6 +284,13 @@ foreach(header IN LISTS public_headers)
     endif()
     string(REGEX MATCH "([A-Za-z_][A-Za-z0-9_]*)[ \t\r\n]*\\(" _ "${code}")
     set(function "${CMAKE_MATCH_1}")
+    # A public function (4): documented with an example or named parameters, and not a type.
+    if(function AND comment MATCHES "\\\\cgal(Example|NamedParamsBegin)"
+       AND NOT code MATCHES
+           "^[ \t\r\n]*(template[ \t\r\n]*<[^>]*>[ \t\r\n]*)?(struct|class|enum|union)[ \t\r\n]")
+      list(APPEND PUBLIC_FUNCTIONS "${function}")
+      set(PUBLIC_HEADER_OF_${function} "${header}")
+    endif()
     if(NOT comment MATCHES "\\\\cgalNamedParamsBegin")
       if(code MATCHES "get_parameter")
         report("${header}: ${function}() reads named parameters, but its documentation has no "
@@ -571,8 +636,155 @@ list(LENGTH CODE_OPTIONS count)
 join(names "${CODE_OPTIONS}")
 string(APPEND SUMMARY "  the command-line program: ${count} option names (${names})\n")
 
+# ------------------------------------------------------------------------------------------------
+# 2. The manual's list of this package's parameters against the X-macro lists.
+string(REGEX MATCH
+       "\n[ \t]*<!--[ \t]*package parameters[ \t]*-->[ \t]*\n([^\n]*[^ \t\r\n][^\n]*\n)*"
+       block "${manual}")
+set(LISTED_PARAMETERS "")
+if(NOT block)
+  report("${MANUAL} has no list of this package's named parameters (the lines after "
+         "`<!-- package parameters -->`, up to a blank line)")
+else()
+  string(REGEX REPLACE "^\n[^\n]*\n" "" block "${block}") # the marker line
+  string(REGEX MATCHALL "`[A-Za-z_][A-Za-z0-9_]*`" names "${block}")
+  foreach(name IN LISTS names)
+    string(REGEX REPLACE "`" "" name "${name}")
+    list(APPEND LISTED_PARAMETERS "${name}")
+  endforeach()
+  if(LISTED_PARAMETERS)
+    list(REMOVE_DUPLICATES LISTED_PARAMETERS)
+  endif()
+  difference(missing "${PACKAGE_PARAMETERS}" "${LISTED_PARAMETERS}")
+  foreach(parameter IN LISTS missing)
+    report("the manual's list of this package's parameters (after `<!-- package parameters -->` in "
+           "${MANUAL}) does not name `${parameter}`, which the X-macro lists of "
+           "${NAMED_PARAMETERS_HEADER} declare")
+  endforeach()
+  difference(extra "${LISTED_PARAMETERS}" "${PACKAGE_PARAMETERS}")
+  foreach(parameter IN LISTS extra)
+    report("the manual's list of this package's parameters (after `<!-- package parameters -->` in "
+           "${MANUAL}) names `${parameter}`, which is not in the X-macro lists of "
+           "${NAMED_PARAMETERS_HEADER}")
+  endforeach()
+endif()
+list(LENGTH PACKAGE_PARAMETERS count)
+string(APPEND SUMMARY "  this package's parameters: ${count}, all in the manual's list\n")
+
+# ------------------------------------------------------------------------------------------------
+# 4. The public functions, named in package_info's descriptions.
+read_source("${PACKAGE_INFO}/description.txt" description)
+read_source("${PACKAGE_INFO}/long_description.txt" long_description)
+set(descriptions "\n${description}\n${long_description}\n")
+if(PUBLIC_FUNCTIONS)
+  list(REMOVE_DUPLICATES PUBLIC_FUNCTIONS)
+endif()
+foreach(function IN LISTS PUBLIC_FUNCTIONS)
+  if(NOT descriptions MATCHES "[^A-Za-z0-9_]${function}[^A-Za-z0-9_]")
+    report("the public function ${function}() (${PUBLIC_HEADER_OF_${function}}) is named "
+           "neither in ${PACKAGE_INFO}/description.txt nor in "
+           "${PACKAGE_INFO}/long_description.txt")
+  endif()
+endforeach()
+list(LENGTH PUBLIC_FUNCTIONS count)
+join(names "${PUBLIC_FUNCTIONS}")
+string(APPEND SUMMARY "  package_info's descriptions: ${count} public functions (${names})\n")
+
+# ------------------------------------------------------------------------------------------------
+# 5. The CGAL packages the headers include, against package_info's dependencies.
+set(cgal_include_dirs "")
+foreach(dir "${CGAL_INCLUDE_DIR}" "/usr/include" "/usr/local/include")
+  if(dir AND EXISTS "${dir}/CGAL/version.h")
+    list(APPEND cgal_include_dirs "${dir}")
+  endif()
+endforeach()
+# Returns in `out` the package of the CGAL header `header` (such as CGAL/tags.h), or "".
+function(package_of_cgal_header header out)
+  foreach(dir IN LISTS cgal_include_dirs)
+    if(EXISTS "${dir}/${header}")
+      file(READ "${dir}/${header}" head LIMIT 4096)
+      if(head MATCHES "\\$URL:[^\n$]*/blob/[^/\n]+/([A-Za-z0-9_]+)/include/CGAL/")
+        set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+        return()
+      endif()
+    endif()
+  endforeach()
+  set(best "")
+  set(best_length 0)
+  foreach(entry IN LISTS CGAL_HEADER_PACKAGES)
+    string(REGEX MATCH "^([^=]+)=(.+)$" _ "${entry}")
+    set(prefix "${CMAKE_MATCH_1}")
+    set(package "${CMAKE_MATCH_2}")
+    string(LENGTH "${prefix}" length)
+    string(SUBSTRING "${header}" 0 ${length} start)
+    if(start STREQUAL prefix AND length GREATER best_length)
+      set(best "${package}")
+      set(best_length ${length})
+    endif()
+  endforeach()
+  set(${out} "${best}" PARENT_SCOPE)
+endfunction()
+
+file(GLOB_RECURSE package_headers RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/include/*.h")
+list(SORT package_headers)
+set(NEEDED_PACKAGES "")
+set(CGAL_HEADERS "")
+foreach(file IN LISTS package_headers)
+  read_source("${file}" text)
+  string(REGEX MATCHALL "\n[ \t]*#[ \t]*include[ \t]*<CGAL/[^>\n]+>" includes "\n${text}")
+  foreach(include IN LISTS includes)
+    string(REGEX REPLACE "^.*<(CGAL/[^>\n]+)>$" "\\1" header "${include}")
+    if(EXISTS "${SOURCE_DIR}/include/${header}")
+      continue() # one of this package's headers
+    endif()
+    if(DEFINED PACKAGE_OF_${header})
+      set(package "${PACKAGE_OF_${header}}")
+    else()
+      package_of_cgal_header("${header}" package)
+      set(PACKAGE_OF_${header} "${package}")
+      list(APPEND CGAL_HEADERS "${header}")
+    endif()
+    if(package STREQUAL "")
+      report("${file} includes <${header}>, whose CGAL package this script cannot tell (not "
+             "found in an installed CGAL with a $URL line, nor in CGAL_HEADER_PACKAGES): add it "
+             "to CGAL_HEADER_PACKAGES in ${SCRIPT_FILE}")
+      continue()
+    endif()
+    if(NOT package IN_LIST NEEDED_PACKAGES)
+      list(APPEND NEEDED_PACKAGES "${package}")
+      set(NEEDED_BY_${package} "${file} includes <${header}>")
+    endif()
+  endforeach()
+endforeach()
+list(SORT NEEDED_PACKAGES)
+read_source("${PACKAGE_INFO}/dependencies" dependencies_text)
+string(REGEX REPLACE "\r" "" dependencies_text "${dependencies_text}")
+string(REPLACE "\n" ";" dependency_lines "${dependencies_text}")
+set(LISTED_PACKAGES "")
+foreach(line IN LISTS dependency_lines)
+  string(STRIP "${line}" line)
+  if(NOT line STREQUAL "")
+    list(APPEND LISTED_PACKAGES "${line}")
+  endif()
+endforeach()
+difference(missing "${NEEDED_PACKAGES}" "${LISTED_PACKAGES}")
+foreach(package IN LISTS missing)
+  report("${PACKAGE_INFO}/dependencies does not list the CGAL package ${package} "
+         "(${NEEDED_BY_${package}})")
+endforeach()
+difference(extra "${LISTED_PACKAGES}" "${NEEDED_PACKAGES}")
+foreach(package IN LISTS extra)
+  report("${PACKAGE_INFO}/dependencies lists the CGAL package ${package}, whose headers no "
+         "header of include/ includes directly")
+endforeach()
+list(LENGTH NEEDED_PACKAGES count)
+list(LENGTH CGAL_HEADERS headers_count)
+join(names "${NEEDED_PACKAGES}")
+string(APPEND SUMMARY "  package_info's dependencies: ${count} CGAL packages, of the "
+                      "${headers_count} CGAL headers included (${names})\n")
+
 if(ERRORS)
   message(FATAL_ERROR "The documentation and the code differ:\n${ERRORS}"
                       "(checked by ${CMAKE_CURRENT_LIST_FILE})")
 endif()
-message(STATUS "The documentation lists the named parameters and options the code accepts:\n${SUMMARY}")
+message(STATUS "The documentation and package_info agree with the code:\n${SUMMARY}")

@@ -202,6 +202,38 @@ if(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT)
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(cli_assembly_map_renders PROPERTIES FIXTURES_REQUIRED cli_assembly_map_file)
 endif()
+# --picture: the input and the result shaded by angle defect (two panels), and the pieces (a
+# third) when the run cuts any; the SVG renders (rsvg-convert); the PNG is a whole image of the
+# size the report gives, not blank, and differs from the picture of another mesh.
+add_test(NAME cli_picture COMMAND ${cli} --quiet --iterations 5 --picture cli_picture.svg "${meshes}/fandisk.off"
+                                  cli_picture.off
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_picture PROPERTIES FIXTURES_SETUP cli_picture_file PASS_REGULAR_EXPRESSION
+                     "Picture: 2 panels, [0-9]+ x [0-9]+ mm, shaded by [^\n]*\nWrote [^\n]*cli_picture\\.off\nWrote [^\n]*cli_picture\\.svg\n")
+if(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT)
+  add_test(NAME cli_picture_renders COMMAND ${DEVELOPABLE_APPROXIMATION_RSVG_CONVERT} -o cli_picture.png cli_picture.svg
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(cli_picture_renders PROPERTIES FIXTURES_REQUIRED cli_picture_file)
+endif()
+if(DEVELOPABLE_APPROXIMATION_WITH_CAIRO)
+  foreach(mesh fandisk elephant)
+    add_test(NAME cli_picture_pieces_${mesh}
+             COMMAND ${cli} --quiet --iterations 5 --pieces cli_picture_${mesh}.obj --picture cli_picture_${mesh}.png
+                     --report cli_picture_${mesh}.json "${meshes}/${mesh}.off" cli_picture_${mesh}.off
+             WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties(cli_picture_pieces_${mesh} PROPERTIES FIXTURES_SETUP cli_picture_pngs PASS_REGULAR_EXPRESSION
+                         "Picture: 3 panels, [0-9]+ x [0-9]+ mm [(][0-9]+ x [0-9]+ pixels[)]")
+  endforeach()
+  find_program(PYTHON3_EXECUTABLE python3)
+  if(PYTHON3_EXECUTABLE)
+    add_test(NAME cli_picture_png_checked
+             COMMAND "${PYTHON3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_pictures.py" cli_picture_fandisk.json
+                     cli_picture_fandisk.png cli_picture_elephant.png
+             WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties(cli_picture_png_checked PROPERTIES FIXTURES_REQUIRED cli_picture_pngs
+                         PASS_REGULAR_EXPRESSION "pictures: 2 checked")
+  endif()
+endif()
 # A valid OFF file with a non-manifold vertex (two octahedra with one vertex in common), which
 # CGAL::IO::read_polygon_mesh() refuses: read as a polygon soup, repaired (stderr says so), run.
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/non_manifold_vertex.off"
@@ -238,7 +270,7 @@ find_program(PYTHON3_EXECUTABLE python3)
 if(PYTHON3_EXECUTABLE)
   add_test(NAME cli_report_is_json COMMAND "${PYTHON3_EXECUTABLE}" -m json.tool "${cli_report}")
   set_tests_properties(cli_report_is_json PROPERTIES FIXTURES_REQUIRED cli_report_file PASS_REGULAR_EXPRESSION
-                       "\"iterations\": 3,.*\"converged\": (true|false),.*\"hausdorff_distance\": {\n *\"measured\": false,\n *\"at_most\": [0-9].*\"angle_defects\": {\n *\"input\": {\n *\"status\": \"success\",.*\"developable_fraction\": .*\"pieces\": {\n *\"number\": [1-9].*\"pattern\": null,\n *\"written\": \\[\n *\"[^\n]*cli_report\\.off\",\n *\"[^\n]*cli_report_pieces\\.obj\",\n *\"[^\n]*cli_report_\\\\\"quoted\\\\\"\\\\\\\\\\.json\"\n *\\]\n}")
+                       "\"iterations\": 3,.*\"converged\": (true|false),.*\"hausdorff_distance\": {\n *\"measured\": false,\n *\"at_most\": [0-9].*\"angle_defects\": {\n *\"input\": {\n *\"status\": \"success\",.*\"developable_fraction\": .*\"pieces\": {\n *\"number\": [1-9].*\"pattern\": null,\n *\"picture\": null,\n *\"written\": \\[\n *\"[^\n]*cli_report\\.off\",\n *\"[^\n]*cli_report_pieces\\.obj\",\n *\"[^\n]*cli_report_\\\\\"quoted\\\\\"\\\\\\\\\\.json\"\n *\\]\n}")
 endif()
 # The defaults of --help are the library's, and the default output is <input stem>_developable.off;
 # the runs also check where their lines go (the summary on stdout, the progress on stderr).

@@ -23,6 +23,7 @@
 #include <CGAL/Polygon_mesh_processing/make_cut_pattern.h>
 #include <CGAL/Polygon_mesh_processing/write_cut_pattern.h>
 #include <CGAL/Polygon_mesh_processing/write_assembly_map.h>
+#include <CGAL/Polygon_mesh_processing/write_developability_picture.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -306,6 +307,7 @@ struct Options
   std::string pattern, unit = "mm", sheet; // the cut pattern, if asked for
   std::string pdf_page = "sheet";          // its pages, if it is a PDF file
   std::string assembly_map; // the views of the pieces on the model, if asked for
+  std::string picture;      // the input and the result shaded by angle defect (and the pieces), if asked for
   double allowance = 0, tab_width = 0, spacing = -1;
   double margin = -1, text_height = -1, tolerance = -1; // -1: the library's defaults
   double size = 0;                      // --size: the model's largest extent in the pattern; 0: true size
@@ -347,6 +349,7 @@ po::options_description visible_options(Options& o)
     ("pattern", po::value(&o.pattern), "cut as --patches; write the flat pieces as a cut pattern to this SVG, DXF or PDF file: numbered pieces, seam marks, nested on sheets [write_cut_pattern()]")
     ("pdf-page", po::value(&o.pdf_page), "with a .pdf --pattern, its pages: sheet (one per sheet, of its size; the default), a4 or letter (each sheet on overlapping tiles of that paper, with marks to tape them together) [pdf_page]")
     ("assembly-map", po::value(&o.assembly_map), "cut as --patches; write an assembly map to this SVG file: views of the result with every piece coloured and numbered as on the cut pattern [write_assembly_map()]")
+    ("picture", po::value(&o.picture), "draw the input and the result side by side, shaded by the angle defect of their vertices, and the pieces if the run cuts any, to this SVG or PNG file [write_developability_picture()]")
     ("unit", documented_default(&o.unit, "mm"), "the unit of the mesh's coordinates, and of the lengths below: mm, cm, m or in [length_unit_in_millimeters]")
     ("sheet", po::value(&o.sheet), "sheet size WIDTHxHEIGHT, e.g. 600x400; default: one sheet that holds all pieces [sheet_width, sheet_height]")
     ("allowance", documented_default(&o.allowance, "0"), "seam allowance around each piece (sewing, gluing over) [seam_allowance]")
@@ -430,6 +433,13 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--pdf-page needs a --pattern file ending in .pdf");
   check_extension("--report", o.report, { ".json" });
   check_extension("--assembly-map", o.assembly_map, { ".svg" });
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
+  check_extension("--picture", o.picture, { ".svg", ".png" });
+#else
+  if(lower_case(fs::path(o.picture).extension().string()) == ".png")
+    throw std::invalid_argument("--picture " + o.picture + ": this build writes no PNG (it was built without cairo)");
+  check_extension("--picture", o.picture, { ".svg" });
+#endif
   if(!o.sheet.empty())
   {
     char separator = 0, extra = 0;
@@ -715,6 +725,7 @@ struct Pieces
   Mesh mesh; // the result, with the properties below
   Mesh::Property_map<Mesh::Face_index, int> patch;
   Mesh::Property_map<Mesh::Edge_index, bool> seam;
+  Mesh::Property_map<Mesh::Edge_index, double> fold; // degrees: > 0 mountain, < 0 valley, 0 none
   Mesh::Property_map<Mesh::Halfedge_index, K::Point_2> uv;
   PMP::Developable_patches_result flat;
   bool refined = false; // --refine or --merge
@@ -796,9 +807,12 @@ std::string cut_into_pieces(const Mesh& result, const Mesh& input, double deviat
       std::chrono::duration<double>(std::chrono::steady_clock::now() - refinement_start).count();
   }
   pieces.uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
-  pieces.flat = PMP::unfold_developable_patches(
-    mesh, pieces.patch, pieces.uv,
-    PMP::parameters::maximum_edge_strain(o.max_strain).edge_is_constrained_map(pieces.seam).fold_angle(o.fold_angle));
+  pieces.fold = mesh.add_property_map<Mesh::Edge_index, double>("e:fold", 0.).first;
+  pieces.flat = PMP::unfold_developable_patches(mesh, pieces.patch, pieces.uv,
+                                                PMP::parameters::maximum_edge_strain(o.max_strain)
+                                                  .edge_is_constrained_map(pieces.seam)
+                                                  .fold_angle(o.fold_angle)
+                                                  .edge_fold_angle_map(pieces.fold));
   if(!pieces.flat)
     return "cannot lay the pieces flat: " + pieces.flat.message;
   for(const auto& r : pieces.flat.patches)
@@ -970,6 +984,9 @@ struct Results
   bool has_assembly_map = false;
   PMP::Assembly_map_result assembly_map;
   double assembly_map_seconds = 0;
+  bool has_picture = false;
+  PMP::Developability_picture_result picture;
+  double picture_seconds = 0;
   std::vector<fs::path> written;
 };
 
@@ -1072,6 +1089,15 @@ std::string summary_text(const Results& r)
                    m.number_of_pieces, m.views.size(), m.number_of_labelled_pieces,
                    m.visible_pieces_without_label.size(), m.hidden_pieces.size(), m.page_width, m.page_height,
                    r.assembly_map_seconds);
+  }
+  if(r.has_picture)
+  {
+    const PMP::Developability_picture_result& p = r.picture;
+    text += format("Picture: %zu panels, %.0f x %.0f mm", p.panels.size(), p.width, p.height);
+    if(p.pixel_width > 0)
+      text += format(" (%zu x %zu pixels)", p.pixel_width, p.pixel_height);
+    text += format(", shaded by |angle defect| up to %.3g degrees, in %.2f s\n", p.colour_scale_maximum * 180 / CGAL_PI,
+                   r.picture_seconds);
   }
   for(const fs::path& file : r.written)
     text += "Wrote " + fs::absolute(file).string() + "\n";
@@ -1230,6 +1256,25 @@ std::string summary_json(const Results& r)
     }
     report["pattern"]["pieces"] = placed;
   }
+  report["picture"] = nullptr;
+  if(r.has_picture)
+  {
+    const PMP::Developability_picture_result& p = r.picture;
+    nlohmann::ordered_json panels = nlohmann::ordered_json::array();
+    for(const PMP::Developability_picture_panel& panel : p.panels)
+      panels.push_back({ { "title", panel.title },
+                         { "interior_vertices", panel.number_of_interior_vertices },
+                         { "developable_vertices", panel.number_of_developable_vertices },
+                         { "pieces", panel.number_of_pieces },
+                         { "drawn_polygons", panel.number_of_drawn_polygons } });
+    report["picture"] = { { "panels", panels },
+                          { "colour_scale_maximum", number(p.colour_scale_maximum) },
+                          { "width_mm", number(p.width) },
+                          { "height_mm", number(p.height) },
+                          { "pixel_width", p.pixel_width },
+                          { "pixel_height", p.pixel_height },
+                          { "seconds", number(r.picture_seconds) } };
+  }
   nlohmann::ordered_json written = nlohmann::ordered_json::array();
   for(const fs::path& file : r.written)
     written.push_back(fs::absolute(file).string());
@@ -1266,6 +1311,12 @@ int run(int argc, char* argv[])
     {
       o.pieces = "elephant_pieces.obj";
       o.pattern = "elephant_pattern.svg";
+      if(o.picture.empty())
+#ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
+        o.picture = "elephant_picture.png";
+#else
+        o.picture = "elephant_picture.svg";
+#endif
       if(!given(vm, "unit"))
       {
         o.unit = "m";
@@ -1277,7 +1328,8 @@ int run(int argc, char* argv[])
       }
       if(!o.tabs && !(o.allowance > 0))
         o.tabs = true;
-      std::cerr << ", taken as " << (given(vm, "unit") ? "1 " + o.unit : std::string("1 m")) << " tall; writing its pieces and a cut pattern";
+      std::cerr << ", taken as " << (given(vm, "unit") ? "1 " + o.unit : std::string("1 m"))
+                << " tall; writing its pieces, a cut pattern and a picture";
     }
     std::cerr << "\n";
   }
@@ -1296,7 +1348,7 @@ int run(int argc, char* argv[])
   // summary lists them.
   Outputs outputs;
   const fs::path mesh_file = outputs.add(o.output);
-  fs::path ply_file, polylines_file, obj_file, pattern_file, assembly_map_file, report_file;
+  fs::path ply_file, polylines_file, obj_file, pattern_file, assembly_map_file, picture_file, report_file;
   if(!o.patches.empty())
   {
     ply_file = outputs.add(o.patches);
@@ -1308,6 +1360,8 @@ int run(int argc, char* argv[])
     pattern_file = outputs.add(o.pattern);
   if(!o.assembly_map.empty())
     assembly_map_file = outputs.add(o.assembly_map);
+  if(!o.picture.empty())
+    picture_file = outputs.add(o.picture);
   if(!o.report.empty())
     report_file = outputs.add(o.report);
   for(std::size_t i = 0; i < outputs.all().size(); ++i)
@@ -1422,6 +1476,27 @@ int run(int argc, char* argv[])
       return fail("cannot write the assembly map " + o.assembly_map + ": " + message);
     }
     r.has_assembly_map = true;
+  }
+  if(!o.picture.empty())
+  {
+    const auto picture_start = std::chrono::steady_clock::now();
+    r.picture = r.pieces != nullptr
+                  ? PMP::write_developability_picture(picture_file.string(), original, pieces.mesh, PMP::parameters::default_values(),
+                                                      PMP::parameters::developable_approximation_parameters()
+                                                        .face_patch_map(pieces.patch)
+                                                        .edge_is_constrained_map(pieces.seam)
+                                                        .edge_fold_angle_map(pieces.fold))
+                  : PMP::write_developability_picture(picture_file.string(), original, mesh);
+    r.picture_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - picture_start).count();
+    if(!r.picture)
+    {
+      std::string message = r.picture.message; // about the temporary file: name the target
+      for(std::size_t at = message.find(picture_file.string()); at != std::string::npos;
+          at = message.find(picture_file.string(), at + o.picture.size()))
+        message.replace(at, picture_file.string().size(), o.picture);
+      return fail("cannot write the picture " + o.picture + ": " + message);
+    }
+    r.has_picture = true;
   }
   problem = write_mesh(mesh_file, mesh, o.output);
   if(problem.empty() && !o.patches.empty())

@@ -135,8 +135,19 @@ if(DEVELOPABLE_APPROXIMATION_RSVG_CONVERT)
   target_link_libraries(test_assembly_map PRIVATE CGAL::Developable_approximation CGAL::Data)
   add_test(NAME test_assembly_map COMMAND test_assembly_map ${DEVELOPABLE_APPROXIMATION_RSVG_CONVERT})
   list(APPEND DEVELOPABLE_TESTS test_assembly_map)
+  # The picture of a result (write_developability_picture()), read back, rendered by rsvg-convert,
+  # and its PNG decoded by cairo.
+  add_executable(test_developability_picture test_developability_picture.cpp)
+  target_include_directories(test_developability_picture PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(test_developability_picture PRIVATE CGAL::Developable_approximation)
+  add_test(NAME test_developability_picture COMMAND test_developability_picture ${DEVELOPABLE_APPROXIMATION_RSVG_CONVERT})
+  if(DEVELOPABLE_APPROXIMATION_SANITIZE) # fontconfig's configuration, kept until exit
+    set_tests_properties(test_developability_picture PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/examples/Developable_approximation/lsan_suppressions.txt")
+  endif()
+  list(APPEND DEVELOPABLE_TESTS test_developability_picture)
 else()
-  message(STATUS "NOTICE: rsvg-convert (Debian: librsvg2-bin) not found: test_assembly_map is not built.")
+  message(STATUS "NOTICE: rsvg-convert (Debian: librsvg2-bin) not found: test_assembly_map and test_developability_picture are not built.")
 endif()
 
 # A test runs in a few seconds at most; this bounds a hang.

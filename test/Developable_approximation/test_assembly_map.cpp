@@ -22,6 +22,7 @@
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_assembly_map.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_steps.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/depth_order.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -45,6 +46,7 @@ typedef Kernel::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
 namespace AM = PMP::internal::Cut_pattern;
+namespace DC = PMP::internal::Developable_common;
 using developable_test::section;
 using developable_test::Vec;
 
@@ -315,10 +317,10 @@ void test_hidden_behind_a_slanted_face()
 
 // The polygons of `order` (drawing order) such that a later one is behind an earlier one where
 // they overlap on the page: 0 for an exact order.
-std::size_t order_violations(const std::vector<AM::Map_polygon>& order)
+std::size_t order_violations(const std::vector<DC::Drawn_polygon>& order)
 {
-  auto triangle_of = [](const AM::Map_polygon& p, std::size_t k) {
-    return AM::Page_triangle{ { p.corners[0], p.corners[k], p.corners[k + 1] } };
+  auto triangle_of = [](const DC::Drawn_polygon& p, std::size_t k) {
+    return DC::Page_triangle{ { p.corners[0], p.corners[k], p.corners[k + 1] } };
   };
   std::size_t violations = 0;
   for(std::size_t i = 0; i < order.size(); ++i)
@@ -326,10 +328,10 @@ std::size_t order_violations(const std::vector<AM::Map_polygon>& order)
       for(std::size_t a = 1; a + 1 < order[i].corners.size(); ++a)
         for(std::size_t b = 1; b + 1 < order[j].corners.size(); ++b)
         {
-          const AM::Page_triangle s = triangle_of(order[i], a), t = triangle_of(order[j], b);
-          const AM::Polygon_on_page overlap = AM::overlap_on_page(s, t);
+          const DC::Page_triangle s = triangle_of(order[i], a), t = triangle_of(order[j], b);
+          const DC::Polygon_on_page overlap = DC::overlap_on_page(s, t);
           // Overlaps below 0.01 mm x 0.01 mm (the precision of the file) cannot be seen.
-          if(overlap.size() < 3 || std::abs(AM::twice_area(overlap)) < 2e-4)
+          if(overlap.size() < 3 || std::abs(DC::twice_area(overlap)) < 2e-4)
             continue;
           double u = 0, v = 0, ws = 0, wt = 0;
           for(const auto& p : overlap)
@@ -337,7 +339,7 @@ std::size_t order_violations(const std::vector<AM::Map_polygon>& order)
             u += p[0] / double(overlap.size());
             v += p[1] / double(overlap.size());
           }
-          if(AM::depth_on_plane(s, u, v, ws) && AM::depth_on_plane(t, u, v, wt) && wt > ws + 1e-7)
+          if(DC::depth_on_plane(s, u, v, ws) && DC::depth_on_plane(t, u, v, wt) && wt > ws + 1e-7)
             ++violations;
         }
   return violations;
@@ -348,14 +350,14 @@ void test_exact_order()
   section("The drawing order is exact: a later polygon is nearer wherever two overlap");
   // Three long triangles, each over the next on the page and under the previous (interlocking
   // sticks): a cycle that no order of whole faces draws right.
-  std::vector<AM::Page_triangle> sticks;
+  std::vector<DC::Page_triangle> sticks;
   for(int k = 0; k < 3; ++k)
   {
     const double angle = 2 * developable_test::pi * k / 3;
     const Eigen::Vector2d along(std::cos(angle), std::sin(angle)), across(-along[1], along[0]);
     const Eigen::Vector2d start = 3 * across - 6 * along, end = 3 * across + 6 * along;
     // From near (w = 0) at its start to far (w = 2) at its end, 1.5 wide.
-    AM::Page_triangle t = { { Eigen::Vector3d(start[0] - 0.75 * across[0], start[1] - 0.75 * across[1], 0),
+    DC::Page_triangle t = { { Eigen::Vector3d(start[0] - 0.75 * across[0], start[1] - 0.75 * across[1], 0),
                               Eigen::Vector3d(start[0] + 0.75 * across[0], start[1] + 0.75 * across[1], 0),
                               Eigen::Vector3d(end[0], end[1], 2) } };
     for(Eigen::Vector3d& p : t)
@@ -365,18 +367,18 @@ void test_exact_order()
   const std::vector<AM::Index> all = { 0, 1, 2 };
   const std::vector<std::array<unsigned char, 3> > flags(3, { { 0, 0, 0 } });
   std::vector<char> split;
-  const std::vector<AM::Map_polygon> order = AM::back_to_front(sticks, all, flags, split);
+  const std::vector<DC::Drawn_polygon> order = DC::back_to_front(sticks, all, flags, split);
   std::size_t split_faces = 0;
   for(char s : split)
     split_faces += std::size_t(s);
-  std::vector<AM::Map_polygon> by_depth;
+  std::vector<DC::Drawn_polygon> by_depth;
   for(AM::Index f : all)
-    by_depth.push_back(AM::Map_polygon{ f, { sticks[f].begin(), sticks[f].end() }, { 0, 0, 0 } });
+    by_depth.push_back(DC::Drawn_polygon{ f, { sticks[f].begin(), sticks[f].end() }, { 0, 0, 0 } });
   std::size_t best_whole_order = 1000;
   std::vector<std::size_t> permutation = { 0, 1, 2 };
   do
   {
-    std::vector<AM::Map_polygon> whole;
+    std::vector<DC::Drawn_polygon> whole;
     for(std::size_t i : permutation)
       whole.push_back(by_depth[i]);
     best_whole_order = (std::min)(best_whole_order, order_violations(whole));
@@ -393,25 +395,25 @@ void test_exact_order()
     points.emplace_back(blob.point(vi).x(), blob.point(vi).y(), blob.point(vi).z());
   const AM::Page_layout page = AM::lay_out_page(points, std::vector<char>(points.size(), 1), AM::standard_views());
   std::size_t violations = 0, regrouped_violations = 0, drawn = 0, free_polygons = 0, faces_total = 0;
-  for(const AM::View_frame& frame : page.frames)
+  for(const DC::View_frame& frame : page.frames)
   {
-    std::vector<AM::Page_triangle> triangles;
+    std::vector<DC::Page_triangle> triangles;
     for(auto fi : faces(blob))
     {
-      AM::Page_triangle t;
+      DC::Page_triangle t;
       int k = 0;
       for(auto vi : vertices_around_face(halfedge(fi, blob), blob))
         t[std::size_t(k++)] = frame.to_page(points[std::size_t(vi)]);
       triangles.push_back(t);
     }
-    const AM::View_raster raster = AM::rasterize(triangles, frame);
-    const std::vector<char> draw = AM::faces_to_draw(triangles, raster);
+    const DC::View_raster raster = DC::rasterize(triangles, frame);
+    const std::vector<char> draw = DC::faces_to_draw(triangles, raster);
     std::vector<AM::Index> kept;
     for(std::size_t f = 0; f < draw.size(); ++f)
       if(draw[f])
         kept.push_back(AM::Index(f));
     const std::vector<std::array<unsigned char, 3> > no_flags(triangles.size(), { { 0, 0, 0 } });
-    const std::vector<AM::Map_polygon> drawn_order = AM::back_to_front(triangles, kept, no_flags, split);
+    const std::vector<DC::Drawn_polygon> drawn_order = DC::back_to_front(triangles, kept, no_flags, split);
     violations += order_violations(drawn_order);
     drawn += drawn_order.size();
     // And once the faces that overlap none are moved first and grouped by fill (pieces of 7 faces).
@@ -424,7 +426,7 @@ void test_exact_order()
     AM::colour_and_group(triangles, patch_of, colours, view);
     regrouped_violations += order_violations(view.polygons);
     free_polygons += std::size_t(std::count_if(view.polygons.begin(), view.polygons.end(),
-                                               [](const AM::Map_polygon& p) { return !p.overlaps; }));
+                                               [](const DC::Drawn_polygon& p) { return !p.overlaps; }));
     faces_total += triangles.size();
   }
   DA_CHECK_MSG(drawn < faces_total * 8 / 10, "the blob's views draw " << drawn << " polygons of " << faces_total

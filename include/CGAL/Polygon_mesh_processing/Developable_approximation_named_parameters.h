@@ -166,10 +166,8 @@ developable_approximation_parameters()
  * angle stops at `minimum_cone_angle(5)`, the data term pulls toward the input
  * (`position_weight(0).input_position_weight(10)`), the convergence test is finer
  * (`convergence_threshold(1e-4)`), and no vertex moves farther than `maximum_deviation` from its
- * input position, in the mesh's units. With `maximum_deviation` 1.2 % of the bounding-box
- * diagonal, the benchmark `developable_approximation_quality` measured, on seven meshes, at least
- * the developable fraction of the authors' program at no more than half its Hausdorff distance
- * (see the user manual). Further parameters chain on, and override the preset's:
+ * input position, in the mesh's units; \ref DevApproxSteering gives its measured effect. Further
+ * parameters chain on, and override the preset's:
  * \code
  * CGAL::parameters::developable_approximation_quality_parameters(0.5).number_of_iterations(200)
  * \endcode

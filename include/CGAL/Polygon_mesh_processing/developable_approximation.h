@@ -43,74 +43,29 @@ namespace Polygon_mesh_processing {
  * \brief deforms `tmesh` into a nearby piecewise developable surface by Gauss image thinning.
  *
  * The method of Binninger et al., *Developable Approximation via Gauss Image Thinning* (SGP 2021),
- * alternates a local and a global step:
- * - **local step**: for every face \f$ f \f$, a breadth-first search over adjacent faces collects
- *   the connected neighbourhood \f$ \mathcal{N}_f \f$ of faces whose barycentre lies within the
- *   radius \f$ r \f$ of that of \f$ f \f$ and whose normal lies within the cone angle \f$ \omega \f$
- *   of \f$ n_f \f$; a plane through the origin is fitted to their normals, weighted by
- *   \f$ \exp(-(\angle(n_f, n_g)/(\omega\sigma))^2) \f$ (weighted PCA), and \f$ n_f \f$ is projected onto it;
- * - **global step**: every triangle is rotated by the shortest rotation onto its new normal and the
- *   triangles are stitched back together by a Poisson system with cotangent weights, a data term
- *   \f$ \lambda_{pos} \f$ (barycentric mass matrix) pulling toward the previous iterate and a
- *   bi-Laplacian fairing term \f$ \lambda_{fair} \f$. The system matrix is that of the input mesh and
- *   is factored once.
+ * alternates a local and a global step. The local step fits, for every face \f$ f \f$, a plane
+ * through the origin to the normals of its neighbourhood (the faces within the radius \f$ r \f$ of
+ * it on the surface and within the cone angle \f$ \omega \f$ of its normal), by weighted PCA, and
+ * projects \f$ n_f \f$ onto it. The global step rotates every triangle onto its new normal and
+ * stitches the triangles back together by a Poisson system with a data term \f$ \lambda_{pos} \f$
+ * and a fairing term \f$ \lambda_{fair} \f$, whose matrix is that of the input and is factored
+ * once. The cone angle of iteration \f$ k \f$ is \f$ \max(\omega_{start} \cdot decay^k,
+ * \omega_{min}) \f$. The run stops after `number_of_iterations` iterations, or earlier when, the
+ * cone angle having reached \f$ \omega_{min} \f$, the largest vertex displacement of an iteration
+ * falls below `convergence_threshold`, or when the visitor asks. Beyond the paper,
+ * `input_position_weight` pulls toward the input and `maximum_deviation` bounds how far a vertex
+ * may move (`developable_approximation_quality_parameters()` combines them). The user manual
+ * gives the formulas (\ref DevApproxMethod) and the effect of the parameters (\ref DevApproxAPI).
  *
- * The cone angle of iteration \f$ k \f$ is \f$ \max(\omega_{start} \cdot decay^k, \omega_{min}) \f$. The
- * run stops after `number_of_iterations` iterations, or earlier when, the cone angle having reached
- * \f$ \omega_{min} \f$, the largest vertex displacement of an iteration falls below
- * `convergence_threshold`, or when the visitor asks. Beyond the paper, `input_position_weight`
- * adds a data term toward the input and `maximum_deviation` bounds how far a vertex may move
- * (`developable_approximation_quality_parameters()` combines them).
- *
- * Radii, displacements and thresholds are measured in the frame of the paper: the mesh translated
- * so that the centroid of its vertices is at the origin and scaled so that its farthest vertex lies
- * at distance 0.5 (a unit-diameter bounding sphere). The result is written back in the user's
- * coordinates. Only vertex positions change: connectivity, the order of the elements and every
- * property attached to the mesh are preserved.
- *
- * <b>Refused input.</b> The function checks its input before it computes anything and refuses,
- * with a `Developable_approximation_status` and a `message` and without touching the mesh:
- * - a mesh without face (`EMPTY_MESH`);
- * - an invalid halfedge structure, as `CGAL::is_valid_polygon_mesh()` finds it on the mesh
- *   without its isolated vertices (`INVALID_MESH`; checked first, since walking a broken structure
- *   may never end);
- * - a face that is not a triangle (`NOT_TRIANGLE_MESH`; the message gives the number of such
- *   faces and the position and size of the first, and suggests
- *   `CGAL::Polygon_mesh_processing::triangulate_faces()`);
- * - a NaN or infinite coordinate, isolated vertices included (`NON_FINITE_COORDINATES`);
- * - a named parameter out of the range given below, `minimum_cone_angle` above
- *   `initial_cone_angle`, or `position_weight` 0 with a connected component without constrained
- *   vertex (`INVALID_PARAMETER`). `number_of_iterations(0)` is valid: it succeeds and changes
- *   nothing.
- *
- * <b>Processed input.</b> Everything else is processed, with finite results:
- * - borders (open meshes);
- * - several connected components, normalised together (one centre and one scale for the whole
- *   mesh, so that radii mean the same in every component);
- * - isolated vertices, which keep their exact point and count for nothing (not even the
- *   normalisation): the other vertices get exactly the result of the mesh without them;
- * - degenerate faces (zero area, collinear or repeated corners, a face collapsed to a point) and
- *   needles: a face whose area is at rounding level of its squared edge lengths has no normal, is
- *   neither rotated nor part of any neighbourhood; a cotangent at a corner between zero-length
- *   edges is 0; the negative weights of a face whose clamped cotangent weights would make the
- *   system indefinite are set to 0; and every vertex has a mass of at least \f$ 10^{-12} \f$ of the
- *   mean, so the system stays positive definite;
- * - non-manifold vertices, where the halfedge structure holds them (their faces join the
- *   neighbourhoods through the vertex);
- * - a single triangle; a planar mesh (a neighbourhood of zero spread leaves the normal as it
- *   is, and the mesh stays planar); a face whose target normal is opposite to its normal (a
- *   rotation by \f$ \pi \f$);
- * - coordinates far from the origin (a mesh centred at \f$ 10^7 \f$) and tiny or huge meshes
- *   (\f$ 10^{-6} \f$ or \f$ 10^6 \f$ across): the run takes place in the normalised frame;
- * - any set of constrained vertices, all of them (nothing moves) or all but one.
- *
- * <b>Failures and stopping.</b> If the solver fails to factor the system (`FACTORIZATION_FAILED`)
- * or a solve fails or gives a non-finite value at some iteration (`SOLVE_FAILED`), the mesh is
- * left exactly as it was before the call, not at the last good iterate: the iterations work on a
- * copy, and the result is checked before anything is written. An exception thrown by the visitor
- * or the solver propagates and leaves the mesh as it was too. The function never writes a
- * non-finite coordinate. The visitor can stop a run after any iteration by returning `false`,
- * which is not a failure: the mesh then holds that iteration's result. The result does not depend
+ * Radii, displacements and thresholds are in the normalised frame of the paper (the mesh centred
+ * at the centroid of its vertices and scaled so that its farthest vertex is at distance 0.5); the
+ * result is written back in the user's coordinates. Only vertex positions change: connectivity,
+ * the order of the elements and every property attached to the mesh are preserved. Borders,
+ * several connected components, isolated vertices, degenerate faces and non-manifold vertices are
+ * processed (\ref DevApproxResult). On every status but `SUCCESS`, a failure of the solver in the
+ * middle of the run and an exception thrown by the visitor or the solver included, the mesh is
+ * left exactly as it was; no non-finite coordinate is ever written. A visitor that returns
+ * `false` stops the run successfully, with the mesh of that iteration. The result does not depend
  * on the number of threads.
  *
  * \tparam ConcurrencyTag enables sequential versus parallel computation of the local step.
@@ -149,18 +104,14 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  *   \cgalParamNBegin{neighborhood_radius}
  *     \cgalParamDescription{\f$ r \f$, the largest distance between the barycentres of a face and
- *       of a face of its neighbourhood, in normalised units (the mesh fits a unit-diameter sphere)}
+ *       of a face of its neighbourhood, in normalised units}
  *     \cgalParamType{`double`, > 0}
  *     \cgalParamDefault{`0.1`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{neighborhood_radius_in_edge_lengths}
- *     \cgalParamDescription{if given, \f$ r \f$ as a multiple of the mean edge length of the input
- *       instead (it replaces `neighborhood_radius`). The time per iteration grows with the number
- *       of faces in a neighbourhood, so at a fixed `neighborhood_radius` it grows about as the
- *       square of the mesh size; a radius in edge lengths keeps neighbourhoods (and the time per
- *       face) the same on a denser mesh. The default 0.1 is about 11 mean edge lengths on the 14k-vertex
- *       Stanford bunny and 22 on its 57k-vertex subdivision; the README gives the measured speed and
- *       quality of both choices there}
+ *     \cgalParamDescription{if given, \f$ r \f$ as a multiple of the mean edge length of the input,
+ *       instead of `neighborhood_radius`: the neighbourhoods, and the time per face, then stay the
+ *       same on a denser mesh (\ref DevApproxPerformanceRadius)}
  *     \cgalParamType{`double`, > 0}
  *     \cgalParamDefault{not used}
  *   \cgalParamNEnd
@@ -172,7 +123,7 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  *   \cgalParamNBegin{position_weight}
  *     \cgalParamDescription{\f$ \lambda_{pos} \f$, the weight of the data term that keeps the
- *       vertices near their previous positions. `0` requires a constrained vertex in every
+ *       vertices near their previous positions; `0` requires a constrained vertex in every
  *       connected component}
  *     \cgalParamType{`double`, >= 0}
  *     \cgalParamDefault{`1e-3`}
@@ -190,18 +141,15 @@ namespace Polygon_mesh_processing {
  *     \cgalParamDefault{`1e-3`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{input_position_weight}
- *     \cgalParamDescription{the weight of a data term toward the input positions (with the same
- *       mass matrix as `position_weight`, whose term pulls toward the previous iterate): the
- *       larger, the closer the result stays to the input; `0` leaves the term out, as the paper}
+ *     \cgalParamDescription{the weight of a data term toward the input positions (with the mass
+ *       matrix of `position_weight`): the larger, the closer the result stays to the input}
  *     \cgalParamType{`double`, >= 0}
  *     \cgalParamDefault{`0`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{maximum_deviation}
- *     \cgalParamDescription{the largest distance, in the units of the mesh's coordinates, that a
- *       vertex may move from its input position: after each global step a vertex farther away is
- *       brought back onto the sphere of that radius about its input position. Each point of a face
- *       then stays within it of the same point of the input face, so it also bounds the symmetric
- *       Hausdorff distance between input and result}
+ *     \cgalParamDescription{the largest distance, in the units of the mesh, that a vertex may move
+ *       from its input position (a vertex farther away after a global step is brought back onto
+ *       that sphere); it also bounds the symmetric Hausdorff distance between input and result}
  *     \cgalParamType{`double`, > 0}
  *     \cgalParamDefault{no bound}
  *   \cgalParamNEnd
@@ -229,20 +177,20 @@ namespace Polygon_mesh_processing {
  *       factored once and solved three times per iteration}
  *     \cgalParamType{a class model of `SparseLinearAlgebraWithFactorTraits_d`}
  *     \cgalParamDefault{`CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::%EigenType> >`,
- *       whose fill-reducing ordering is METIS's nested dissection where CGAL's METIS support is
- *       enabled (`CGAL::METIS_support`, `CGAL_METIS_ENABLED`: 2x faster set-up on large meshes),
- *       Eigen's minimum degree otherwise}
+ *       ordered by METIS's nested dissection where \cgal's METIS support is enabled
+ *       (`CGAL::METIS_support`), by Eigen's minimum degree otherwise}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{visitor}
  *     \cgalParamDescription{called after each iteration with a
- *       `Developable_approximation_iteration`; returning `false` stops the run (successfully)}
+ *       `Developable_approximation_iteration`; returning `false` stops the run (successfully); a
+ *       visitor with state is passed with `std::ref` (\ref DevApproxVisitor)}
  *     \cgalParamType{a callable `bool(const Developable_approximation_iteration&)`}
  *     \cgalParamDefault{no visitor}
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
  * This package's parameters (`minimum_cone_angle`, ...) start a chain from `CGAL::parameters::`
- * and can be followed by CGAL's, e.g.
+ * and can be followed by \cgal's, e.g.
  * `CGAL::parameters::minimum_cone_angle(5).number_of_iterations(200).vertex_is_constrained_map(m)`;
  * see `Developable_approximation_named_parameters`.
  *

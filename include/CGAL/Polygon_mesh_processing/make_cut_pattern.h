@@ -27,38 +27,27 @@ namespace Polygon_mesh_processing {
  *
  * The pieces are the patches of `face_patch_map` laid flat by `halfedge_uv_map`, as filled by
  * `segment_developable_patches()` and `unfold_developable_patches()`; each must be a topological
- * disk whose flat outline is a simple polygon (which these functions guarantee). For each piece:
+ * disk whose flat outline is a simple polygon (which these functions guarantee). For each piece
+ * the pattern holds:
  * - the <b>outline</b>: each seam and each stretch of the mesh's border simplified once within
- *   `cut_line_tolerance` (Douglas-Peucker), the two sides of a seam keeping the same mesh vertices,
- *   so that they are the same line, of the same length up to the flattening's strain;
- * - the <b>cut line</b>: the outline, or the outline grown by `seam_allowance` (a round offset),
- *   or the outline with glue tabs of `glue_tab_width`, with 45-degree ends, on one of the two
- *   pieces of each seam where they do not overlap the piece itself (at half width if the full
- *   width would); the <b>fold lines</b> where the tabs fold, or with an allowance the outline;
- * - the <b>folds</b> inside the piece: the edges whose two faces' normals differ by more than
- *   `fold_angle` (as the pieces functions report them), one polyline per crease, mountain or
- *   valley seen from the printed side (the outside of the surface: a mountain fold is convex there);
- * - the <b>marks</b>: the piece's number in its middle; on each seam a letter code, the same on the
- *   two pieces that meet there, inside each piece along the seam; beside each fold at least 5
- *   minimum text heights long its angle (the largest along it, between the normals: 90 degrees for
- *   a cube's edge). No text is smaller than `minimum_text_height`, no number larger than 5 times
- *   it; each lies inside its piece, off the fold lines and the other texts (a text is taken as a
- *   box 1.0 cap height wide per character plus 0.2, and 1.6 cap heights tall); a code or angle that
- *   finds no room beside its line goes further inside the piece, joined to its line by a leader
- *   line. Marks that find no room at all (a piece too small for them) are counted in
+ *   `cut_line_tolerance` (Douglas-Peucker), the two sides of a seam keeping the same mesh
+ *   vertices, so that they have the same length up to the flattening's strain;
+ * - the <b>cut line</b>: the outline, the outline grown by `seam_allowance` (a round offset), or
+ *   the outline with glue tabs of `glue_tab_width` on one of the two pieces of each seam; and the
+ *   <b>fold lines</b> where the tabs fold, or with an allowance the outline;
+ * - the <b>folds</b> inside the piece, the edges sharper than `fold_angle`, one polyline per
+ *   crease, mountain or valley seen from the printed side (the outside of the surface);
+ * - the <b>marks</b>: the piece's number, a letter code on each seam (the same on the two pieces
+ *   that meet there) and each fold's angle, inside the piece and no smaller than
+ *   `minimum_text_height`; a mark that finds no room beside its line is joined to it by a leader
+ *   line, and one that finds no room at all is counted in
  *   `Cut_pattern_result::number_of_crowded_marks`.
  *
- * The pieces are <b>numbered in an order to assemble them</b>: the largest piece (by 3D area) is 1,
- * and each next number goes to the piece that shares the longest seam (in 3D) with the pieces
- * numbered before it, so that every piece joins what is already built and neighbours get near
- * numbers (a model in several parts starts each at its largest remaining piece; ties go to the
- * larger piece, then the smaller patch id). `write_assembly_map()` writes the same numbers.
- *
- * <b>Nesting</b> (as `nest_polygons()` does) keeps the pieces `sheet_margin` off the sheet's edges
- * and places them at the lowest and then leftmost free place of the first sheet where they fit,
- * gaps between pieces included, turned to their minimum-area bounding rectangle or an eighth turn
- * of it, in an order that a short search improves; it never mirrors a piece. Pieces are kept at
- * least `piece_spacing` apart (the test is conservative, on a fine grid, so pieces never overlap).
+ * The pieces are numbered in an order to assemble them (the largest first, then each time the
+ * piece that shares the longest seam with those numbered before it; `write_assembly_map()` writes
+ * the same numbers), and nested on sheets as `nest_polygons()` does: at least `piece_spacing`
+ * apart, `sheet_margin` off the sheet's edges, turned but never mirrored, never overlapping. See
+ * \ref DevApproxCutPatterns.
  *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
  * \tparam FacePatchMap a model of `ReadablePropertyMap` with
@@ -99,9 +88,8 @@ namespace Polygon_mesh_processing {
  *   \cgalParamNEnd
  *   \cgalParamNBegin{seam_allowance}
  *     \cgalParamDescription{a uniform margin added around each piece for sewing or gluing, in mesh
- *       units: a round offset (the Minkowski sum with a 32-gon circumscribed about the disk of
- *       this radius, CGAL's `minkowski_sum_2()`), so every point of the cut line is at least this
- *       and at most 1.005 times this from the outline, sharp corners included; `0`: none}
+ *       units: a round offset, every point of the cut line at least this and at most 1.005 times
+ *       this from the outline, sharp corners included; `0`: none}
  *     \cgalParamType{`double`, \f$ \ge 0 \f$}
  *     \cgalParamDefault{`0`}
  *   \cgalParamNEnd
@@ -117,11 +105,9 @@ namespace Polygon_mesh_processing {
  *     \cgalParamDefault{0.5 % of the sheet's shorter side}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{cut_line_tolerance}
- *     \cgalParamDescription{how far the cut lines may leave the pieces' outlines, in mesh units:
- *       each seam and each stretch of the mesh's border is simplified within it (Douglas-Peucker),
- *       the two sides of a seam keeping the same mesh vertices, so that they are the same line
- *       (of the same length up to the flattening's strain); never farther than
- *       `maximum_edge_strain` times the chord that replaces the outline; `0`: the outlines as they are}
+ *     \cgalParamDescription{how far the cut lines may leave the pieces' outlines, in mesh units,
+ *       and never farther than `maximum_edge_strain` times the chord that replaces the outline;
+ *       `0`: the outlines as they are}
  *     \cgalParamType{`double`, \f$ \ge 0 \f$}
  *     \cgalParamDefault{0.2 mm, in mesh units (`0.2 / length_unit_in_millimeters`)}
  *   \cgalParamNEnd
@@ -180,11 +166,9 @@ namespace Polygon_mesh_processing {
  *
  * \returns the pattern's figures (pieces, sheets against the area bound, material used, marks,
  * seams, outlines: all computed from `pattern`, as `write_cut_pattern()` reports them); a status
- * other than `SUCCESS` and a message, with `pattern` empty, if a parameter is out of range (in mesh
- * units, or once converted to the pattern's unit), the mesh is empty, invalid, not made of
- * triangles or has a non-finite coordinate (checked as `segment_developable_patches()` does), a
- * patch id is out of range, a piece is not a disk or not simple (`INVALID_PIECE`), or a piece is
- * larger than the sheet (`PIECE_TOO_LARGE`: the message names it and gives its size).
+ * other than `SUCCESS` and a message, with `pattern` empty, if a precondition is broken, such as
+ * `INVALID_PIECE` for a piece that is not a disk or not simple, or `PIECE_TOO_LARGE` for a piece
+ * larger than the sheet (the message names it and gives its size).
  *
  * \cgalExample{Developable_approximation/developable_cut_pattern_example.cpp}
  *

@@ -44,27 +44,17 @@ namespace Polygon_mesh_processing {
  * This is the order of Zhao et al. (2022): a segmentation first (typically
  * `segment_developable_patches()` after `developable_approximation()`), then the geometry made
  * developable piece by piece, which lets a seam go wherever its curvature can be moved to other
- * seams. The pairs of neighbours are taken the longest shared border (relative to the smaller
- * patch) first, in passes in which a patch merges at most once, until no pair merges; a merge
- * moves the vertices of the union within 6 rings of the seam that disappears. A merge is kept only
- * if every piece it changes is laid flat, as `unfold_developable_patches()` does, within
+ * seams. The pairs of neighbours are taken the longest shared border first, in passes, until no
+ * pair merges; a merge moves the vertices of the union near the seam that disappears, and is kept
+ * only if every piece it changes is laid flat, as `unfold_developable_patches()` does, within
  * \f$ \varepsilon \f$ without flip or overlap: the strain guarantee of the segmentation holds for
- * every patch of the result. Two patches that share their border in several runs (their union would
- * be a ring) are glued along the longest run only; the other runs stay seams inside the piece, as
- * the line that opens a cylinder. A vertex whose angle defect is at least `fold_angle` (a cone: a
- * cube's corner, a cone's apex) can never be flat inside a piece; where the glued run would close
- * its umbrella, the piece goes round it with a slit along the run from the cone to the piece's
- * border (the shortest such path; on a closing loop, one arc through all the cones), which the cone
- * opens by its defect in the flat: a cube becomes one net, never a zero-width cut. Such seams inside
- * a piece are written to `edge_is_seam_map` like the others, and `unfold_developable_patches()`
- * opens them. A patch that the first refinement would take out of the strain bound
- * (its seam vertices move for its neighbours) keeps its vertices. Last, the seams are straightened:
- * a face that sticks into a neighbour (two sides on the same seam) around a flat vertex joins it,
- * and each vertex inside a seam (between two patches, not on a user seam) moves along the surface
- * towards the middle of its two seam neighbours, as far as its inner neighbours stay within
- * \f$ 2\kappa \f$, followed by a refinement, in 4 cycles; this is kept for every patch that
- * still lays flat within \f$ \varepsilon \f$ and keeps its inner defects within \f$ \kappa \f$
- * (the others keep their vertices). The result is deterministic.
+ * every patch of the result. Two patches whose union would be a ring are glued along their longest
+ * shared run only, and a piece goes round a cone (a vertex whose angle defect is at least
+ * `fold_angle`, such as a cube's corner) with a slit that the cone opens in the flat; such seams
+ * inside a piece are written to `edge_is_seam_map`, and `unfold_developable_patches()` opens them.
+ * A patch that the first refinement would take out of the strain bound keeps its vertices. Last,
+ * the seams are straightened wherever the patches next to them stay within the bounds. The result
+ * is deterministic. See \ref DevApproxPiecesMerging.
  *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
  * \tparam FacePatchMap a model of `ReadWritePropertyMap` with

@@ -43,7 +43,8 @@ namespace Polygon_mesh_processing {
  * when no step lowers the defects any more (the bounds then hold the surface: the result says how
  * many inner vertices remain above \f$ \kappa \f$), or after `number_of_iterations` steps.
  *
- * The result is deterministic and does not depend on the number of threads.
+ * The result is deterministic and does not depend on the number of threads. See
+ * \ref DevApproxPiecesRefinement.
  *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
  * \tparam FacePatchMap a model of `ReadablePropertyMap` with

@@ -41,24 +41,17 @@ namespace Polygon_mesh_processing {
  * a few creases: the seams follow them and the patches are few. It works on any triangle mesh,
  * with more patches where more curvature is spread over the surface.
  *
- * A patch grows from a seed face, from the flattest faces first, over the faces nearest the seed,
- * as long as it stays a disk and the angle defects \f$ K_i \f$ of its inner vertices stay within a
- * budget, \f$ |\sum K_i| \le 2\pi\varepsilon \f$ and \f$ \sum |K_i| \le 6\pi\varepsilon \f$ (a
- * spherical cap of total curvature \f$ K \f$ flattens with an edge strain of about
- * \f$ K / 6\pi \f$; patches of other shapes measured about three times more). A vertex whose own
- * defect exceeds the budget stays on a seam. The patch is then laid flat as `unfold_developable_patches()` does;
- * if the flat piece breaks the bound, the patch grows again with half the budget, and after three
- * halvings only the longest part of its growth that holds the bound is kept (the rest grows again).
- * Last, each patch of fewer than 10 faces joins the neighbour it shares the longest border with if
- * their union is still such a piece. The guarantee therefore comes from the layout that is
- * measured, not from the budget: every patch of the result holds it (reported per patch by
- * `Developable_patch_report::within_strain_bound`), except a face of zero area, which is a patch of
- * its own and is reported as not within the bound. Seams never cross a border of the mesh; user
- * seams (named parameter `edge_is_constrained_map`), and on request the sharp edges (named parameter
- * `sharp_edge_angle`), are always cut.
- *
- * The result is deterministic; the unfolding of the same patches by `unfold_developable_patches()`
- * gives the layouts measured here.
+ * A patch grows from a seed face, the flattest faces first, as long as it stays a disk and the
+ * angle defects of its inner vertices stay within a budget of the strain bound; a vertex whose own
+ * defect exceeds the budget stays on a seam. The patch is then laid flat as
+ * `unfold_developable_patches()` does, and grown again smaller if the flat piece breaks the bound;
+ * last, each patch of fewer than 10 faces joins a neighbour where the union is still such a piece
+ * (\ref DevApproxPiecesHow). The guarantee therefore comes from the layout that is measured:
+ * every patch of the result holds it (`Developable_patch_report::within_strain_bound`), except a
+ * face of zero area, which is a patch of its own and is reported as not within the bound. Seams
+ * never cross a border of the mesh; user seams (`edge_is_constrained_map`), and on request the
+ * sharp edges (`sharp_edge_angle`), are always cut. The result is deterministic; the unfolding of
+ * the same patches by `unfold_developable_patches()` gives the layouts measured here.
  *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
  * \tparam FacePatchMap a model of `WritablePropertyMap` with
@@ -79,10 +72,8 @@ namespace Polygon_mesh_processing {
  * \cgalNamedParamsBegin
  *   \cgalParamNBegin{maximum_edge_strain}
  *     \cgalParamDescription{the bound \f$ \varepsilon \f$ on the strain \f$ |\ell_{2D}/\ell_{3D} - 1| \f$
- *       of every edge of every flat piece. At the default, a 100 mm edge is cut between 99.5 and
- *       100.5 mm long: below what folding and glue absorb in paper and card, and the dimensional
- *       tolerance of a laser-cut sheet-metal part of 200 mm (not the metal's elastic limit: thin
- *       sheet bends, it does not stretch); fabric takes 0.02 to 0.05.}
+ *       of every edge of every flat piece; at the default, a 100 mm edge is cut between 99.5 and
+ *       100.5 mm long (\ref DevApproxPiecesGuarantee)}
  *     \cgalParamType{`double`, in (0, 1)}
  *     \cgalParamDefault{`0.005`}
  *   \cgalParamNEnd

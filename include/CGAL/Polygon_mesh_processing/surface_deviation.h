@@ -48,25 +48,13 @@ namespace Polygon_mesh_processing {
  * `CGAL::Polygon_mesh_processing::bounded_error_Hausdorff_distance()` with the error bound
  * \f$ \varepsilon = \f$ `relative_hausdorff_error_bound` \f$ \times \f$ `reference_diagonal`
  * (returned as `error_bound`): each reported Hausdorff distance is within \f$ \varepsilon \f$ of
- * the true one. In particular a distance below \f$ \varepsilon \f$ may be reported as any value
- * up to \f$ \varepsilon \f$ (\cgal's estimate starts from \f$ \varepsilon \f$), except that
- * faces found in both meshes with the same points are skipped, so that identical meshes give
- * exactly 0. The largest vertex distance comes from an AABB tree over the faces of `reference`,
- * with one closest-point query per vertex of `mesh`. Vertices of no face (isolated vertices) are
- * no part of the surfaces and are ignored, but their coordinates must be finite.
- *
- * The function does not rely on preconditions: an input it cannot measure is refused, with a
- * `Surface_deviation_status`, a sentence in `message` and every figure 0. It refuses a mesh
- * without face, a mesh whose halfedge structure is not valid (`CGAL::is_valid_polygon_mesh()`;
- * isolated vertices are allowed), a face that is not a triangle, a NaN or infinite coordinate,
- * coordinates so large that squared distances overflow `double`, a reference whose vertices are
- * all at one point, and a `relative_hausdorff_error_bound` that is not a positive finite number
- * (or whose product with the diagonal is not).
- *
- * In a build with \cgal's assertions on (without `NDEBUG` or `CGAL_NDEBUG`),
- * `bounded_error_Hausdorff_distance()` of \cgal 5.5 and 6.0 can fail one of its internal
- * assertions on valid meshes and throw `CGAL::Assertion_exception`; the function lets it pass, as
- * any \cgal failure. Release builds do not check these assertions.
+ * the true one, so a distance below \f$ \varepsilon \f$ may be reported as any value up to
+ * \f$ \varepsilon \f$, except that identical meshes give exactly 0. The largest vertex distance
+ * comes from an AABB tree over the faces of `reference`, with one closest-point query per vertex
+ * of `mesh`. Isolated vertices are no part of the surfaces and are ignored, but their coordinates
+ * must be finite. In a build with \cgal's assertions on, `bounded_error_Hausdorff_distance()` of
+ * \cgal 5.5 and 6.0 can throw `CGAL::Assertion_exception` on valid meshes; the function lets it
+ * pass. See \ref DevApproxSurfaceDeviation.
  *
  * \tparam TriangleMesh1 a model of `FaceListGraph`
  * \tparam TriangleMesh2 a model of `FaceListGraph`; its points must have the same type as those of

@@ -11,7 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/Developable_patches_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_lines.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/patch_ids.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_reports.h>
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY
@@ -48,12 +48,9 @@ namespace Polygon_mesh_processing {
  * the strain bound and the patch has inner vertices, it is refined as rigidly as possible (the
  * local-global ARAP of Liu et al. 2008, with cotangent weights clamped to [0.01, 100], up to 100
  * iterations), which spreads the misfit of the curvature left inside over all edges; the layout
- * that holds the bound (or, if neither does, the one with the smaller strain) is kept. (CGAL's
- * `ARAP_parameterizer_3` was measured first: its linear system could not be solved on many of the
- * larger patches of fandisk after `developable_approximation()`, whose thin triangles give
- * unclamped cotangent weights; the segmentation then needed 140 pieces and 25 s there, against 112
- * pieces and 1.7 s now.) A patch that is not a disk is laid
- * out and reported as such (`Developable_patch_report::is_disk`).
+ * that holds the bound (or, if neither does, the one with the smaller strain) is kept
+ * (\ref DevApproxPiecesHow). A patch that is not a disk is laid out and reported as such
+ * (`Developable_patch_report::is_disk`).
  *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
  * \tparam FacePatchMap a model of `ReadablePropertyMap` with
@@ -177,8 +174,8 @@ Developable_patches_result unfold_developable_patches(const TriangleMesh& tmesh,
   impl::Patch_input input;
   internal::Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
   impl::make_patch_input(tmesh, vpm, gt, faces_in_order, seams, input, descriptors);
-  impl::Patches_of_faces patches;
-  if(!impl::read_patch_ids(descriptors.faces, face_patch_map, patches, error))
+  internal::Developable_common::Patches_of_faces patches;
+  if(!internal::Developable_common::read_patch_ids(descriptors.faces, face_patch_map, patches, error))
   {
     internal::Developable_common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
     return result;

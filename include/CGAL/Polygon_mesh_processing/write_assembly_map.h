@@ -18,7 +18,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/patch_ids.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -41,26 +41,16 @@ namespace Polygon_mesh_processing {
  * `Assembly_map_result::piece_numbers` lists them by patch id): an assembly map, which shows
  * where each cut piece goes on the model.
  *
- * The page (in millimetres, about 430 mm wide) holds eight orthographic views, titled, in two rows:
- * front (seen from \f$ -y \f$), right (\f$ +x \f$), top (\f$ +z \f$) and an oblique view from the
- * \f$ (+x, -y, +z) \f$ corner; then back, left, bottom and an oblique view from the opposite
- * corner, so that every side of the model is seen (\f$ z \f$ is taken as up). The six axis views
- * share one scale, the two oblique views another. In each view:
- * - the faces are filled with a colour per piece (no two pieces share a fill anywhere on the
- *   page), lit by their normal so that the shape reads; faces seen from behind (the inside of an
- *   open surface) are darker;
- * - hidden faces are removed: the faces are drawn farthest first in an order that is exact for
- *   every pair of faces that overlap on the page (faces in a cyclic overlap are split by each
- *   other's planes); faces that a z-buffer sampled every 0.2 mm does not see are left out;
- * - the piece borders (the mesh's border, the edges between two patches, and the seams of
- *   `edge_is_constrained_map`) are drawn as dark lines, the outline of the model as thin grey
- *   lines, both hidden where a nearer face covers them;
- * - each piece's number is written on the largest part of the piece that the view shows, as near
- *   as it fits to that part's centroid, clear of the other numbers, at least 3.2 mm high (larger
- *   on larger parts), if that part is large enough for it.
- *
- * A piece too small for its number on every view gets it once, beside the model on the view that
- * shows most of it, with a thin line to the piece, where the white around the model has room.
+ * The page (in millimetres, about 430 mm wide) holds eight orthographic views in two rows: front
+ * (seen from \f$ -y \f$), right (\f$ +x \f$), top (\f$ +z \f$) and an oblique view from the
+ * \f$ (+x, -y, +z) \f$ corner, then back, left, bottom and the opposite oblique view, so that every
+ * side of the model is seen (\f$ z \f$ is taken as up). In each view the faces are filled with a
+ * colour per piece, lit by their normal; hidden faces are removed exactly; the piece borders (the
+ * mesh's border, the edges between two patches and the seams of `edge_is_constrained_map`) are
+ * drawn as dark lines; and each piece's number is written on the largest part of the piece that
+ * the view shows, at least 3.2 mm high, clear of the other numbers. A piece too small for its
+ * number on every view gets it once beside the model, with a thin line to the piece. See
+ * \ref DevApproxAssemblyMap.
  *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
  * \tparam FacePatchMap a model of `ReadablePropertyMap` with
@@ -153,9 +143,9 @@ Assembly_map_result write_assembly_map(const std::string& filename, const Triang
   impl::Assembly_map_input input;
   common::Mesh_descriptors<TriangleMesh> descriptors;
   common::index_triangle_mesh(tmesh, vpm, gt, faces_in_order, input.mesh, descriptors);
-  internal::Developable_patches::Patches_of_faces patches;
+  common::Patches_of_faces patches;
   std::string error;
-  if(!internal::Developable_patches::read_patch_ids(descriptors.faces, face_patch_map, patches, error))
+  if(!common::read_patch_ids(descriptors.faces, face_patch_map, patches, error))
   {
     common::refuse(result, Assembly_map_status::INVALID_PARAMETER, error);
     return result;

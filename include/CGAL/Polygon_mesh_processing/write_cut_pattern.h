@@ -40,19 +40,13 @@ namespace Polygon_mesh_processing {
  *
  * SVG files are in millimetres whatever the pattern's unit (one unit of the view box is a
  * millimetre); DXF files are in the pattern's unit, which their `$INSUNITS` names.
- * A PDF file (written with cairo) is made to be printed at 100 %: either one page per sheet, of
- * the sheet's size (for plotters and large-format printers; a sheet side may be at most 5080 mm,
- * the largest page PDF readers open), or, with `pdf_page` `A4` or `LETTER`, each sheet cut into
- * tiles of that paper, in the orientation that needs fewer tiles. A tile shows its part of the
- * sheet inside a 12 mm margin; neighbouring tiles overlap by 10 mm and carry the same
- * registration marks (a circle and a cross) in the overlap, so that laid one on the other the
- * marks coincide. Crop marks show the corners of each tile's part and where the neighbour's
- * begins; the top margin names the tile (sheet, row and column, counted from the sheet's top
- * left), and the bottom margin has a 50 mm bar to check the print's scale. The layers are drawn in
- * the order and colours above and told apart by line style, since PDF pages keep no layers here:
- * `CUT` solid red, `FOLD` dashed blue, `MOUNTAIN` dash-dot brown, `VALLEY` dashed green, `SHEET`
- * grey, the labels as text (searchable, at their cap height); lines have fixed widths on paper
- * (0.2 mm for a cut) and the pieces are not filled.
+ * A PDF file (written with cairo) is made to be printed at 100 %: one page per sheet, of the
+ * sheet's size (a sheet side may be at most 5080 mm, the largest page PDF readers open), or, with
+ * `pdf_page` `A4` or `LETTER`, each sheet cut into overlapping tiles of that paper, with
+ * registration marks to lay them one on the other, crop marks and a 50 mm bar to check the scale.
+ * PDF pages keep no layers here: the layers are told apart by line style and colour, the labels
+ * are searchable text, and lines have fixed widths on paper (0.2 mm for a cut). See
+ * \ref DevApproxCutPatterns.
  *
  * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
  *
@@ -85,7 +79,7 @@ namespace Polygon_mesh_processing {
  * piece on a sheet beyond them, a cut line or outline of fewer than 3 points, a non-finite
  * coordinate or text height), a PDF page per sheet larger than 5080 mm or tiles that would take
  * more than 10000 pages (all `INVALID_PARAMETER`), DXF without dxflib or PDF without cairo
- * (`FORMAT_UNAVAILABLE`, the message names the Debian package), or a file that cannot be written
+ * (`FORMAT_UNAVAILABLE`, the message says what is missing), or a file that cannot be written
  * (`WRITE_FAILED`). The file is written under a temporary name and renamed over `filename` when
  * complete (an existing file is replaced), so that no partial file is left.
  *

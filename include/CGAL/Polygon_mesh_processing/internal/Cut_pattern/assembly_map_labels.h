@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Where each piece's number goes on a view: read from the view's z-buffer (assembly_map_visibility.h),
+// Where each piece's number goes on a view: read from the view's z-buffer (Developable_common/view_raster.h),
 // which says which piece is seen at each sample. A piece may be seen in several parts (an arm in
 // front of it); its number goes on the largest, as near as it fits to that part's centroid (the
 // visible centroid), and only if the part is large enough to hold it at the smallest readable
@@ -16,7 +16,7 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_LABELS_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_LABELS_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_visibility.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/view_raster.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +30,10 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
 namespace Cut_pattern {
+
+using Developable_common::Index;
+using Developable_common::no_index;
+using Developable_common::View_raster;
 
 struct Map_label
 {

@@ -13,7 +13,7 @@
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_LEADERS_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_labels.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_visibility.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/view_raster.h>
 
 #include <CGAL/number_type_config.h>
 
@@ -26,6 +26,8 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
 namespace Cut_pattern {
+
+using Developable_common::View_raster;
 
 // Whether the segment from (u0, v0) to (u1, v1) meets the box of `label` (sampled every 0.2 mm).
 inline bool segment_meets_box(double u0, double v0, double u1, double v1, const Map_label& label)

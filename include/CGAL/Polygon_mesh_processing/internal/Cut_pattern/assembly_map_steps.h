@@ -4,8 +4,8 @@
 // The steps of write_assembly_map() that do not depend on the user's types (the compiled library
 // holds them; a header-only translation unit has them inline): from the indexed mesh, its patch
 // ids and its seams to the file. Per view: the faces projected on the page, the z-buffer that
-// says what is seen (assembly_map_visibility.h), the seen faces in an exact drawing order
-// (assembly_map_depth_order.h), lit and coloured per piece (assembly_map_colours.h), the piece
+// says what is seen (Developable_common/view_raster.h), the seen faces in an exact drawing order
+// (Developable_common/depth_order.h), lit and coloured per piece (assembly_map_colours.h), the piece
 // numbers (assembly_order.h, as the cut pattern numbers them) placed (assembly_map_labels.h); then the numbers of the pieces too small for them on
 // every view are placed beside the model (assembly_map_leaders.h), and the page is written
 // (assembly_map_svg.h).
@@ -15,14 +15,14 @@
 
 #include <CGAL/Polygon_mesh_processing/Assembly_map_result.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_colours.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_depth_order.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/depth_order.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_labels.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_leaders.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_svg.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_views.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_order.h>
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_visibility.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/view_raster.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 
@@ -40,6 +40,13 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
 namespace Cut_pattern {
+
+using Developable_common::back_to_front;
+using Developable_common::Drawn_polygon;
+using Developable_common::faces_to_draw;
+using Developable_common::Page_triangle;
+using Developable_common::rasterize;
+using Developable_common::View_raster;
 
 // The flags of the sides of every face that do not depend on the view: a piece border where the
 // mesh ends, the patch changes, or a seam runs.
@@ -64,10 +71,10 @@ inline std::vector<std::array<unsigned char, 3> > piece_border_flags(const Assem
 inline void colour_and_group(const std::vector<Page_triangle>& triangles, const std::vector<Index>& patch_of,
                              Piece_colours& colours, Drawn_view& view)
 {
-  std::vector<Map_polygon> polygons;
+  std::vector<Drawn_polygon> polygons;
   polygons.swap(view.polygons);
   std::vector<std::uint32_t> fills;
-  for(const Map_polygon& p : polygons)
+  for(const Drawn_polygon& p : polygons)
   {
     const Page_triangle& t = triangles[p.face];
     const double shade = std::round(64 * face_shade((t[1] - t[0]).cross(t[2] - t[0]))) / 64;

@@ -18,10 +18,11 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_SVG_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_SVG_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_depth_order.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/depth_order.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_labels.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_views.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/file_commit.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/svg_text.h>
 
 #include <algorithm>
 #include <cmath>
@@ -36,50 +37,21 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Cut_pattern {
 
+using Developable_common::Drawn_polygon;
+
 // The flags of a side of a drawn polygon.
 constexpr unsigned char piece_border_side = 1, outline_side = 2;
 
 struct Drawn_view
 {
   View_frame frame;
-  std::vector<Map_polygon> polygons;  // in drawing order
+  std::vector<Drawn_polygon> polygons;  // in drawing order
   std::vector<std::uint32_t> fills;   // per polygon, 0xRRGGBB
   std::vector<std::size_t> patches;   // per polygon
   std::vector<Map_label> labels;
 };
 
-class Svg_text
-{
-public:
-  Svg_text& operator<<(const std::string& s)
-  {
-    text += s;
-    return *this;
-  }
-  Svg_text& operator<<(const char* s)
-  {
-    text += s;
-    return *this;
-  }
-  // A coordinate, to 0.01 mm; false in `finite` once one is not finite.
-  Svg_text& number(double x)
-  {
-    finite = finite && std::isfinite(x);
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%.2f", x);
-    text += buffer;
-    return *this;
-  }
-  Svg_text& colour(std::uint32_t c)
-  {
-    char buffer[8];
-    std::snprintf(buffer, sizeof(buffer), "#%06x", unsigned(c & 0xffffff));
-    text += buffer;
-    return *this;
-  }
-  std::string text;
-  bool finite = true;
-};
+using Developable_common::Svg_text;
 
 // The sides of the polygons [first, end) of `view` whose flags have `bit`, as one path of
 // separate segments (nothing if none).
@@ -89,7 +61,7 @@ inline void write_sides(Svg_text& svg, const Drawn_view& view, std::size_t first
   bool any = false;
   for(std::size_t k = first; k < end; ++k)
   {
-    const Map_polygon& p = view.polygons[k];
+    const Drawn_polygon& p = view.polygons[k];
     for(std::size_t i = 0; i < p.corners.size(); ++i)
     {
       if(!(p.side[i] & bit))
@@ -116,7 +88,7 @@ inline void write_view(Svg_text& svg, const Drawn_view& view, std::size_t index,
   svg << "<text class=\"title\" x=\"";
   svg.number(f.left) << "\" y=\"";
   svg.number(f.top - 0.3 * page.title) << "\">" << f.view.name << "</text>\n";
-  auto has_lines = [](const Map_polygon& p) {
+  auto has_lines = [](const Drawn_polygon& p) {
     return std::any_of(p.side.begin(), p.side.end(), [](unsigned char flag) { return flag != 0; });
   };
   for(std::size_t k = 0; k < view.polygons.size();)
@@ -133,7 +105,7 @@ inline void write_view(Svg_text& svg, const Drawn_view& view, std::size_t index,
     svg.colour(view.fills[k]) << "\" d=\"";
     for(std::size_t j = k; j < end; ++j)
     {
-      const Map_polygon& p = view.polygons[j];
+      const Drawn_polygon& p = view.polygons[j];
       for(std::size_t i = 0; i < p.corners.size(); ++i)
       {
         svg << (i == 0 ? "M" : "L");

@@ -8,15 +8,14 @@
 // four. The six axis views share one scale, and so do the two oblique ones, so that sizes compare
 // between views.
 //
-// A view maps a mesh point to page coordinates (u, v, w): u to the right and v down, in
-// millimetres from the page's top-left corner (as SVG's), and w the depth along the viewing
-// direction, in millimetres too (larger is farther from the viewer).
+// A view maps a mesh point to page coordinates (Developable_common/orthographic_view.h).
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_VIEWS_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_VIEWS_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/orthographic_view.h>
+
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
@@ -31,28 +30,11 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Cut_pattern {
 
-struct Map_view
-{
-  std::string name;
-  Eigen::Vector3d direction; // from the viewer into the scene
-  Eigen::Vector3d right, up; // the page's right and up, in the mesh's frame
-  bool oblique = false;
-};
+using Developable_common::make_view;
+using Developable_common::Orthographic_view;
+using Developable_common::View_frame;
 
-// A view looking along `direction`, `up_hint` up on the page (projected), right-handed.
-inline Map_view make_view(const std::string& name, const Eigen::Vector3d& direction, const Eigen::Vector3d& up_hint,
-                          bool oblique)
-{
-  Map_view view;
-  view.name = name;
-  view.direction = direction.normalized();
-  view.right = view.direction.cross(up_hint).normalized();
-  view.up = view.right.cross(view.direction);
-  view.oblique = oblique;
-  return view;
-}
-
-inline std::vector<Map_view> standard_views()
+inline std::vector<Orthographic_view> standard_views()
 {
   const Eigen::Vector3d x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
   return { make_view("front (from -y)", y, z, false),   make_view("right (from +x)", -x, z, false),
@@ -60,23 +42,6 @@ inline std::vector<Map_view> standard_views()
            make_view("back (from +y)", -y, z, false),   make_view("left (from -x)", x, z, false),
            make_view("bottom (from -z)", z, -y, false), make_view("oblique (from -x +y -z)", x - y + z, z, true) };
 }
-
-// A view placed on the page: its drawing area (left, top, width, height in mm), the scale from
-// mesh units to mm, and the mesh point drawn at the centre of the area.
-struct View_frame
-{
-  Map_view view;
-  double left = 0, top = 0, width = 0, height = 0;
-  double scale = 1;
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-
-  Eigen::Vector3d to_page(const Eigen::Vector3d& p) const
-  {
-    const Eigen::Vector3d d = p - centre;
-    return Eigen::Vector3d(left + 0.5 * width + scale * view.right.dot(d), top + 0.5 * height - scale * view.up.dot(d),
-                           scale * view.direction.dot(d));
-  }
-};
 
 struct Page_layout
 {
@@ -88,7 +53,7 @@ struct Page_layout
 // Lays the views out on a page, fitted to the points of `points` flagged in `used` (the vertices
 // of faces): drawing areas 95 mm wide, as high as the axis views need (45 to 140 mm).
 inline Page_layout lay_out_page(const std::vector<Eigen::Vector3d>& points, const std::vector<char>& used,
-                                const std::vector<Map_view>& views)
+                                const std::vector<Orthographic_view>& views)
 {
   const std::size_t columns = 4;
   const double area_width = 95, gap = 8;

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Reads the flat pieces back from the mesh, through the pieces' own types: the patches of the
-// user's face patch map (Developable_patches/patch_ids.h), the outline of each
+// user's face patch map (Developable_common/patch_ids.h), the outline of each
 // (Developable_patches/patch_outline.h, as unfold_developable_patches() traces it), and along the
 // outline the user's flat position of each corner (the halfedge map filled by
 // unfold_developable_patches()), with, for each side, the mesh edge it comes from and the patch
@@ -18,7 +18,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_lines.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/patch_ids.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_outline.h>
 
@@ -77,9 +77,9 @@ bool extract_flat_pieces(const TriangleMesh& tmesh, const FacePatchMap& face_pat
   patches_impl::Patch_input input;
   Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
   patches_impl::make_patch_input(tmesh, vpm, gt, faces_in_order, seams, input, descriptors);
-  patches_impl::Patches_of_faces patches;
+  Developable_common::Patches_of_faces patches;
   std::string error;
-  if(!patches_impl::read_patch_ids(descriptors.faces, face_patch_map, patches, error))
+  if(!Developable_common::read_patch_ids(descriptors.faces, face_patch_map, patches, error))
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER, error);
 
   const std::vector<double> fold_angles =

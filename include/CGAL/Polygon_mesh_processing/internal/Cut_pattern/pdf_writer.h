@@ -28,6 +28,7 @@
 
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/cut_pattern_data.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/pdf_pages.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/cairo_document.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/file_commit.h>
 
 #include <CGAL/number_type_config.h>
@@ -278,37 +279,6 @@ inline void draw_tile_marks(cairo_t* cr, const Pdf_pages& pages, std::size_t she
 #endif
 }
 
-// Collects the bytes cairo writes. Called from C: an exception must not pass.
-inline cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length)
-{
-  try
-  {
-    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-    return CAIRO_STATUS_SUCCESS;
-  }
-  catch(...)
-  {
-    return CAIRO_STATUS_WRITE_ERROR;
-  }
-}
-
-// The surface and its context, destroyed on every path out.
-struct Cairo_document
-{
-  cairo_surface_t* surface = nullptr;
-  cairo_t* cr = nullptr;
-  Cairo_document() = default;
-  Cairo_document(const Cairo_document&) = delete;
-  Cairo_document& operator=(const Cairo_document&) = delete;
-  ~Cairo_document()
-  {
-    if(cr != nullptr)
-      cairo_destroy(cr);
-    if(surface != nullptr)
-      cairo_surface_destroy(surface);
-  }
-};
-
 } // namespace pdf_writer_impl
 
 // Writes `pattern` on `pages` (make_pdf_pages()) to `filename`. Returns false with `error` set,
@@ -317,6 +287,8 @@ inline bool write_pattern_pdf(const Pattern& pattern, const Pdf_pages& pages, co
                               std::string& error)
 {
   using namespace pdf_writer_impl;
+  using Developable_common::append_bytes;
+  using Developable_common::Cairo_document;
   std::vector<Extent> extents(pattern.pieces.size());
   for(std::size_t k = 0; k < pattern.pieces.size(); ++k)
     if(!piece_extent(pattern.pieces[k], extents[k]))

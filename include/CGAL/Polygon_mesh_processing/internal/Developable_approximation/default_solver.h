@@ -30,9 +30,9 @@ namespace Developable_approximation {
 // The fill-reducing ordering of the default solver. The system (L + lambda_fair L^T L + ...)
 // couples each vertex with its two rings. On it, METIS's nested dissection leaves 28 to 35 % fewer
 // non-zeros in the factor than minimum degree and factors about twice as fast (the manual's
-// Performance section gives the figures of the benchmark developable_approximation_setup); the
-// back-substitutions of every iteration read fewer entries too. Only the order of the eliminations changes: the solution is the same up to
-// rounding. METIS is deterministic (its default seed), so results do not depend on the run or the
+// Implementation History, DevApproxHistorySolver, gives the figures of the benchmark
+// developable_approximation_setup); the back-substitutions of every iteration read fewer entries
+// too. Only the order of the eliminations changes: the solution is the same up to rounding. METIS is deterministic (its default seed), so results do not depend on the run or the
 // thread count. Minimum degree serves tiny systems and any METIS error.
 template <typename StorageIndex>
 class Fill_reducing_ordering

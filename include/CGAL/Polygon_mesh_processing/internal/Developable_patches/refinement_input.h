@@ -13,7 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/fold_lines.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_ids.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/patch_ids.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/patch_input.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/refinement_settings.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_patches/sharp_edge_seams.h>
@@ -39,7 +39,7 @@ struct Refinement_input
 {
   Patch_input input;
   Developable_common::Mesh_descriptors<TriangleMesh> descriptors;
-  Patches_of_faces patches;
+  Developable_common::Patches_of_faces patches;
   std::vector<Eigen::Vector3d> reference; // per vertex
   std::vector<char> is_fixed;             // per vertex
   Refinement_settings settings;
@@ -101,7 +101,7 @@ bool read_refinement_input(const TriangleMesh& tmesh, const FacePatchMap& face_p
     sharp_angle = folds->allowed ? 0. : crease_seam_angle(sharp_angle, *folds);
   make_patch_input(tmesh, vpm, gt, faces_in_order, user_seams, in.input, in.descriptors);
   add_sharp_edge_seams(tmesh, vpm, gt, sharp_angle, in.descriptors, in.input);
-  if(!read_patch_ids(in.descriptors.faces, face_patch_map, in.patches, error))
+  if(!Developable_common::read_patch_ids(in.descriptors.faces, face_patch_map, in.patches, error))
     return common::refuse(result, Developable_patches_status::INVALID_PARAMETER, error);
 
   // The reference positions, and the constrained vertices, in the order of the flat copy.

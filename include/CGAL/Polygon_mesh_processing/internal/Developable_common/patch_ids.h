@@ -2,11 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The patches a user's face patch map describes (the one segment_developable_patches() fills),
-// read once for unfold_developable_patches() and write_cut_pattern(): the id of every face,
+// read once for the functions that take one (the pieces, the cut pattern, the assembly map, the
+// picture of a result): the id of every face,
 // checked to lie in [0, number of faces), and the faces of each patch.
 
-#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_IDS_H
-#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_IDS_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_PATCH_IDS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_PATCH_IDS_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
 
@@ -18,12 +19,12 @@
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Developable_patches {
+namespace Developable_common {
 
 struct Patches_of_faces
 {
-  std::vector<Developable_common::Index> patch_of;             // per face, in face-index order
-  std::vector<std::vector<Developable_common::Index> > faces;  // per patch id, in increasing order
+  std::vector<Index> patch_of;             // per face, in face-index order
+  std::vector<std::vector<Index> > faces;  // per patch id, in increasing order
 };
 
 // Reads the id of each face of `faces_in_order` from `face_patch_map`. Returns false, with
@@ -44,18 +45,18 @@ bool read_patch_ids(const FaceDescriptors& faces_in_order, const FacePatchMap& f
               ", which is not in [0, " + std::to_string(nf) + ") (the number of faces)";
       return false;
     }
-    patches.patch_of[f] = Developable_common::Index(id);
+    patches.patch_of[f] = Index(id);
     number_of_patches = (std::max)(number_of_patches, std::size_t(id) + 1);
   }
-  patches.faces.assign(number_of_patches, std::vector<Developable_common::Index>());
+  patches.faces.assign(number_of_patches, std::vector<Index>());
   for(std::size_t f = 0; f < nf; ++f)
-    patches.faces[patches.patch_of[f]].push_back(Developable_common::Index(f));
+    patches.faces[patches.patch_of[f]].push_back(Index(f));
   return true;
 }
 
-} // namespace Developable_patches
+} // namespace Developable_common
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_PATCHES_PATCH_IDS_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_PATCH_IDS_H

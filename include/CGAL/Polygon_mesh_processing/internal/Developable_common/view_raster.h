@@ -1,22 +1,23 @@
 // Copyright (c) 2026 The Developable_approximation authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// What a view of an assembly map sees: a z-buffer of face ids over the view's drawing area, at
-// a fine sampling (0.2 mm on the page). It decides two things:
+// What an orthographic view of a mesh sees: a z-buffer of face ids over the view's drawing area,
+// at a fine sampling (0.2 mm on the page by default). For the package's pictures (the assembly
+// map, the picture of a result) it decides:
 // - which faces are drawn: a face no sample sees is left out of the drawing. That is approximate
 //   only below the sampling (a sliver of a face narrower than 0.2 mm may be lost, where what lies
 //   behind then shows), and it keeps hidden faces out of the file; so that small faces are not
 //   lost, a face that holds no sample is kept when nothing lies in front of its centroid or of a
-//   corner. The order in which the kept faces are drawn is exact (assembly_map_depth_order.h),
+//   corner. The order in which the kept faces are drawn is exact (depth_order.h),
 //   so that keeping a hidden face too many costs file size, never correctness;
-// - where each piece is seen, for its number (assembly_map_labels.h).
+// - for the assembly map, where each piece is seen, for its number (Cut_pattern/assembly_map_labels.h).
 //
 // All faces are rasterised, front- and back-facing alike: an open surface shows its back.
 
-#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_VISIBILITY_H
-#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_VISIBILITY_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_VIEW_RASTER_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_VIEW_RASTER_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_views.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/orthographic_view.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
 
 #include <Eigen/Core>
@@ -31,10 +32,7 @@
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Cut_pattern {
-
-using Developable_common::Index;
-using Developable_common::no_index;
+namespace Developable_common {
 
 // A face in page coordinates (u, v, w) of one view.
 typedef std::array<Eigen::Vector3d, 3> Page_triangle;
@@ -160,9 +158,9 @@ inline std::vector<char> faces_to_draw(const std::vector<Page_triangle>& triangl
   return draw;
 }
 
-} // namespace Cut_pattern
+} // namespace Developable_common
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_VISIBILITY_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_VIEW_RASTER_H

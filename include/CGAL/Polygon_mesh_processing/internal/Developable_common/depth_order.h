@@ -20,10 +20,10 @@
 // only such a mesh makes) is drawn by the depth of the faces' centroids, not split, so that the
 // partition cannot blow up (it may have O(n^2) fragments).
 
-#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_DEPTH_ORDER_H
-#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_DEPTH_ORDER_H
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_DEPTH_ORDER_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_DEPTH_ORDER_H
 
-#include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_visibility.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_common/view_raster.h>
 
 #include <CGAL/Bbox_2.h>
 #include <CGAL/box_intersection_d.h>
@@ -41,11 +41,11 @@
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
-namespace Cut_pattern {
+namespace Developable_common {
 
 // A face, or a fragment of one, on the page, with per side (from corner i to i + 1) the flags of
 // the face's side it lies on (0 on a line along which the face was split).
-struct Map_polygon
+struct Drawn_polygon
 {
   Index face = 0;
   std::vector<Eigen::Vector3d> corners;
@@ -99,11 +99,11 @@ inline Polygon_on_page overlap_on_page(const Page_triangle& a, const Page_triang
 
 // Splits `polygon` by the plane n.x = c into its parts on the positive and negative sides; a side
 // on the plane goes to both.
-inline void split_by_plane(const Map_polygon& polygon, const Eigen::Vector3d& n, double c, double eps,
-                           Map_polygon& positive, Map_polygon& negative)
+inline void split_by_plane(const Drawn_polygon& polygon, const Eigen::Vector3d& n, double c, double eps,
+                           Drawn_polygon& positive, Drawn_polygon& negative)
 {
-  positive = Map_polygon();
-  negative = Map_polygon();
+  positive = Drawn_polygon();
+  negative = Drawn_polygon();
   positive.face = negative.face = polygon.face;
   const std::size_t size = polygon.corners.size();
   std::vector<double> s(size);
@@ -113,7 +113,7 @@ inline void split_by_plane(const Map_polygon& polygon, const Eigen::Vector3d& n,
     if(std::abs(s[i]) <= eps)
       s[i] = 0;
   }
-  auto push = [](Map_polygon& p, const Eigen::Vector3d& x, unsigned char flag) {
+  auto push = [](Drawn_polygon& p, const Eigen::Vector3d& x, unsigned char flag) {
     p.corners.push_back(x);
     p.side.push_back(flag);
   };
@@ -149,8 +149,8 @@ inline void split_by_plane(const Map_polygon& polygon, const Eigen::Vector3d& n,
 // faces' planes (`plane_of`: the normal and offset of each face's plane), traversed far side
 // first. The viewer looks along +w from w = -infinity.
 template <typename PlaneOf>
-void append_back_to_front(std::vector<Map_polygon> polygons, const PlaneOf& plane_of, double eps,
-                          std::vector<Map_polygon>& out, std::vector<char>& split)
+void append_back_to_front(std::vector<Drawn_polygon> polygons, const PlaneOf& plane_of, double eps,
+                          std::vector<Drawn_polygon>& out, std::vector<char>& split)
 {
   if(polygons.empty())
     return;
@@ -161,11 +161,11 @@ void append_back_to_front(std::vector<Map_polygon> polygons, const PlaneOf& plan
   }
   const std::pair<Eigen::Vector3d, double> plane = plane_of(polygons.front().face);
   const Eigen::Vector3d& n = plane.first;
-  std::vector<Map_polygon> positive, negative, on_plane;
+  std::vector<Drawn_polygon> positive, negative, on_plane;
   on_plane.push_back(std::move(polygons.front()));
   for(std::size_t i = 1; i < polygons.size(); ++i)
   {
-    Map_polygon pos, neg;
+    Drawn_polygon pos, neg;
     split_by_plane(polygons[i], n, plane.second, eps, pos, neg);
     if(pos.corners.empty() && neg.corners.empty())
       continue; // degenerate
@@ -189,10 +189,10 @@ void append_back_to_front(std::vector<Map_polygon> polygons, const PlaneOf& plan
       negative.push_back(std::move(polygons[i]));
   }
   // The viewer is on the positive side where n points toward it (n_w < 0).
-  std::vector<Map_polygon>& far = n[2] < 0 ? negative : positive;
-  std::vector<Map_polygon>& near = n[2] < 0 ? positive : negative;
+  std::vector<Drawn_polygon>& far = n[2] < 0 ? negative : positive;
+  std::vector<Drawn_polygon>& near = n[2] < 0 ? positive : negative;
   append_back_to_front(std::move(far), plane_of, eps, out, split);
-  for(Map_polygon& p : on_plane)
+  for(Drawn_polygon& p : on_plane)
     out.push_back(std::move(p));
   append_back_to_front(std::move(near), plane_of, eps, out, split);
 }
@@ -260,7 +260,7 @@ constexpr std::size_t largest_split_cycle = 256;
 
 // The faces `faces` of `triangles`, with the side flags `flags` of every face, as polygons in
 // drawing order (see above). `split` gets, per face of `triangles`, whether it was split.
-inline std::vector<Map_polygon> back_to_front(const std::vector<Page_triangle>& triangles, const std::vector<Index>& faces,
+inline std::vector<Drawn_polygon> back_to_front(const std::vector<Page_triangle>& triangles, const std::vector<Index>& faces,
                                               const std::vector<std::array<unsigned char, 3> >& flags,
                                               std::vector<char>& split)
 {
@@ -328,13 +328,13 @@ inline std::vector<Map_polygon> back_to_front(const std::vector<Page_triangle>& 
     return std::make_pair(normal, normal.dot(t[0]));
   };
   auto polygon_of = [&](Index f) {
-    Map_polygon p;
+    Drawn_polygon p;
     p.face = f;
     p.corners.assign(triangles[f].begin(), triangles[f].end());
     p.side.assign(flags[f].begin(), flags[f].end());
     return p;
   };
-  std::vector<Map_polygon> order;
+  std::vector<Drawn_polygon> order;
   order.reserve(n);
   for(const std::vector<Index>& component : components)
   {
@@ -344,7 +344,7 @@ inline std::vector<Map_polygon> back_to_front(const std::vector<Page_triangle>& 
       order.back().overlaps = related[component.front()] != 0;
       continue;
     }
-    std::vector<Map_polygon> cycle;
+    std::vector<Drawn_polygon> cycle;
     for(Index i : component)
       cycle.push_back(polygon_of(faces[i]));
     if(component.size() <= largest_split_cycle)
@@ -353,17 +353,17 @@ inline std::vector<Map_polygon> back_to_front(const std::vector<Page_triangle>& 
       continue;
     }
     // A huge cycle (a mesh that crosses itself): by centroid depth, farthest first.
-    auto depth = [](const Map_polygon& p) { return p.corners[0][2] + p.corners[1][2] + p.corners[2][2]; };
-    std::sort(cycle.begin(), cycle.end(), [&](const Map_polygon& a, const Map_polygon& b) { return depth(a) > depth(b); });
-    for(Map_polygon& p : cycle)
+    auto depth = [](const Drawn_polygon& p) { return p.corners[0][2] + p.corners[1][2] + p.corners[2][2]; };
+    std::sort(cycle.begin(), cycle.end(), [&](const Drawn_polygon& a, const Drawn_polygon& b) { return depth(a) > depth(b); });
+    for(Drawn_polygon& p : cycle)
       order.push_back(std::move(p));
   }
   return order;
 }
 
-} // namespace Cut_pattern
+} // namespace Developable_common
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
 
-#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_CUT_PATTERN_ASSEMBLY_MAP_DEPTH_ORDER_H
+#endif // CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABLE_COMMON_DEPTH_ORDER_H
