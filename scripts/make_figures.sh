@@ -2,7 +2,7 @@
 # Makes the figures of the manual and the README (doc/Developable_approximation/fig/*.png) from
 # real runs of the package's programs, so that they cannot drift from the code: builds the
 # command-line program in BUILD (configured by scripts/setup.sh if needed), then runs each figure
-# script of doc/Developable_approximation/fig/ with Debian's Python and matplotlib. About 6 minutes
+# script of doc/Developable_approximation/fig/ with Debian's Python and matplotlib. About 10 minutes
 # on a 2-core machine.
 # Usage: scripts/make_figures.sh [BUILD]   (default build; runs as root on Debian 12)
 set -euo pipefail
@@ -42,8 +42,13 @@ if [ -f "$bunny" ]; then
   made "$fig/gauss_image_bunny.png"
   $python "$fig/make_fidelity_figure.py" "$program" "$bunny" "$fig/fidelity_bunny.png"
   made "$fig/fidelity_bunny.png"
-  $python "$fig/make_performance_figure.py" "$program" "$shared/reference/timings.csv" "$fig/performance_bunny.png" \
-    "$shared/data/meshes/bunny_small.off" "$bunny" "$shared/data/meshes/bunny_high.off"
+  # The performance figure: from one run of the speed benchmark (6 minutes), which the manual's
+  # table of Performance quotes.
+  cmake --build "$build" -j2 --target developable_approximation_speed
+  speed=$(mktemp)
+  "$build/benchmark/Developable_approximation/developable_approximation_speed" --sequential | tee "$speed"
+  $python "$fig/make_performance_figure.py" "$speed" "$shared/reference/timings.csv" "$fig/performance_bunny.png"
+  rm "$speed"
   made "$fig/performance_bunny.png"
 else
   echo "Not remade: the figures on the Stanford bunny (they need $bunny)"

@@ -56,6 +56,10 @@ namespace Polygon_mesh_processing {
  * the seams are straightened wherever the patches next to them stay within the bounds. The result
  * is deterministic. See \ref DevApproxPiecesMerging.
  *
+ * \warning The merging costs several times the approximation that precedes it (2 to 31 times on
+ * the meshes of \ref DevApproxPerformanceOther), and it moves the vertices of `tmesh` (within
+ * `maximum_deviation` of their reference): keep a copy of the mesh if the unmerged result is needed.
+ *
  * \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
  * \tparam FacePatchMap a model of `ReadWritePropertyMap` with
  *         `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and an integer type as

@@ -52,9 +52,11 @@ namespace Polygon_mesh_processing {
  * \f$ \varepsilon \f$, except that identical meshes give exactly 0. The largest vertex distance
  * comes from an AABB tree over the faces of `reference`, with one closest-point query per vertex
  * of `mesh`. Isolated vertices are no part of the surfaces and are ignored, but their coordinates
- * must be finite. In a build with \cgal's assertions on, `bounded_error_Hausdorff_distance()` of
- * \cgal 5.5 and 6.0 can throw `CGAL::Assertion_exception` on valid meshes; the function lets it
- * pass. See \ref DevApproxSurfaceDeviation.
+ * must be finite. See \ref DevApproxSurfaceDeviation.
+ *
+ * \warning In a build with \cgal's assertions on (without `NDEBUG` or `CGAL_NDEBUG`),
+ * `bounded_error_Hausdorff_distance()` of \cgal 5.5 and 6.0 can throw `CGAL::Assertion_exception`
+ * on valid meshes; the function lets it pass. Release builds do not check these assertions.
  *
  * \tparam TriangleMesh1 a model of `FaceListGraph`
  * \tparam TriangleMesh2 a model of `FaceListGraph`; its points must have the same type as those of

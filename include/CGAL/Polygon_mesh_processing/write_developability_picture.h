@@ -81,6 +81,9 @@ void make_picture_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, con
  * `angle_defect_threshold`); each panel's title gives the share of its interior vertices that
  * are developable, as `angle_defect_statistics()` counts them. See \ref DevApproxMeasures.
  *
+ * \note A model made with \f$ z \f$ up (as in CAD) is drawn on its side; `write_assembly_map()`
+ * shows every side.
+ *
  * \tparam TriangleMesh a model of `FaceListGraph`
  * \tparam NamedParameters1 a sequence of \ref bgl_namedparameters "Named Parameters"
  * \tparam NamedParameters2 a sequence of \ref bgl_namedparameters "Named Parameters"
