@@ -170,10 +170,6 @@ if(DEVELOPABLE_APPROXIMATION_WITH_CAIRO)
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(cli_pattern_pdf PROPERTIES FIXTURES_SETUP cli_pattern_pdf_file PASS_REGULAR_EXPRESSION
                        "Pattern: [0-9]+ pieces on [0-9]+ sheet\\(s\\) of 60 x 40 cm \\([1-9][0-9]* PDF page\\(s\\)\\)[^\n]*\nWrote [^\n]*cli_pattern_pdf\\.off\nWrote [^\n]*cli_pattern\\.pdf\n")
-  if(DEVELOPABLE_APPROXIMATION_SANITIZE)
-    set_tests_properties(cli_pattern_pdf PROPERTIES ENVIRONMENT
-                         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt")
-  endif()
   find_program(DEVELOPABLE_APPROXIMATION_PDFINFO pdfinfo)
   add_test(NAME cli_pattern_pdf_is_a4 COMMAND ${DEVELOPABLE_APPROXIMATION_PDFINFO} cli_pattern.pdf
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
@@ -363,3 +359,12 @@ foreach(failure ${cli_failures})
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=${cli} -DARGS=${arguments} -DEXIT_CODE=${code}
                    -DOUTPUT=${test_output} ${message_check} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_failed_run.cmake")
 endforeach()
+
+# With the sanitizers, fontconfig's configuration (which cairo loads to draw the texts of a PDF
+# pattern or a PNG picture, and keeps until exit) is not a leak of the package's: every test of
+# the program may write one (the default run writes a PNG picture).
+if(DEVELOPABLE_APPROXIMATION_SANITIZE)
+  get_property(program_tests DIRECTORY PROPERTY TESTS)
+  set_property(TEST ${program_tests} APPEND PROPERTY ENVIRONMENT
+               "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0")
+endif()
