@@ -43,8 +43,9 @@
 # the CGAL packages whose headers the package's headers include: every `#include <CGAL/...>` of a
 # file under include/ that names a header not in this repository. A CGAL header is mapped to its
 # package by the installed CGAL itself where possible: every installed CGAL header names its
-# source file in a `$URL: https://github.com/CGAL/cgal/blob/<version>/<Package>/include/CGAL/...$`
-# line, and <Package> is the package (CGAL's per-package source layout). A header that is not
+# source file in a `$URL: ...` keyword line whose path ends in
+# `/blob/<version>/<Package>/include/CGAL/...`, and <Package> is the package (CGAL's per-package
+# source layout). A header that is not
 # installed (one of another CGAL version, included under #if) or has no such line is mapped by the
 # table CGAL_HEADER_PACKAGES below (header prefix=package, the longest prefix wins). A header that
 # neither knows is a difference: add it to the table. Only the direct includes count, not what

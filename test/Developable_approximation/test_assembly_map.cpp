@@ -18,6 +18,7 @@
 // Usage: test_assembly_map RSVG_CONVERT
 
 #include "developable_test_meshes.h"
+#include "developable_test_files.h"
 
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/write_assembly_map.h>
@@ -41,6 +42,8 @@
 
 namespace {
 
+using developable_test::file_exists;
+using developable_test::file_contents;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
@@ -175,8 +178,6 @@ bool renders(const std::string& file)
   in.read(signature, 8);
   return in && std::string(signature + 1, 3) == "PNG";
 }
-
-bool file_exists(const std::string& name) { return std::ifstream(name).good(); }
 
 // Every piece's fills are its own on the whole page.
 bool fills_are_per_piece(const std::vector<Read_view>& views, std::size_t& fills)
@@ -605,8 +606,7 @@ void test_refusals()
       shifted.point(vi) = Point(far * (0.5 + 0.5 * shifted.point(vi).x()), shifted.point(vi).y(), shifted.point(vi).z());
     const PMP::Assembly_map_result r =
       PMP::write_assembly_map("map_far.svg", shifted, shifted.add_property_map<Mesh::Face_index, int>("f:patch", 0).first);
-    std::ifstream in("map_far.svg");
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string text = file_contents("map_far.svg");
     DA_CHECK_MSG(bool(r) && text.find("nan") == std::string::npos && text.find("inf") == std::string::npos,
                  "a cube stretched to x in [" << far / 2 << ", " << far << "]: written, finite: " << r.message);
   }

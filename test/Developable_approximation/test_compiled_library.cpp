@@ -10,6 +10,7 @@
 // Usage: test_compiled_library OUTPUT_FILE
 
 #include "developable_test_meshes.h"
+#include "developable_test_files.h"
 
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
@@ -35,6 +36,7 @@ using namespace developable_test;
 
 namespace {
 
+using developable_test::file_contents;
 template <typename Points>
 void write_points(std::ostream& out, const std::string& name, const Points& points)
 {
@@ -42,12 +44,6 @@ void write_points(std::ostream& out, const std::string& name, const Points& poin
   for(const auto& p : points)
     out << p.x() << " " << p.y() << " " << p.z() << "\n";
   out << std::defaultfloat;
-}
-
-std::string file_contents(const std::string& file)
-{
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 void approximations(std::ostream& out)

@@ -16,6 +16,7 @@
 // Usage: test_cut_pattern PYTHON READ_DXF_SCRIPT READ_SVG_SCRIPT (PYTHON: Debian's, with ezdxf)
 
 #include "developable_test_meshes.h"
+#include "developable_test_files.h"
 #include "polygons_meet.h"
 
 #include <CGAL/Polygon_mesh_processing/merge_developable_patches.h>
@@ -42,6 +43,7 @@
 
 namespace {
 
+using developable_test::file_exists;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
@@ -106,8 +108,6 @@ std::vector<std::string> labels_of(const std::string& json)
       labels.push_back((*it)[1]);
   return labels;
 }
-
-bool file_exists(const std::string& name) { return std::ifstream(name).good(); }
 
 // Every piece number once, every seam code exactly twice.
 using developable_test::section;

@@ -16,6 +16,7 @@
 // Usage: test_cut_pattern_in_memory PYTHON READ_SVG_SCRIPT
 
 #include "developable_test_meshes.h"
+#include "developable_test_files.h"
 #include "polygons_meet.h"
 
 #include <CGAL/Polygon_mesh_processing/make_cut_pattern.h>
@@ -41,6 +42,7 @@
 
 namespace {
 
+using developable_test::file_exists;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
@@ -79,8 +81,6 @@ std::string file_bytes(const std::string& name)
   s << in.rdbuf();
   return s.str();
 }
-
-bool file_exists(const std::string& name) { return std::ifstream(name).good(); }
 
 // The pattern's parameters of these tests: cm, 40 x 30 mm sheets, a 1 mm allowance, 0.5 mm texts.
 auto pattern_parameters(const Pieces& p)

@@ -18,6 +18,7 @@
 // Usage: test_developability_picture RSVG_CONVERT
 
 #include "developable_test_meshes.h"
+#include "developable_test_files.h"
 
 #include <CGAL/Polygon_mesh_processing/write_developability_picture.h>
 
@@ -40,6 +41,8 @@
 
 namespace {
 
+using developable_test::file_exists;
+using developable_test::file_contents;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
@@ -124,14 +127,6 @@ std::vector<unsigned> panel_fills(const Read_picture& picture, int k, double are
 unsigned red(unsigned c) { return (c >> 16) & 0xff; }
 unsigned green(unsigned c) { return (c >> 8) & 0xff; }
 unsigned blue(unsigned c) { return c & 0xff; }
-
-bool file_exists(const std::string& file) { return std::ifstream(file).good(); }
-
-std::string bytes_of(const std::string& file)
-{
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 // ------------------------------------------------------------------------------------------------
 // The angle defect of every vertex, computed here: 2 pi minus the sum of the corner angles, by
@@ -309,9 +304,9 @@ void test_changes_with_the_mesh()
   const PMP::Developability_picture_result b = PMP::write_developability_picture("picture_same_b.svg", s, s);
   const PMP::Developability_picture_result other = PMP::write_developability_picture("picture_other.svg", s, blob);
   DA_CHECK(a && b && other);
-  const std::string bytes = bytes_of("picture_same_a.svg");
-  DA_CHECK(!bytes.empty() && bytes == bytes_of("picture_same_b.svg"));
-  DA_CHECK(bytes != bytes_of("picture_other.svg"));
+  const std::string bytes = file_contents("picture_same_a.svg");
+  DA_CHECK(!bytes.empty() && bytes == file_contents("picture_same_b.svg"));
+  DA_CHECK(bytes != file_contents("picture_other.svg"));
   const Read_picture picture = read_picture("picture_same_a.svg"), changed = read_picture("picture_other.svg");
   const double bottom = a.height - 8 - 18;
   DA_CHECK(!panel_fills(picture, 0, bottom).empty() && panel_fills(picture, 0, bottom) == panel_fills(picture, 1, bottom));
@@ -379,7 +374,7 @@ void test_pieces_panel()
   DA_CHECK(crease == 6 && mountain && valley);
   DA_CHECK(mountain.panels.size() == 3 && mountain.panels[2].number_of_fold_edges == crease);
   DA_CHECK(without.panels.size() == 3 && without.panels[2].number_of_fold_edges == 0);
-  const std::string m = bytes_of("picture_plane_mountain.svg"), v = bytes_of("picture_plane_valley.svg");
+  const std::string m = file_contents("picture_plane_mountain.svg"), v = file_contents("picture_plane_valley.svg");
   DA_CHECK(m.find("<path class=\"mountain\"") != std::string::npos && m.find("<path class=\"valley\"") == std::string::npos);
   DA_CHECK(v.find("<path class=\"valley\"") != std::string::npos && v.find("<path class=\"mountain\"") == std::string::npos);
 }
@@ -395,7 +390,7 @@ void test_extreme_coordinates()
   const PMP::Developability_picture_result a = PMP::write_developability_picture("picture_far.svg", far, far);
   const PMP::Developability_picture_result b = PMP::write_developability_picture("picture_point.svg", point, point);
   DA_CHECK_MSG(a && read_picture("picture_far.svg").ok, a.message);
-  DA_CHECK_MSG(b && bytes_of("picture_point.svg").find("nan") == std::string::npos, b.message);
+  DA_CHECK_MSG(b && file_contents("picture_point.svg").find("nan") == std::string::npos, b.message);
 }
 
 void test_refusals()

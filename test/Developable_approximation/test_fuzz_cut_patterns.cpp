@@ -16,6 +16,7 @@
 //   test_fuzz_cut_patterns [CASES [SEED]]     (ctest: 1500 cases, seed 20261219)
 
 #include "developable_test_meshes.h"
+#include "developable_test_files.h"
 #include "flat_pieces_checker.h"
 #include "hostile_meshes.h"
 #include "polygons_meet.h"
@@ -40,8 +41,7 @@ using namespace developable_test;
 
 namespace {
 
-bool file_exists(const std::string& name) { return std::ifstream(name).good(); }
-
+using developable_test::file_exists;
 std::string contents(const std::string& name)
 {
   std::ifstream in(name);

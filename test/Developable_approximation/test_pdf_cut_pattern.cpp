@@ -24,6 +24,7 @@
 #endif
 
 #include "developable_test_meshes.h"
+#include "developable_test_files.h"
 
 #include <CGAL/Polygon_mesh_processing/segment_developable_patches.h>
 #include <CGAL/Polygon_mesh_processing/unfold_developable_patches.h>
@@ -43,6 +44,8 @@
 
 namespace {
 
+using developable_test::file_exists;
+using developable_test::file_contents;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
@@ -73,19 +76,9 @@ Pieces cut(const developable_test::Soup& soup, double strain)
   return p;
 }
 
-bool file_exists(const std::string& name) { return std::ifstream(name).good(); }
-
 #ifdef CGAL_DEVELOPABLE_APPROXIMATION_WITH_CAIRO
 
 const double points_per_mm = 72 / 25.4;
-
-std::string read_file(const std::string& name)
-{
-  std::ifstream in(name, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The standard output of `command`, or "" if it fails.
 std::string output_of(const std::string& command, const std::string& file)
@@ -94,7 +87,7 @@ std::string output_of(const std::string& command, const std::string& file)
   std::remove(out.c_str());
   if(std::system((command + " > " + out).c_str()) != 0)
     return "";
-  return read_file(out);
+  return file_contents(out);
 }
 
 // The pages of `file` and the size of each, in points, as pdfinfo reads them.
@@ -170,7 +163,7 @@ Image render(const std::string& file, std::size_t page, double dpi)
                               std::to_string(page) + " -singlefile " + file + " " + stem;
   if(std::system(command.c_str()) != 0)
     return image;
-  std::istringstream ppm(read_file(stem + ".ppm"));
+  std::istringstream ppm(file_contents(stem + ".ppm"));
   std::string magic;
   int depth = 0;
   ppm >> magic >> image.width >> image.height >> depth;
@@ -433,7 +426,7 @@ void test_refusals()
   }
   const PMP::Cut_pattern_result r = PMP::write_cut_pattern("pdf_replaced.pdf", p.mesh, p.patch, p.uv,
                                                            PMP::parameters::pdf_page(PMP::Cut_pattern_pdf_page::LETTER));
-  DA_CHECK_MSG(bool(r) && read_file("pdf_replaced.pdf").compare(0, 5, "%PDF-") == 0 && !file_exists("pdf_replaced.pdf.part"),
+  DA_CHECK_MSG(bool(r) && file_contents("pdf_replaced.pdf").compare(0, 5, "%PDF-") == 0 && !file_exists("pdf_replaced.pdf.part"),
                "an existing file is replaced by the PDF: " + r.message);
 }
 

@@ -15,8 +15,6 @@
 #else
 #include <CGAL/Polygon_mesh_processing/internal/Developability_measures/picture_steps.h>
 #endif
-#include <CGAL/Polygon_mesh_processing/internal/Developable_common/angle_defect.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_common/indexed_triangle_mesh.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/mesh_checks.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/named_parameter_tags.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/outcome.h>
@@ -36,29 +34,6 @@
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
-
-namespace internal {
-namespace Developability_measures {
-
-// Indexes `tmesh` and measures the angle defects of its interior vertices.
-template <typename TriangleMesh, typename VertexPointMap, typename GeomTraits>
-void make_picture_mesh(const TriangleMesh& tmesh, const VertexPointMap& vpm, const GeomTraits& gt, Picture_mesh& out,
-                       Developable_common::Mesh_descriptors<TriangleMesh>& descriptors)
-{
-  std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> faces_in_order;
-  for(auto f : faces(tmesh))
-    faces_in_order.push_back(f);
-  Developable_common::index_triangle_mesh(tmesh, vpm, gt, faces_in_order, out.mesh, descriptors);
-  out.angle_defect.assign(out.mesh.points.size(), 0.);
-  out.interior.assign(out.mesh.points.size(), 0);
-  Developable_common::for_each_interior_angle_defect(tmesh, vpm, gt, [&](const auto&, std::size_t i, double defect) {
-    out.angle_defect[i] = defect;
-    out.interior[i] = 1;
-  });
-}
-
-} // namespace Developability_measures
-} // namespace internal
 
 /*!
  * \ingroup PkgDevelopableApproximationRefMeasures

@@ -21,7 +21,6 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/depth_order.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_labels.h>
 #include <CGAL/Polygon_mesh_processing/internal/Cut_pattern/assembly_map_views.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_common/file_commit.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/svg_text.h>
 
 #include <algorithm>
@@ -149,13 +148,7 @@ inline bool write_assembly_map_svg(const Page_layout& page, const std::vector<Dr
                                    std::size_t number_of_pieces, const std::string& filename, std::string& error)
 {
   Svg_text svg;
-  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"\n"
-      << "     width=\"";
-  svg.number(page.width) << "mm\" height=\"";
-  svg.number(page.height) << "mm\" viewBox=\"0 0 ";
-  svg.number(page.width) << " ";
-  svg.number(page.height) << "\">\n";
+  svg.begin_page(page.width, page.height, " xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"\n    ");
   svg << "<style>\n"
       << "path{stroke-width:0.1;stroke-linejoin:round}\n"
       << ".border{fill:none;stroke:#1a1a1a;stroke-width:0.35;stroke-linecap:round}\n"
@@ -178,13 +171,7 @@ inline bool write_assembly_map_svg(const Page_layout& page, const std::vector<Dr
                                << ", each numbered as on the cut pattern; thick lines: where pieces meet</text>\n";
   for(std::size_t k = 0; k < views.size(); ++k)
     write_view(svg, views[k], k, page);
-  svg << "</svg>\n";
-  if(!svg.finite)
-  {
-    error = "the assembly map has a coordinate that is not finite; nothing written to " + filename;
-    return false;
-  }
-  return Developable_common::commit_file(filename, svg.text, error);
+  return svg.end_page_and_commit(filename, "the assembly map", error);
 }
 
 } // namespace Cut_pattern

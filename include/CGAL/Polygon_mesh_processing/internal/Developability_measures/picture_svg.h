@@ -12,7 +12,6 @@
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_DEVELOPABILITY_MEASURES_PICTURE_SVG_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Developability_measures/picture_drawing.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_common/file_commit.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_common/svg_text.h>
 
 #include <cstddef>
@@ -45,18 +44,23 @@ inline void write_picture_lines(Developable_common::Svg_text& svg, const Picture
 inline bool write_picture_svg(const Picture_drawing& drawing, const std::string& filename, std::string& error)
 {
   Developable_common::Svg_text svg;
-  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"";
-  svg.number(drawing.width) << "mm\" height=\"";
-  svg.number(drawing.height) << "mm\" viewBox=\"0 0 ";
-  svg.number(drawing.width) << " ";
-  svg.number(drawing.height) << "\">\n<style>\n"
-                              << "path{stroke-width:0.1;stroke-linejoin:round}\n"
-                              << ".border{fill:none;stroke:#1a1a1a;stroke-width:0.35;stroke-linecap:round}\n"
-                              << ".outline{fill:none;stroke:#707070;stroke-width:0.18;stroke-linecap:round}\n"
-                              << ".mountain{fill:none;stroke:#a05000;stroke-width:0.3;stroke-dasharray:1.8,0.6,0.3,0.6}\n"
-                              << ".valley{fill:none;stroke:#008040;stroke-width:0.3;stroke-dasharray:1.2,0.6}\n"
-                              << "text{font-family:sans-serif;fill:#000000}\n"
-                              << "</style>\n<rect width=\"";
+  svg.begin_page(drawing.width, drawing.height);
+  // The lines' classes from their styles, which the PNG writer draws too.
+  svg << "<style>\npath{stroke-width:0.1;stroke-linejoin:round}\n";
+  for(Line_kind kind : all_line_kinds)
+  {
+    const Line_style style = line_style(kind);
+    svg << "." << style.css_class << "{fill:none;stroke:";
+    svg.colour(style.colour) << ";stroke-width:";
+    svg.number(style.width) << ";stroke-linecap:round";
+    for(std::size_t i = 0; i < style.dashes.size(); ++i)
+    {
+      svg << (i == 0 ? ";stroke-dasharray:" : ",");
+      svg.number(style.dashes[i]);
+    }
+    svg << "}\n";
+  }
+  svg << "text{font-family:sans-serif;fill:#000000}\n</style>\n<rect width=\"";
   svg.number(drawing.width) << "\" height=\"";
   svg.number(drawing.height) << "\" fill=\"#ffffff\"/>\n";
   for(std::size_t k = 0; k < drawing.polygons.size();)
@@ -92,13 +96,7 @@ inline bool write_picture_svg(const Picture_drawing& drawing, const std::string&
     svg.number(text.size) << "\"" << (text.centred ? " text-anchor=\"middle\"" : "")
                           << (text.bold ? " font-weight=\"bold\"" : "") << ">" << text.text << "</text>\n";
   }
-  svg << "</svg>\n";
-  if(!svg.finite)
-  {
-    error = "the picture has a coordinate that is not finite; nothing written to " + filename;
-    return false;
-  }
-  return Developable_common::commit_file(filename, svg.text, error);
+  return svg.end_page_and_commit(filename, "the picture", error);
 }
 
 } // namespace Developability_measures
