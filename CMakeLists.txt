@@ -164,6 +164,32 @@ install(FILES "${PROJECT_BINARY_DIR}/Developable_approximationConfig.cmake"
               "${PROJECT_BINARY_DIR}/Developable_approximationConfigVersion.cmake"
         DESTINATION "${DEVELOPABLE_APPROXIMATION_CONFIG_DIR}")
 
+# The Python module `developable` (python/): on by default at top level when pybind11 and the
+# Python headers are found (Debian: pybind11-dev, python3-dev); not with the sanitizers (the
+# interpreter that loads it is not instrumented).
+if(DEVELOPABLE_APPROXIMATION_TOP_LEVEL AND NOT DEVELOPABLE_APPROXIMATION_SANITIZE)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(DEVELOPABLE_APPROXIMATION_BUILD_PYTHON "Build the Python module developable (pybind11)" ${python_default})
+set(DEVELOPABLE_APPROXIMATION_WITH_PYTHON OFF)
+if(DEVELOPABLE_APPROXIMATION_BUILD_PYTHON)
+  find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+    set(DEVELOPABLE_APPROXIMATION_WITH_PYTHON ON)
+    message(STATUS "Developable_approximation: Python module for Python ${Python_VERSION} (pybind11 ${pybind11_VERSION})")
+  else()
+    message(STATUS "Developable_approximation: pybind11 or the Python headers not found (Debian: pybind11-dev, "
+                   "python3-dev), the Python module is not built.")
+  endif()
+endif()
+
 if(NOT (DEVELOPABLE_APPROXIMATION_BUILD_EXAMPLES OR DEVELOPABLE_APPROXIMATION_BUILD_TESTS OR
         DEVELOPABLE_APPROXIMATION_BUILD_BENCHMARKS))
   return()
@@ -190,6 +216,9 @@ if(DEVELOPABLE_APPROXIMATION_BUILD_EXAMPLES)
 endif()
 if(DEVELOPABLE_APPROXIMATION_BUILD_TESTS)
   add_subdirectory(test/Developable_approximation)
+  if(DEVELOPABLE_APPROXIMATION_WITH_PYTHON)
+    add_subdirectory(test/python)
+  endif()
 endif()
 if(DEVELOPABLE_APPROXIMATION_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Developable_approximation)
