@@ -102,11 +102,11 @@ void register_approximation(py::module_& m)
   const Settings defaults;
   m.def(
     "developable_approximation",
-    [](py::handle V, py::handle F, long long number_of_iterations, double minimum_cone_angle,
+    [](Array_like V, Array_like F, long long number_of_iterations, double minimum_cone_angle,
        double initial_cone_angle, double cone_angle_decay, double neighborhood_radius,
        std::optional<double> neighborhood_radius_in_edge_lengths, double weight_falloff, double position_weight,
        double fairing_weight, double convergence_threshold, double input_position_weight, double maximum_deviation,
-       py::handle vertex_is_constrained, py::object callback, long long number_of_threads) {
+       Optional_array_like vertex_is_constrained, Optional_callback callback, long long number_of_threads) {
       const Method method{ number_of_iterations, minimum_cone_angle, initial_cone_angle, cone_angle_decay,
                            neighborhood_radius, neighborhood_radius_in_edge_lengths, weight_falloff,
                            position_weight, fairing_weight, convergence_threshold, input_position_weight,

@@ -26,7 +26,7 @@ struct Mesh_from_arrays
   }
 };
 
-py::tuple angle_defects(py::handle V_object, py::handle F_object, double threshold)
+py::tuple angle_defects(Array_like V_object, Array_like F_object, double threshold)
 {
   const Mesh_from_arrays in(V_object, F_object, "V", "F");
   Real_array defects(std::vector<py::ssize_t>{ in.V.shape(0) });
@@ -46,7 +46,7 @@ py::tuple angle_defects(py::handle V_object, py::handle F_object, double thresho
   return py::make_tuple(defects, statistics);
 }
 
-PMP::Angle_defect_statistics angle_defect_statistics(py::handle V_object, py::handle F_object, double threshold)
+PMP::Angle_defect_statistics angle_defect_statistics(Array_like V_object, Array_like F_object, double threshold)
 {
   const Mesh_from_arrays in(V_object, F_object, "V", "F");
   PMP::Angle_defect_statistics statistics;
@@ -60,8 +60,8 @@ PMP::Angle_defect_statistics angle_defect_statistics(py::handle V_object, py::ha
   return statistics;
 }
 
-PMP::Surface_deviation surface_deviation(py::handle V_reference, py::handle F_reference, py::handle V_object,
-                                         py::handle F_object, double bound)
+PMP::Surface_deviation surface_deviation(Array_like V_reference, Array_like F_reference, Array_like V_object,
+                                         Array_like F_object, double bound)
 {
   const Mesh_from_arrays reference(V_reference, F_reference, "V_reference", "F_reference");
   const Mesh_from_arrays in(V_object, F_object, "V", "F");

@@ -102,14 +102,16 @@ void register_pattern(py::module_& m)
   using namespace pybind11::literals;
   m.def(
     "write_cut_pattern",
-    [](const std::string& filename, py::handle V, py::handle F, py::handle face_patch, py::handle uv,
-       py::handle seam_edges, double length_unit_in_millimeters, double sheet_width, double sheet_height,
+    [](Path_like filename, Array_like V, Array_like F, Array_like face_patch, Array_like uv,
+       Optional_array_like seam_edges, double length_unit_in_millimeters, double sheet_width, double sheet_height,
        double seam_allowance, double glue_tab_width, std::optional<double> piece_spacing,
        std::optional<double> sheet_margin, std::optional<double> minimum_text_height,
        std::optional<double> cut_line_tolerance, double maximum_edge_strain, double fold_angle,
        const std::string& pdf_page) {
       const Derived_sizes sizes{ piece_spacing, sheet_margin, minimum_text_height, cut_line_tolerance };
-      return write(filename, V, F, face_patch, uv, seam_edges, length_unit_in_millimeters, sheet_width, sheet_height,
+      // A str, bytes or an os.PathLike (pathlib.Path).
+      const std::string name = py::str(py::module_::import("os").attr("fsdecode")(filename));
+      return write(name, V, F, face_patch, uv, seam_edges, length_unit_in_millimeters, sheet_width, sheet_height,
                    seam_allowance, glue_tab_width, sizes, maximum_edge_strain, fold_angle, pdf_page);
     },
     "filename"_a, "V"_a, "F"_a, "face_patch"_a, "uv"_a, py::kw_only(), "seam_edges"_a = py::none(),
@@ -118,7 +120,7 @@ void register_pattern(py::module_& m)
     "minimum_text_height"_a = py::none(), "cut_line_tolerance"_a = py::none(), "maximum_edge_strain"_a = 0.005,
     "fold_angle"_a = 30., "pdf_page"_a = "sheet",
     R"(Writes the flat pieces (face_patch, uv as unfold_developable_patches() gives them) as a cut
-pattern, SVG, DXF or PDF by the file's extension (CGAL::Polygon_mesh_processing::write_cut_pattern()):
+pattern to filename (a str or a pathlib.Path), SVG, DXF or PDF by its extension (CGAL::Polygon_mesh_processing::write_cut_pattern()):
 numbered pieces, seam marks, fold lines, nested on sheets of sheet_width x sheet_height (mesh
 units; 0 x 0: one sheet that holds all). The sizes are in mesh units; length_unit_in_millimeters
 says how long a mesh unit is. Defaults when None: piece_spacing 0.5 % of the sheet's shorter side,

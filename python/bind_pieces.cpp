@@ -99,7 +99,7 @@ struct Piece_mesh
   }
 };
 
-Patches segment(py::handle V, py::handle F, py::handle seam_edges, double maximum_edge_strain,
+Patches segment(Array_like V, Array_like F, Optional_array_like seam_edges, double maximum_edge_strain,
                 std::optional<double> sharp_edge_angle, bool allow_folds, double fold_angle)
 {
   Piece_mesh in(V, F, seam_edges);
@@ -120,7 +120,7 @@ Patches segment(py::handle V, py::handle F, py::handle seam_edges, double maximu
   return in.patches(result);
 }
 
-Patches unfold(py::handle V, py::handle F, py::handle face_patch, py::handle seam_edges, double maximum_edge_strain,
+Patches unfold(Array_like V, Array_like F, Array_like face_patch, Optional_array_like seam_edges, double maximum_edge_strain,
                double fold_angle)
 {
   Piece_mesh in(V, F, seam_edges);
@@ -161,9 +161,9 @@ Real_array reference_rows(py::handle reference_points, const Piece_mesh& in)
   return reference_points.is_none() ? in.V : real_array(reference_points, "reference_points", 3, in.V.shape(0));
 }
 
-py::tuple refine(py::handle V, py::handle F, py::handle face_patch, py::handle reference_points,
+py::tuple refine(Array_like V, Array_like F, Array_like face_patch, Optional_array_like reference_points,
                  double maximum_angle_defect, std::optional<double> maximum_deviation, long long number_of_iterations,
-                 py::handle vertex_is_constrained, py::handle seam_edges, std::optional<double> sharp_edge_angle)
+                 Optional_array_like vertex_is_constrained, Optional_array_like seam_edges, std::optional<double> sharp_edge_angle)
 {
   Piece_mesh in(V, F, seam_edges);
   const Index_array patches = patch_array(face_patch, in.arrays.number_of_faces);
@@ -194,9 +194,9 @@ py::tuple refine(py::handle V, py::handle F, py::handle face_patch, py::handle r
   return py::make_tuple(points_array(in.mesh), result);
 }
 
-py::tuple merge(py::handle V, py::handle F, py::handle face_patch, py::handle reference_points,
+py::tuple merge(Array_like V, Array_like F, Array_like face_patch, Optional_array_like reference_points,
                 double maximum_edge_strain, double maximum_angle_defect, std::optional<double> maximum_deviation,
-                long long number_of_iterations, py::handle vertex_is_constrained, py::handle seam_edges,
+                long long number_of_iterations, Optional_array_like vertex_is_constrained, Optional_array_like seam_edges,
                 std::optional<double> sharp_edge_angle, bool allow_folds, double fold_angle,
                 std::optional<long long> target_number_of_patches)
 {

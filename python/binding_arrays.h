@@ -38,6 +38,32 @@ typedef Mesh::Face_index Face;
 typedef Mesh::Edge_index Edge;
 typedef Mesh::Halfedge_index Halfedge;
 
+// The arguments read as arrays: any object (checked and converted by the functions below), named
+// as NumPy's typing names them in the signatures help() shows.
+class Array_like : public py::object
+{
+public:
+  PYBIND11_OBJECT_DEFAULT(Array_like, py::object, [](PyObject*) { return 1; })
+};
+class Optional_array_like : public py::object
+{
+public:
+  PYBIND11_OBJECT_DEFAULT(Optional_array_like, py::object, [](PyObject*) { return 1; })
+};
+
+// A file name: a str, bytes or an os.PathLike, read with os.fsdecode().
+class Path_like : public py::object
+{
+public:
+  PYBIND11_OBJECT_DEFAULT(Path_like, py::object, [](PyObject*) { return 1; })
+};
+// The progress callback: a callable or None.
+class Optional_callback : public py::object
+{
+public:
+  PYBIND11_OBJECT_DEFAULT(Optional_callback, py::object, [](PyObject*) { return 1; })
+};
+
 typedef py::array_t<double, py::array::c_style | py::array::forcecast> Real_array;
 typedef py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> Index_array;
 
@@ -109,5 +135,30 @@ private:
 };
 
 } // namespace developable_python
+
+namespace pybind11 {
+namespace detail {
+template <>
+struct handle_type_name<developable_python::Array_like>
+{
+  static constexpr auto name = const_name("numpy.typing.ArrayLike");
+};
+template <>
+struct handle_type_name<developable_python::Optional_array_like>
+{
+  static constexpr auto name = const_name("Optional[numpy.typing.ArrayLike]");
+};
+template <>
+struct handle_type_name<developable_python::Path_like>
+{
+  static constexpr auto name = const_name("os.PathLike");
+};
+template <>
+struct handle_type_name<developable_python::Optional_callback>
+{
+  static constexpr auto name = const_name("Optional[Callable[[Developable_approximation_iteration], Optional[bool]]]");
+};
+} // namespace detail
+} // namespace pybind11
 
 #endif // DEVELOPABLE_PYTHON_BINDING_ARRAYS_H
