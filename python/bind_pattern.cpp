@@ -13,11 +13,6 @@ namespace developable_python {
 
 namespace {
 
-template <typename NP, typename Add, typename Call>
-auto with_optional(const NP& np, const std::optional<double>& value, Add add, Call call)
-{
-  return value ? call(add(np, *value)) : call(np);
-}
 
 // The sizes whose defaults derive from others (the spacing from the sheet, the margin from the
 // spacing, the text height and the tolerance from the unit).

@@ -16,13 +16,6 @@ namespace developable_python {
 
 namespace {
 
-// `call(np)`, with `add(np, value)` instead if the optional value is given: a named parameter
-// whose absence means something (a derived default, or "no bound") is passed only when given.
-template <typename NP, typename Add, typename Call>
-auto with_optional(const NP& np, const std::optional<double>& value, Add add, Call call)
-{
-  return value ? call(add(np, *value)) : call(np);
-}
 const auto add_sharp_edge_angle = [](const auto& np, double v) { return np.sharp_edge_angle(v); };
 const auto add_maximum_deviation = [](const auto& np, double v) { return np.maximum_deviation(v); };
 const auto add_target = [](const auto& np, double v) { return np.target_number_of_patches(v); };
@@ -38,6 +31,8 @@ struct Piece_mesh
   Mesh::Property_map<Face, int> patch;
   Mesh::Property_map<Edge, bool> seam, user_seam;
   Mesh::Property_map<Edge, double> fold;
+  Mesh::Property_map<Vertex, Point_3> reference; // for the refinement and the merging
+  Mesh::Property_map<Vertex, bool> fixed;
 
   Piece_mesh(py::handle V_object, py::handle F_object, py::handle seam_edges)
     : V(real_array(V_object, "V", 3)), F(index_array(F_object, "F", 3)), arrays(mesh_arrays(V, F)),
@@ -55,6 +50,14 @@ struct Piece_mesh
     fold = mesh.add_property_map<Edge, double>("e:developable_python_fold", 0.).first;
     for(const Edge e : edges_of(mesh, user_seam_rows, "seam_edges"))
       user_seam[e] = true;
+  }
+  void add_reference_and_fixed_vertices(const Real_array& reference_points, const std::vector<char>& is_fixed)
+  {
+    reference = mesh.add_property_map<Vertex, Point_3>("v:developable_python_reference").first;
+    copy_points(reference_points, mesh, reference);
+    fixed = mesh.add_property_map<Vertex, bool>("v:developable_python_fixed", false).first;
+    for(const Vertex v : mesh.vertices())
+      fixed[v] = is_fixed[v.idx()] != 0;
   }
   void set_patches(const Index_array& face_patch)
   {
@@ -174,15 +177,11 @@ py::tuple refine(Array_like V, Array_like F, Array_like face_patch, Optional_arr
     py::gil_scoped_release release;
     in.build();
     in.set_patches(patches);
-    auto reference_map = in.mesh.add_property_map<Vertex, Point_3>("v:developable_python_reference").first;
-    copy_points(reference, in.mesh, reference_map);
-    auto fixed_map = in.mesh.add_property_map<Vertex, bool>("v:developable_python_fixed", false).first;
-    for(const Vertex v : in.mesh.vertices())
-      fixed_map[v] = fixed[v.idx()] != 0;
+    in.add_reference_and_fixed_vertices(reference, fixed);
     const auto np = CGAL::parameters::maximum_angle_defect(maximum_angle_defect)
-                      .reference_point_map(reference_map)
+                      .reference_point_map(in.reference)
                       .number_of_iterations(number_of_iterations)
-                      .vertex_is_constrained_map(fixed_map)
+                      .vertex_is_constrained_map(in.fixed)
                       .edge_is_constrained_map(in.user_seam);
     result = with_optional(np, sharp_edge_angle, add_sharp_edge_angle, [&](const auto& with_angle) {
       return with_optional(with_angle, maximum_deviation, add_maximum_deviation, [&](const auto& with) {
@@ -212,16 +211,12 @@ py::tuple merge(Array_like V, Array_like F, Array_like face_patch, Optional_arra
     py::gil_scoped_release release;
     in.build();
     in.set_patches(patches);
-    auto reference_map = in.mesh.add_property_map<Vertex, Point_3>("v:developable_python_reference").first;
-    copy_points(reference, in.mesh, reference_map);
-    auto fixed_map = in.mesh.add_property_map<Vertex, bool>("v:developable_python_fixed", false).first;
-    for(const Vertex v : in.mesh.vertices())
-      fixed_map[v] = fixed[v.idx()] != 0;
+    in.add_reference_and_fixed_vertices(reference, fixed);
     const auto np = CGAL::parameters::maximum_edge_strain(maximum_edge_strain)
                       .maximum_angle_defect(maximum_angle_defect)
-                      .reference_point_map(reference_map)
+                      .reference_point_map(in.reference)
                       .number_of_iterations(number_of_iterations)
-                      .vertex_is_constrained_map(fixed_map)
+                      .vertex_is_constrained_map(in.fixed)
                       .edge_is_constrained_map(in.user_seam)
                       .allow_folds(allow_folds)
                       .fold_angle(fold_angle)

@@ -35,6 +35,15 @@ struct Patches
   PMP::Developable_patches_result report;
 };
 
+// `call(np)`, or `call(add(np, value))` if the optional value is given: a named parameter whose
+// absence means something (a derived default, or no bound) is passed only when given. Each
+// optional parameter doubles the instantiations of `call`.
+template <typename NP, typename Add, typename Call>
+auto with_optional(const NP& np, const std::optional<double>& value, Add add, Call call)
+{
+  return value ? call(add(np, *value)) : call(np);
+}
+
 // developable.Error, set by developable_module.cpp.
 extern PyObject* error_type;
 
