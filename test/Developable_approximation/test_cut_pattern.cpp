@@ -322,6 +322,15 @@ void test_refusals()
           PMP::Cut_pattern_status::INVALID_PARAMETER, "a unit of 0");
   refused("refused.svg", PMP::write_cut_pattern("refused.svg", p.mesh, p.patch, p.uv, PMP::parameters::sheet_width(-1).sheet_height(1)),
           PMP::Cut_pattern_status::INVALID_PARAMETER, "a negative sheet size");
+  // -1 (once the library's mark of "not given") is refused as any other negative size.
+  refused("refused.svg", PMP::write_cut_pattern("refused.svg", p.mesh, p.patch, p.uv, PMP::parameters::piece_spacing(-1)),
+          PMP::Cut_pattern_status::INVALID_PARAMETER, "a spacing of -1");
+  refused("refused.svg", PMP::write_cut_pattern("refused.svg", p.mesh, p.patch, p.uv, PMP::parameters::sheet_margin(-1)),
+          PMP::Cut_pattern_status::INVALID_PARAMETER, "a margin of -1");
+  refused("refused.svg", PMP::write_cut_pattern("refused.svg", p.mesh, p.patch, p.uv, PMP::parameters::minimum_text_height(-1)),
+          PMP::Cut_pattern_status::INVALID_PARAMETER, "a text height of -1");
+  refused("refused.svg", PMP::write_cut_pattern("refused.svg", p.mesh, p.patch, p.uv, PMP::parameters::cut_line_tolerance(-1)),
+          PMP::Cut_pattern_status::INVALID_PARAMETER, "a tolerance of -1");
   refused("refused.svg", PMP::write_cut_pattern("refused.svg", p.mesh, p.patch, p.uv, PMP::parameters::seam_allowance(0.01).glue_tab_width(0.01)),
           PMP::Cut_pattern_status::INVALID_PARAMETER, "an allowance and tabs");
   refused("refused.eps", PMP::write_cut_pattern("refused.eps", p.mesh, p.patch, p.uv), PMP::Cut_pattern_status::INVALID_PARAMETER,

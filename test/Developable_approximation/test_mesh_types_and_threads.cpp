@@ -25,6 +25,7 @@
 
 #include <fstream>
 #include <map>
+#include <thread>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -178,6 +179,21 @@ void thread_independence()
   });
   compare("Parallel_tag in a 4-thread arena vs Sequential_tag", points_of(four), points_of(sequential));
 #endif
+
+  // Runs at the same time, in threads of the program's (as a server or a Python program runs
+  // them): each as alone. Their orderings call METIS, whose random generator is the process's.
+  std::vector<Mesh> concurrent(4, input);
+  std::vector<std::thread> threads;
+  std::vector<char> succeeded(concurrent.size(), 0);
+  for(std::size_t i = 0; i < concurrent.size(); ++i)
+    threads.emplace_back([&, i] { succeeded[i] = bool(PMP::developable_approximation(concurrent[i], parameters(20))); });
+  for(std::thread& t : threads)
+    t.join();
+  for(std::size_t i = 0; i < concurrent.size(); ++i)
+  {
+    DA_CHECK(succeeded[i]);
+    compare("run " + std::to_string(i) + " of 4 at the same time vs alone", points_of(concurrent[i]), points_of(sequential));
+  }
 }
 
 } // namespace

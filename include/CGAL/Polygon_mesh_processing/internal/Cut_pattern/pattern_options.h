@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,10 +42,12 @@ struct Pattern_parameters
   double sheet_width = 0, sheet_height = 0;
   double seam_allowance = 0;
   double glue_tab_width = 0;
-  double piece_spacing = -1; // not given: 0.5 % of the sheet's shorter side
-  double sheet_margin = -1;  // not given: the spacing
-  double minimum_text_height = -1; // not given: 2 mm
-  double cut_line_tolerance = -1;  // not given: 0.2 mm
+  // Not given (no value): derived. Any given value is checked, so that no number stands for "not
+  // given" (a spacing of -1 given on purpose is refused, as any other negative one).
+  std::optional<double> piece_spacing;       // not given: 0.5 % of the sheet's shorter side
+  std::optional<double> sheet_margin;        // not given: the spacing
+  std::optional<double> minimum_text_height; // not given: 2 mm
+  std::optional<double> cut_line_tolerance;  // not given: 0.2 mm
   double maximum_edge_strain = 0.005; // the strain budget: bounds the simplification per chord
 };
 
@@ -74,17 +77,23 @@ Pattern_parameters pattern_parameters(const NamedParameters& np)
   p.sheet_height = choose_parameter(get_parameter(np, np_tags::sheet_height), p.sheet_height);
   p.seam_allowance = choose_parameter(get_parameter(np, np_tags::seam_allowance), p.seam_allowance);
   p.glue_tab_width = choose_parameter(get_parameter(np, np_tags::glue_tab_width), p.glue_tab_width);
-  p.piece_spacing = choose_parameter(get_parameter(np, np_tags::piece_spacing), p.piece_spacing);
-  p.sheet_margin = choose_parameter(get_parameter(np, np_tags::sheet_margin), p.sheet_margin);
-  p.minimum_text_height = choose_parameter(get_parameter(np, np_tags::minimum_text_height), p.minimum_text_height);
-  p.cut_line_tolerance = choose_parameter(get_parameter(np, np_tags::cut_line_tolerance), p.cut_line_tolerance);
+  using parameters::is_default_parameter;
+  if(!is_default_parameter<NamedParameters, np_tags::piece_spacing_t>::value)
+    p.piece_spacing = double(choose_parameter(get_parameter(np, np_tags::piece_spacing), 0.));
+  if(!is_default_parameter<NamedParameters, np_tags::sheet_margin_t>::value)
+    p.sheet_margin = double(choose_parameter(get_parameter(np, np_tags::sheet_margin), 0.));
+  if(!is_default_parameter<NamedParameters, np_tags::minimum_text_height_t>::value)
+    p.minimum_text_height = double(choose_parameter(get_parameter(np, np_tags::minimum_text_height), 0.));
+  if(!is_default_parameter<NamedParameters, np_tags::cut_line_tolerance_t>::value)
+    p.cut_line_tolerance = double(choose_parameter(get_parameter(np, np_tags::cut_line_tolerance), 0.));
   p.maximum_edge_strain = choose_parameter(get_parameter(np, np_tags::maximum_edge_strain), p.maximum_edge_strain);
   return p;
 }
 
 // Why the sizes are out of range ("" if they are not): `where` says in which units.
-inline std::string invalid_size(const Pattern_options& o, double spacing, double margin, double text,
-                                double tolerance, const std::string& where)
+inline std::string invalid_size(const Pattern_options& o, const std::optional<double>& spacing,
+                                const std::optional<double>& margin, const std::optional<double>& text,
+                                const std::optional<double>& tolerance, const std::string& where)
 {
   auto finite = [](double x) { return std::isfinite(x); };
   if(!(o.sheet_width >= 0) || !(o.sheet_height >= 0) || !finite(o.sheet_width) || !finite(o.sheet_height) ||
@@ -95,13 +104,13 @@ inline std::string invalid_size(const Pattern_options& o, double spacing, double
     return "named parameter seam_allowance must be >= 0 and finite " + where;
   if(!(o.glue_tab_width >= 0) || !finite(o.glue_tab_width))
     return "named parameter glue_tab_width must be >= 0 and finite " + where;
-  if(spacing != -1. && (!(spacing >= 0) || !finite(spacing)))
+  if(spacing && (!(*spacing >= 0) || !finite(*spacing)))
     return "named parameter piece_spacing must be >= 0 and finite " + where;
-  if(margin != -1. && (!(margin >= 0) || !finite(margin)))
+  if(margin && (!(*margin >= 0) || !finite(*margin)))
     return "named parameter sheet_margin must be >= 0 and finite " + where;
-  if(text != -1. && (!(text > 0) || !finite(text)))
+  if(text && (!(*text > 0) || !finite(*text)))
     return "named parameter minimum_text_height must be > 0 and finite " + where;
-  if(tolerance != -1. && (!(tolerance >= 0) || !finite(tolerance)))
+  if(tolerance && (!(*tolerance >= 0) || !finite(*tolerance)))
     return "named parameter cut_line_tolerance must be >= 0 and finite " + where;
   return "";
 }
@@ -175,18 +184,20 @@ inline bool make_pattern_options(const Pattern_parameters& p, Pattern_options& o
   options.sheet_height = scale * p.sheet_height;
   options.seam_allowance = scale * p.seam_allowance;
   options.glue_tab_width = scale * p.glue_tab_width;
-  const double spacing = p.piece_spacing >= 0 ? scale * p.piece_spacing : -1.;
-  const double margin = p.sheet_margin >= 0 ? scale * p.sheet_margin : -1.;
-  const double text = p.minimum_text_height > 0 ? scale * p.minimum_text_height : -1.;
-  const double tolerance = p.cut_line_tolerance >= 0 ? scale * p.cut_line_tolerance : -1.;
+  const auto in_pattern_unit = [scale](const std::optional<double>& length) {
+    return length ? std::optional<double>(scale * *length) : std::nullopt;
+  };
+  const std::optional<double> spacing = in_pattern_unit(p.piece_spacing), margin = in_pattern_unit(p.sheet_margin),
+                              text = in_pattern_unit(p.minimum_text_height),
+                              tolerance = in_pattern_unit(p.cut_line_tolerance);
   invalid = invalid_size(options, spacing, margin, text, tolerance,
                          "once converted to " + options.unit + " (length_unit_in_millimeters)");
   if(!invalid.empty())
     return refuse(result, Cut_pattern_status::INVALID_PARAMETER, invalid);
-  options.piece_spacing = spacing >= 0 ? spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
-  options.sheet_margin = margin >= 0 ? margin : options.piece_spacing;
-  options.minimum_text_height = text > 0 ? text : 2. / millimetres_per_unit(options.unit);
-  options.cut_line_tolerance = tolerance >= 0 ? tolerance : 0.2 / millimetres_per_unit(options.unit);
+  options.piece_spacing = spacing ? *spacing : 0.005 * (std::min)(options.sheet_width, options.sheet_height);
+  options.sheet_margin = margin ? *margin : options.piece_spacing;
+  options.minimum_text_height = text ? *text : 2. / millimetres_per_unit(options.unit);
+  options.cut_line_tolerance = tolerance ? *tolerance : 0.2 / millimetres_per_unit(options.unit);
   return true;
 }
 
@@ -207,13 +218,13 @@ inline bool check_sheet_for_pdf(Pattern_format format, Cut_pattern_pdf_page pdf_
 inline void default_spacing_without_sheet(const Pattern_parameters& p, const std::vector<Flat_piece>& pieces,
                                           Pattern_options& options)
 {
-  if(p.piece_spacing >= 0 || options.sheet_width > 0)
+  if(p.piece_spacing || options.sheet_width > 0)
     return;
   double area = 0;
   for(const Flat_piece& piece : pieces)
     area += std::abs(signed_area(piece.outline));
   options.piece_spacing = 0.005 * std::sqrt(area);
-  if(p.sheet_margin < 0)
+  if(!p.sheet_margin)
     options.sheet_margin = options.piece_spacing;
 }
 

@@ -19,6 +19,7 @@
 #include <metis.h>
 #endif
 
+#include <mutex>
 #include <type_traits>
 #include <vector>
 
@@ -27,13 +28,24 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
+#ifdef CGAL_METIS_ENABLED
+// Serialises the calls to METIS (see Fill_reducing_ordering::nested_dissection()).
+inline std::mutex& developable_metis_mutex()
+{
+  static std::mutex mutex;
+  return mutex;
+}
+#endif
+
 // The fill-reducing ordering of the default solver. The system (L + lambda_fair L^T L + ...)
 // couples each vertex with its two rings. On it, METIS's nested dissection leaves 28 to 35 % fewer
 // non-zeros in the factor than minimum degree and factors about twice as fast (the manual's
 // Implementation History, DevApproxHistorySolver, gives the figures of the benchmark
 // developable_approximation_setup); the back-substitutions of every iteration read fewer entries
-// too. Only the order of the eliminations changes: the solution is the same up to rounding. METIS is deterministic (its default seed), so results do not depend on the run or the
-// thread count. Minimum degree serves tiny systems and any METIS error.
+// too. Only the order of the eliminations changes: the solution is the same up to rounding. METIS is
+// deterministic (its default seed), so results do not depend on the run or the thread count, nor
+// on other runs at the same time (its calls are serialised). Minimum degree serves tiny systems
+// and any METIS error.
 template <typename StorageIndex>
 class Fill_reducing_ordering
 {
@@ -77,9 +89,14 @@ private:
     options[METIS_OPTION_NUMBERING] = 0;
     idx_t vertices = n;
     std::vector<idx_t> permutation(std::size_t(n), 0), inverse(std::size_t(n), 0);
-    if(METIS_NodeND(&vertices, offsets.data(), neighbors.data(), nullptr, options, permutation.data(),
-                    inverse.data()) != METIS_OK)
-      return false;
+    {
+      // METIS draws from one random generator for the whole process, seeded at each call: two
+      // calls at once (runs in two threads) would share its draws, and so order differently.
+      const std::lock_guard<std::mutex> lock(developable_metis_mutex());
+      if(METIS_NodeND(&vertices, offsets.data(), neighbors.data(), nullptr, options, permutation.data(),
+                      inverse.data()) != METIS_OK)
+        return false;
+    }
     // METIS: row i of the permuted matrix is row permutation[i] of `a`; Eigen's orderings return
     // that map (as Eigen's MetisOrdering does).
     inverse_permutation.resize(n);
