@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <utility>
 
 #include <CGAL/boost/graph/iterator.h>
@@ -34,9 +35,10 @@ void check_shape(const py::array& a, const char* name, py::ssize_t rows, py::ssi
     refuse("INVALID_ARRAY", std::string(name) + " must be an array of shape " + expected + ", got shape " + shape_text(a));
 }
 
-std::string expected_shape(py::ssize_t rows, py::ssize_t columns, py::ssize_t depth)
+// `rows_symbol` stands for a number of rows that is free (n vertices, m faces, k edges).
+std::string expected_shape(py::ssize_t rows, py::ssize_t columns, py::ssize_t depth, const char* rows_symbol)
 {
-  std::string text = "(" + (rows < 0 ? std::string(columns == 3 && depth == 0 ? "n" : "k") : std::to_string(rows)) +
+  std::string text = "(" + (rows < 0 ? std::string(rows_symbol) : std::to_string(rows)) +
                      ", " + std::to_string(columns);
   if(depth > 0)
     text += ", " + std::to_string(depth);
@@ -69,7 +71,7 @@ Real_array real_array(py::handle object, const char* name, py::ssize_t columns, 
   if(kind != 'f' && kind != 'i' && kind != 'u')
     refuse("INVALID_ARRAY", std::string(name) + " must hold real numbers, got an array of dtype " +
                               std::string(py::str(a.dtype())));
-  check_shape(a, name, rows, columns, depth, expected_shape(rows, columns, depth).c_str());
+  check_shape(a, name, rows, columns, depth, expected_shape(rows, columns, depth, "n").c_str());
   return Real_array::ensure(a);
 }
 
@@ -85,11 +87,18 @@ Index_array index_array(py::handle object, const char* name, py::ssize_t columns
   if(empty && a.ndim() == 1 && columns > 0)
     return Index_array(std::vector<py::ssize_t>{ 0, columns });
   if(columns > 0)
-    check_shape(a, name, rows, columns, 0, expected_shape(rows, columns, 0).c_str());
+    check_shape(a, name, rows, columns, 0, expected_shape(rows, columns, 0, columns == 3 ? "m" : "k").c_str());
   else if(a.ndim() != 1 || (rows >= 0 && a.shape(0) != rows))
     refuse("INVALID_ARRAY", std::string(name) + " must be an array of shape (" +
                               (rows < 0 ? std::string("k") : std::to_string(rows)) + ",), got shape " + shape_text(a));
-  // uint64 values beyond int64 wrap to negative values, which the range checks then refuse.
+  // uint64 values beyond int64 would wrap to negative ones: refused here, with their value.
+  if(kind == 'u' && a.itemsize() == 8 && !empty)
+  {
+    const py::object largest = a.attr("max")();
+    if(largest.cast<std::uint64_t>() > std::uint64_t(INT64_MAX))
+      refuse("INVALID_ARRAY", std::string(name) + " holds the index " + std::string(py::str(largest)) +
+                                ", beyond any vertex");
+  }
   return Index_array::ensure(a);
 }
 

@@ -63,11 +63,25 @@ public:
   {
     const std::shared_ptr<std::vector<std::string> > names = m_names;
     m_class.def("as_dict", [names](py::object self) {
+      // Nested results (the reports of the pieces) as dicts too, so that json.dumps() takes it.
+      const auto plain = [](py::object value) -> py::object {
+        return py::hasattr(value, "as_dict") ? value.attr("as_dict")() : value;
+      };
       py::dict d;
       for(const std::string& n : *names)
-        d[py::str(n)] = self.attr(n.c_str());
+      {
+        py::object value = self.attr(n.c_str());
+        if(py::isinstance<py::list>(value))
+        {
+          py::list items;
+          for(py::handle item : value)
+            items.append(plain(py::reinterpret_borrow<py::object>(item)));
+          value = items;
+        }
+        d[py::str(n)] = plain(value);
+      }
       return d;
-    }, "The fields as a dict.");
+    }, "The fields as a dict (nested results as dicts).");
     m_class.def("__repr__", [names](py::object self) {
       std::string text = std::string(py::str(self.attr("__class__").attr("__name__"))) + "(";
       for(std::size_t i = 0; i < names->size(); ++i)
