@@ -9,7 +9,12 @@
 //   A --setting adds a run with the preset changed (e.g. --setting input_position_weight=1,iterations=50);
 //   names: iterations, minimum_cone_angle, input_position_weight, position_weight,
 //   maximum_deviation (% of the bounding-box diagonal; 0: none), convergence_threshold. Meshes
-//   default to the shared meshes (when ../shared is there) and CGAL's elephant, cow and bull.
+//   default to the set the preset was developed on (the shared meshes, when ../shared is there, and
+//   CGAL's elephant, cow and bull), then a held-out set of ten of CGAL's demo meshes it was not
+//   tuned on. The goal is judged against the package's own run of the paper's setting (which
+//   reproduces the authors' program), and against the authors' figures where quality.md has them.
+//   A last run, "bound from the flow", tries a bound taken from the mesh: the default run's largest
+//   vertex deviation times 0.40, then the preset bounded by it; its cost counts both runs.
 #include "benchmark_support.h"
 
 #include <cstdlib>
@@ -96,12 +101,25 @@ bool apply(const std::string& assignments, Configuration& c)
   return apply_one(assignments.substr(begin), c);
 }
 
+// The goal: at least the fraction of a run, at no more than half its Hausdorff distance.
+const char* goal(double hausdorff, double fraction, double reference_hausdorff, double reference_fraction)
+{
+  return fraction >= reference_fraction && hausdorff <= 0.5 * reference_hausdorff ? "yes" : "no";
+}
+
+// A run's row: its figures, then the goal against the package's paper run (`paper`, none for the
+// paper run itself) and against the authors' figures (`ref`, where known).
 void print_row(const char* label, double hausdorff, double fraction, double median, std::size_t iterations,
-               double seconds, const Reference* ref)
+               double seconds, double cost, const double* paper, const Reference* ref)
 {
   std::printf("  %-40s %9.3f %8.3f %10.2e %5zu %8.2f", label, hausdorff, fraction, median, iterations, seconds);
+  if(cost > 0)
+    std::printf(" %6.2f", cost);
+  else
+    std::printf(" %6s", "");
+  std::printf("  %-5s", paper ? goal(hausdorff, fraction, paper[0], paper[1]) : "");
   if(ref)
-    std::printf("  %s", fraction >= ref->developable_fraction && hausdorff <= 0.5 * ref->hausdorff_percent ? "yes" : "no");
+    std::printf(" %s", goal(hausdorff, fraction, ref->hausdorff_percent, ref->developable_fraction));
   std::printf("\n");
 }
 
@@ -130,6 +148,7 @@ int main(int argc, char* argv[])
     else
       files.push_back(arg);
   }
+  std::size_t number_tuned_on = files.size();
   if(files.empty())
   {
     const std::string dir = shared_mesh_directory();
@@ -138,11 +157,24 @@ int main(int argc, char* argv[])
         files.push_back(dir + "/" + name);
     for(const char* name : { "meshes/elephant.off", "meshes/cow.off", "meshes/bull.off" })
       files.push_back(CGAL::data_file_path(name));
+    number_tuned_on = files.size();
+    // Held out: organic, mechanical and knotted shapes of 1,800 to 13,000 vertices, never used to
+    // choose the preset's values.
+    for(const char* name : { "meshes/camel.off", "meshes/lion-head.off", "meshes/triceratops.off", "meshes/homer.off",
+                             "meshes/mushroom.off", "meshes/femur.off", "meshes/knot1.off",
+                             "meshes/mannequin-devil.off", "meshes/couplingdown.off", "meshes/rotor_small.off" })
+      files.push_back(CGAL::data_file_path(name));
   }
 
-  std::printf("developable_approximation quality; goal: fraction >= authors' at Hausdorff <= half theirs\n");
-  for(const std::string& file : files)
+  std::printf("developable_approximation quality; goal: fraction >= the paper setting's at Hausdorff <= half its "
+              "(column 'goal'; then against the authors' figures where known); cost: seconds / the default run's\n");
+  for(std::size_t index = 0; index < files.size(); ++index)
   {
+    const std::string& file = files[index];
+    if(index == 0 && number_tuned_on > 0)
+      std::printf("\n== meshes the preset was developed on ==\n");
+    if(index == number_tuned_on && index < files.size())
+      std::printf("\n== held-out meshes (not used to choose the preset) ==\n");
     Mesh input;
     if(!read(file, input))
       return 1;
@@ -150,11 +182,14 @@ int main(int argc, char* argv[])
     const PMP::Angle_defect_statistics in = defects(input);
     std::printf("\n%s: %zu vertices, input fraction %.3f\n", std::filesystem::path(file).filename().c_str(),
                 std::size_t(num_vertices(input)), in.developable_fraction);
-    std::printf("  %-40s %9s %8s %10s %5s %8s  %s\n", "run", "Hausdorff%", "fraction", "median|K|", "its",
-                "seconds", "goal");
+    std::printf("  %-40s %9s %8s %10s %5s %8s %6s  %s\n", "run", "Hausdorff%", "fraction", "median|K|", "its",
+                "seconds", "cost", "goal  authors'");
     if(ref)
       std::printf("  %-40s %9.3f %8.3f %10s %5d %8s\n", "authors' program", ref->hausdorff_percent,
                   ref->developable_fraction, "", 100, "");
+    double paper[2] = { 0, 0 };
+    bool has_paper = false;
+    double default_seconds = 0, default_deviation = 0;
     for(Configuration& c : configurations)
     {
       impl::Settings s = c.settings;
@@ -168,8 +203,36 @@ int main(int argc, char* argv[])
         continue;
       }
       const PMP::Angle_defect_statistics out = defects(output);
-      print_row(c.name.c_str(), hausdorff_percent(input, output), out.developable_fraction, out.median,
-                r.result.number_of_iterations, r.total_seconds, ref);
+      const double hausdorff = hausdorff_percent(input, output);
+      if(&c == &configurations[1])
+      {
+        default_seconds = r.total_seconds;
+        default_deviation = r.result.max_deviation_in_mesh_units();
+      }
+      print_row(c.name.c_str(), hausdorff, out.developable_fraction, out.median, r.result.number_of_iterations,
+                r.total_seconds, default_seconds > 0 ? r.total_seconds / default_seconds : 0., has_paper ? paper : nullptr,
+                ref);
+      if(!has_paper)
+      {
+        paper[0] = hausdorff;
+        paper[1] = out.developable_fraction;
+        has_paper = true;
+      }
+    }
+    // The candidate bound from the flow: 0.40 x the default run's largest vertex deviation.
+    if(default_deviation > 0)
+    {
+      impl::Settings s = quality_preset().settings;
+      s.maximum_deviation = 0.40 * default_deviation;
+      Mesh output = input;
+      const Run r = run<CGAL::Parallel_if_available_tag>(output, s);
+      if(r.result)
+      {
+        const PMP::Angle_defect_statistics out = defects(output);
+        print_row("bound from the flow (0.40 x default's)", hausdorff_percent(input, output), out.developable_fraction,
+                  out.median, r.result.number_of_iterations, default_seconds + r.total_seconds,
+                  (default_seconds + r.total_seconds) / default_seconds, paper, ref);
+      }
     }
   }
   return 0;
