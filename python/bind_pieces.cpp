@@ -164,20 +164,37 @@ Real_array reference_rows(py::handle reference_points, const Piece_mesh& in)
   return reference_points.is_none() ? in.V : real_array(reference_points, "reference_points", 3, in.V.shape(0));
 }
 
+// What the refinement and the merging read beside the mesh (with the GIL held), and set on it.
+struct Refinement_arrays
+{
+  Index_array patches;
+  Real_array reference;
+  std::vector<char> fixed;
+
+  Refinement_arrays(py::handle face_patch, py::handle reference_points, py::handle vertex_is_constrained,
+                    const Piece_mesh& in)
+    : patches(patch_array(face_patch, in.arrays.number_of_faces)), reference(reference_rows(reference_points, in)),
+      fixed(vertex_mask(vertex_is_constrained, "vertex_is_constrained", in.arrays.number_of_vertices))
+  {
+  }
+  void set_up(Piece_mesh& in) const
+  {
+    in.set_patches(patches);
+    in.add_reference_and_fixed_vertices(reference, fixed);
+  }
+};
+
 py::tuple refine(Array_like V, Array_like F, Array_like face_patch, Optional_array_like reference_points,
                  double maximum_angle_defect, std::optional<double> maximum_deviation, long long number_of_iterations,
                  Optional_array_like vertex_is_constrained, Optional_array_like seam_edges, std::optional<double> sharp_edge_angle)
 {
   Piece_mesh in(V, F, seam_edges);
-  const Index_array patches = patch_array(face_patch, in.arrays.number_of_faces);
-  const Real_array reference = reference_rows(reference_points, in);
-  const std::vector<char> fixed = vertex_mask(vertex_is_constrained, "vertex_is_constrained", in.arrays.number_of_vertices);
+  const Refinement_arrays given(face_patch, reference_points, vertex_is_constrained, in);
   PMP::Developable_refinement_result result;
   {
     py::gil_scoped_release release;
     in.build();
-    in.set_patches(patches);
-    in.add_reference_and_fixed_vertices(reference, fixed);
+    given.set_up(in);
     const auto np = CGAL::parameters::maximum_angle_defect(maximum_angle_defect)
                       .reference_point_map(in.reference)
                       .number_of_iterations(number_of_iterations)
@@ -200,9 +217,7 @@ py::tuple merge(Array_like V, Array_like F, Array_like face_patch, Optional_arra
                 std::optional<long long> target_number_of_patches)
 {
   Piece_mesh in(V, F, seam_edges);
-  const Index_array patches = patch_array(face_patch, in.arrays.number_of_faces);
-  const Real_array reference = reference_rows(reference_points, in);
-  const std::vector<char> fixed = vertex_mask(vertex_is_constrained, "vertex_is_constrained", in.arrays.number_of_vertices);
+  const Refinement_arrays given(face_patch, reference_points, vertex_is_constrained, in);
   std::optional<double> target;
   if(target_number_of_patches)
     target = double(*target_number_of_patches);
@@ -210,8 +225,7 @@ py::tuple merge(Array_like V, Array_like F, Array_like face_patch, Optional_arra
   {
     py::gil_scoped_release release;
     in.build();
-    in.set_patches(patches);
-    in.add_reference_and_fixed_vertices(reference, fixed);
+    given.set_up(in);
     const auto np = CGAL::parameters::maximum_edge_strain(maximum_edge_strain)
                       .maximum_angle_defect(maximum_angle_defect)
                       .reference_point_map(in.reference)

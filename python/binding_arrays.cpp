@@ -149,13 +149,16 @@ std::vector<Edge> edges_of(const Mesh& mesh, const Index_array& rows, const char
   const std::size_t n = mesh.number_of_vertices();
   for(py::ssize_t r = 0; r < rows.shape(0); ++r, pair += 2)
   {
-    const std::string row = std::string(name) + "[" + std::to_string(r) + "] = (" + std::to_string(pair[0]) + ", " +
-                            std::to_string(pair[1]) + ")";
+    // Named only when refused (not a string per edge).
+    const auto row = [&] {
+      return std::string(name) + "[" + std::to_string(r) + "] = (" + std::to_string(pair[0]) + ", " +
+             std::to_string(pair[1]) + ")";
+    };
     if(pair[0] < 0 || pair[1] < 0 || std::uint64_t(pair[0]) >= n || std::uint64_t(pair[1]) >= n)
-      refuse("INVALID_ARRAY", row + " has an index out of [0, " + std::to_string(n) + ")");
+      refuse("INVALID_ARRAY", row() + " has an index out of [0, " + std::to_string(n) + ")");
     const Halfedge h = mesh.halfedge(Vertex(Mesh::size_type(pair[0])), Vertex(Mesh::size_type(pair[1])));
     if(h == Mesh::null_halfedge())
-      refuse("INVALID_ARRAY", row + " is not an edge of F");
+      refuse("INVALID_ARRAY", row() + " is not an edge of F");
     edges.push_back(mesh.edge(h));
   }
   return edges;

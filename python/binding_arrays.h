@@ -38,31 +38,35 @@ typedef Mesh::Face_index Face;
 typedef Mesh::Edge_index Edge;
 typedef Mesh::Halfedge_index Halfedge;
 
-// The arguments read as arrays: any object (checked and converted by the functions below), named
-// as NumPy's typing names them in the signatures help() shows.
-class Array_like : public py::object
+// An argument taken as any object (the functions below check and convert it), shown in the
+// signatures of help() under the type name of `Name::name`.
+template <typename Name>
+class Any_object : public py::object
 {
 public:
-  PYBIND11_OBJECT_DEFAULT(Array_like, py::object, [](PyObject*) { return 1; })
+  PYBIND11_OBJECT_DEFAULT(Any_object, py::object, [](PyObject*) { return 1; })
 };
-class Optional_array_like : public py::object
+struct Array_like_name
 {
-public:
-  PYBIND11_OBJECT_DEFAULT(Optional_array_like, py::object, [](PyObject*) { return 1; })
+  static constexpr auto name = py::detail::const_name("numpy.typing.ArrayLike");
 };
-
-// A file name: a str, bytes or an os.PathLike, read with os.fsdecode().
-class Path_like : public py::object
+struct Optional_array_like_name
 {
-public:
-  PYBIND11_OBJECT_DEFAULT(Path_like, py::object, [](PyObject*) { return 1; })
+  static constexpr auto name = py::detail::const_name("Optional[numpy.typing.ArrayLike]");
 };
-// The progress callback: a callable or None.
-class Optional_callback : public py::object
+struct Path_like_name // a str, bytes or an os.PathLike, read with os.fsdecode()
 {
-public:
-  PYBIND11_OBJECT_DEFAULT(Optional_callback, py::object, [](PyObject*) { return 1; })
+  static constexpr auto name = py::detail::const_name("os.PathLike");
 };
+struct Optional_callback_name // the progress callback: a callable or None
+{
+  static constexpr auto name =
+    py::detail::const_name("Optional[Callable[[Developable_approximation_iteration], Optional[bool]]]");
+};
+typedef Any_object<Array_like_name> Array_like;
+typedef Any_object<Optional_array_like_name> Optional_array_like;
+typedef Any_object<Path_like_name> Path_like;
+typedef Any_object<Optional_callback_name> Optional_callback;
 
 typedef py::array_t<double, py::array::c_style | py::array::forcecast> Real_array;
 typedef py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> Index_array;
@@ -138,25 +142,10 @@ private:
 
 namespace pybind11 {
 namespace detail {
-template <>
-struct handle_type_name<developable_python::Array_like>
+template <typename Name>
+struct handle_type_name<developable_python::Any_object<Name> >
 {
-  static constexpr auto name = const_name("numpy.typing.ArrayLike");
-};
-template <>
-struct handle_type_name<developable_python::Optional_array_like>
-{
-  static constexpr auto name = const_name("Optional[numpy.typing.ArrayLike]");
-};
-template <>
-struct handle_type_name<developable_python::Path_like>
-{
-  static constexpr auto name = const_name("os.PathLike");
-};
-template <>
-struct handle_type_name<developable_python::Optional_callback>
-{
-  static constexpr auto name = const_name("Optional[Callable[[Developable_approximation_iteration], Optional[bool]]]");
+  static constexpr auto name = Name::name;
 };
 } // namespace detail
 } // namespace pybind11
