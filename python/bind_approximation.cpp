@@ -22,6 +22,7 @@ struct Method
   double minimum_cone_angle, initial_cone_angle, cone_angle_decay, neighborhood_radius;
   std::optional<double> neighborhood_radius_in_edge_lengths;
   double weight_falloff, position_weight, fairing_weight, convergence_threshold, input_position_weight, maximum_deviation;
+  std::optional<double> maximum_deviation_ratio;
 };
 
 // Calls the Python callback with the GIL held; a False (or any false value but None) stops the
@@ -82,11 +83,16 @@ py::tuple approximate(py::handle V_object, py::handle F_object, const Method& me
                       .maximum_deviation(method.maximum_deviation)
                       .vertex_is_constrained_map(fixed)
                       .visitor(Python_visitor{ &callback, &raised });
-    // neighborhood_radius_in_edge_lengths replaces neighborhood_radius when given at all.
-    result = method.neighborhood_radius_in_edge_lengths
+    // neighborhood_radius_in_edge_lengths replaces neighborhood_radius when given at all;
+    // maximum_deviation_ratio makes two runs when given at all.
+    auto with_radius = [&method, &mesh](const auto& parameters) {
+      return method.neighborhood_radius_in_edge_lengths
                ? PMP::developable_approximation(
-                   mesh, np.neighborhood_radius_in_edge_lengths(*method.neighborhood_radius_in_edge_lengths))
-               : PMP::developable_approximation(mesh, np.neighborhood_radius(method.neighborhood_radius));
+                   mesh, parameters.neighborhood_radius_in_edge_lengths(*method.neighborhood_radius_in_edge_lengths))
+               : PMP::developable_approximation(mesh, parameters.neighborhood_radius(method.neighborhood_radius));
+    };
+    result = method.maximum_deviation_ratio ? with_radius(np.maximum_deviation_ratio(*method.maximum_deviation_ratio))
+                                            : with_radius(np);
   }
   if(raised)
     throw py::error_already_set();
@@ -106,11 +112,12 @@ void register_approximation(py::module_& m)
        double initial_cone_angle, double cone_angle_decay, double neighborhood_radius,
        std::optional<double> neighborhood_radius_in_edge_lengths, double weight_falloff, double position_weight,
        double fairing_weight, double convergence_threshold, double input_position_weight, double maximum_deviation,
-       Optional_array_like vertex_is_constrained, Optional_callback callback, long long number_of_threads) {
+       std::optional<double> maximum_deviation_ratio, Optional_array_like vertex_is_constrained,
+       Optional_callback callback, long long number_of_threads) {
       const Method method{ number_of_iterations, minimum_cone_angle, initial_cone_angle, cone_angle_decay,
                            neighborhood_radius, neighborhood_radius_in_edge_lengths, weight_falloff,
                            position_weight, fairing_weight, convergence_threshold, input_position_weight,
-                           maximum_deviation };
+                           maximum_deviation, maximum_deviation_ratio };
       return approximate(V, F, method, vertex_is_constrained, callback, number_of_threads);
     },
     "V"_a, "F"_a, py::kw_only(), "number_of_iterations"_a = defaults.number_of_iterations,
@@ -120,14 +127,16 @@ void register_approximation(py::module_& m)
     "position_weight"_a = defaults.position_weight, "fairing_weight"_a = defaults.fairing_weight,
     "convergence_threshold"_a = defaults.convergence_threshold,
     "input_position_weight"_a = defaults.input_position_weight, "maximum_deviation"_a = defaults.maximum_deviation,
-    "vertex_is_constrained"_a = py::none(), "callback"_a = py::none(), "number_of_threads"_a = 0,
+    "maximum_deviation_ratio"_a = py::none(), "vertex_is_constrained"_a = py::none(), "callback"_a = py::none(), "number_of_threads"_a = 0,
     R"(Deforms the triangle mesh (V, F) into a nearby piecewise developable one by Gauss image thinning
 (CGAL::Polygon_mesh_processing::developable_approximation()); returns (new V, result).
 
 V: (n, 3) reals (float64 or float32, any layout; copied). F: (m, 3) integers of any width.
 The keyword arguments are the C++ named parameters, with their defaults (angles in degrees;
 neighborhood_radius in the unit-diameter frame; maximum_deviation in mesh units, inf: no bound;
-neighborhood_radius_in_edge_lengths, if given, replaces neighborhood_radius).
+neighborhood_radius_in_edge_lengths, if given, replaces neighborhood_radius; maximum_deviation_ratio,
+if given, first runs at the defaults and bounds the deviation by that ratio of the first run's largest
+one, as the C++ named parameter does).
 vertex_is_constrained: a boolean mask of n values or an array of vertex indices that stay put.
 callback(iteration: Developable_approximation_iteration) is called after every iteration; a False
 return stops the run (result.stopped_by_visitor), an exception stops it and is raised again.
@@ -137,20 +146,36 @@ package's message if the mesh or a parameter is refused; V and F are never modif
 
   m.def(
     "developable_approximation_quality_parameters",
-    [](double maximum_deviation) {
-      // Read from the C++ preset, so that the two cannot differ.
-      const Settings preset = PMP::internal::Developable_approximation::settings_from_named_parameters(
-        CGAL::parameters::developable_approximation_quality_parameters(maximum_deviation));
-      return py::dict("minimum_cone_angle"_a = preset.minimum_cone_angle, "position_weight"_a = preset.position_weight,
+    [](std::optional<double> maximum_deviation) {
+      // Read from the C++ presets, so that the two cannot differ.
+      namespace impl = PMP::internal::Developable_approximation;
+      if(maximum_deviation)
+      {
+        const Settings preset = impl::settings_from_named_parameters(
+          CGAL::parameters::developable_approximation_quality_parameters(*maximum_deviation));
+        return py::dict("minimum_cone_angle"_a = preset.minimum_cone_angle,
+                        "position_weight"_a = preset.position_weight,
+                        "input_position_weight"_a = preset.input_position_weight,
+                        "convergence_threshold"_a = preset.convergence_threshold,
+                        "maximum_deviation"_a = preset.maximum_deviation);
+      }
+      const Settings preset =
+        impl::settings_from_named_parameters(CGAL::parameters::developable_approximation_quality_parameters());
+      return py::dict("minimum_cone_angle"_a = preset.minimum_cone_angle,
+                      "initial_cone_angle"_a = preset.initial_cone_angle,
+                      "position_weight"_a = preset.position_weight,
                       "input_position_weight"_a = preset.input_position_weight,
                       "convergence_threshold"_a = preset.convergence_threshold,
-                      "maximum_deviation"_a = preset.maximum_deviation);
+                      "number_of_iterations"_a = preset.number_of_iterations,
+                      "maximum_deviation_ratio"_a = preset.maximum_deviation_ratio);
     },
-    "maximum_deviation"_a,
+    "maximum_deviation"_a = py::none(),
     R"(The quality preset (C++ developable_approximation_quality_parameters()) as keyword arguments:
-developable_approximation(V, F, **developable_approximation_quality_parameters(d)), where no vertex
-moves farther than d (mesh units) from its input position. Further keywords override it:
-developable_approximation(V, F, **{**developable_approximation_quality_parameters(d), "number_of_iterations": 200}).)");
+developable_approximation(V, F, **developable_approximation_quality_parameters()), whose deviation bound
+follows the mesh (0.37 x the largest deviation of a first run at the defaults); with d, the preset with
+that fixed tolerance: no vertex moves farther than d (mesh units) from its input position. Further
+keywords override it:
+developable_approximation(V, F, **{**developable_approximation_quality_parameters(), "maximum_deviation": 0.5}).)");
 }
 
 } // namespace developable_python

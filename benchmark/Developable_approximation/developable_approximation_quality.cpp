@@ -1,20 +1,19 @@
 // How close to the input the result is at a given developability: for each mesh, the authors'
 // figures (their program, 100 iterations at omega_min 2.5 degrees, from
 // ../shared/reference/quality.md) and this package's runs: the paper's setting (the same run),
-// the defaults, and the quality preset. Per run: Hausdorff distance (symmetric, % of the input's
-// bounding-box diagonal), developable fraction (angle defect < 1e-3 rad), median |angle defect|,
-// iterations, seconds, and whether the run reaches at least the authors' fraction at no more than
-// half their Hausdorff distance.
+// the defaults, the quality preset (developable_approximation_quality_parameters(): its bound
+// follows the mesh) and the preset with a fixed tolerance of 1.2 % of the bounding-box diagonal
+// (developable_approximation_quality_parameters(d)). Per run: Hausdorff distance (symmetric, % of
+// the input's bounding-box diagonal), developable fraction (angle defect < 1e-3 rad), median
+// |angle defect|, iterations (of both runs for the preset), seconds, cost (seconds over the default
+// run's), and whether the run reaches at least the paper setting's fraction at no more than half
+// its Hausdorff distance (and the authors' figures', where quality.md has them).
 // Usage: developable_approximation_quality [--setting NAME=VALUE ...] [MESH ...]
-//   A --setting adds a run with the preset changed (e.g. --setting input_position_weight=1,iterations=50);
-//   names: iterations, minimum_cone_angle, input_position_weight, position_weight,
-//   maximum_deviation (% of the bounding-box diagonal; 0: none), convergence_threshold. Meshes
-//   default to the set the preset was developed on (the shared meshes, when ../shared is there, and
-//   CGAL's elephant, cow and bull), then a held-out set of ten of CGAL's demo meshes it was not
-//   tuned on. The goal is judged against the package's own run of the paper's setting (which
-//   reproduces the authors' program), and against the authors' figures where quality.md has them.
-//   A last run, "bound from the flow", tries a bound taken from the mesh: the default run's largest
-//   vertex deviation times 0.40, then the preset bounded by it; its cost counts both runs.
+//   A --setting adds a run with the preset changed (e.g. --setting maximum_deviation_ratio=0.35,iterations=50);
+//   names: iterations, minimum_cone_angle, initial_cone_angle, input_position_weight,
+//   position_weight, convergence_threshold, maximum_deviation_ratio. Meshes default to the set the
+//   preset was developed on (the shared meshes, when ../shared is there, and CGAL's elephant, cow
+//   and bull), then a held-out set of ten of CGAL's demo meshes it was not tuned on.
 #include "benchmark_support.h"
 
 #include <cstdlib>
@@ -50,7 +49,7 @@ struct Configuration
 {
   std::string name;
   impl::Settings settings;
-  double maximum_deviation_percent = 0; // 0: no bound
+  double maximum_deviation_percent = 0; // 0: no fixed bound
 };
 
 impl::Settings paper_setting()
@@ -60,16 +59,49 @@ impl::Settings paper_setting()
   return s;
 }
 
-// The quality preset of the manual (developable_approximation_quality_parameters()), with its
-// deviation bound of 1.2 % of the bounding-box diagonal.
+// The quality preset, read from the library's own pack so that the two cannot differ.
 Configuration quality_preset()
 {
-  Configuration c{ "", impl::Settings(), 1.2 };
-  c.settings.minimum_cone_angle = 5;
-  c.settings.position_weight = 0;
-  c.settings.input_position_weight = 10;
-  c.settings.convergence_threshold = 1e-4;
-  return c;
+  return { "quality preset (follows the mesh)",
+           impl::settings_from_named_parameters(CGAL::parameters::developable_approximation_quality_parameters()), 0 };
+}
+
+// The preset with a fixed tolerance d = 1.2 % of the bounding-box diagonal (set per mesh).
+Configuration fixed_quality_preset()
+{
+  return { "quality preset, fixed d = 1.2 %",
+           impl::settings_from_named_parameters(CGAL::parameters::developable_approximation_quality_parameters(1.)),
+           1.2 };
+}
+
+// As benchmark_support::run(), with the named parameter maximum_deviation_ratio when the settings
+// give it (one call: its time counts both runs).
+Run run_settings(Mesh& mesh, const impl::Settings& s)
+{
+  if(!s.maximum_deviation_ratio_given)
+    return run<CGAL::Parallel_if_available_tag>(mesh, s);
+  Run r;
+  auto visitor = [&r](const PMP::Developable_approximation_iteration& it) {
+    r.iterations.push_back(it);
+    return true;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  r.result = PMP::developable_approximation(mesh, CGAL::parameters::developable_approximation_parameters()
+                                                    .number_of_iterations(s.number_of_iterations)
+                                                    .minimum_cone_angle(s.minimum_cone_angle)
+                                                    .initial_cone_angle(s.initial_cone_angle)
+                                                    .cone_angle_decay(s.cone_angle_decay)
+                                                    .neighborhood_radius(s.neighborhood_radius)
+                                                    .weight_falloff(s.weight_falloff)
+                                                    .position_weight(s.position_weight)
+                                                    .fairing_weight(s.fairing_weight)
+                                                    .convergence_threshold(s.convergence_threshold)
+                                                    .input_position_weight(s.input_position_weight)
+                                                    .maximum_deviation(s.maximum_deviation)
+                                                    .maximum_deviation_ratio(s.maximum_deviation_ratio)
+                                                    .visitor(visitor));
+  r.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
 }
 
 bool apply_one(const std::string& assignment, Configuration& c)
@@ -82,10 +114,11 @@ bool apply_one(const std::string& assignment, Configuration& c)
   impl::Settings& s = c.settings;
   if(key == "iterations") s.number_of_iterations = static_cast<long long>(value);
   else if(key == "minimum_cone_angle") s.minimum_cone_angle = value;
+  else if(key == "initial_cone_angle") s.initial_cone_angle = value;
+  else if(key == "maximum_deviation_ratio") s.maximum_deviation_ratio = value;
   else if(key == "input_position_weight") s.input_position_weight = value;
   else if(key == "position_weight") s.position_weight = value;
   else if(key == "convergence_threshold") s.convergence_threshold = value;
-  else if(key == "maximum_deviation") c.maximum_deviation_percent = value;
   else return false;
   c.name += (c.name.empty() ? "" : " ") + assignment;
   return true;
@@ -127,10 +160,10 @@ void print_row(const char* label, double hausdorff, double fraction, double medi
 
 int main(int argc, char* argv[])
 {
-  Configuration preset = quality_preset();
-  preset.name = "quality preset (deviation 1.2 %)";
   std::vector<Configuration> configurations = { { "paper setting (100 it, threshold 0)", paper_setting(), 0 },
-                                                { "defaults", impl::Settings(), 0 }, preset };
+                                                { "defaults", impl::Settings(), 0 }, quality_preset(),
+                                                fixed_quality_preset() };
+  const std::size_t default_run = 1;
   std::vector<std::string> files;
   for(int i = 1; i < argc; ++i)
   {
@@ -138,6 +171,7 @@ int main(int argc, char* argv[])
     if(arg == "--setting" && i + 1 < argc)
     {
       Configuration c = quality_preset();
+      c.name.clear();
       if(!apply(argv[++i], c))
       {
         std::fprintf(stderr, "unknown setting %s\n", argv[i]);
@@ -189,14 +223,15 @@ int main(int argc, char* argv[])
                   ref->developable_fraction, "", 100, "");
     double paper[2] = { 0, 0 };
     bool has_paper = false;
-    double default_seconds = 0, default_deviation = 0;
-    for(Configuration& c : configurations)
+    double default_seconds = 0;
+    for(std::size_t i = 0; i < configurations.size(); ++i)
     {
+      const Configuration& c = configurations[i];
       impl::Settings s = c.settings;
       if(c.maximum_deviation_percent > 0)
         s.maximum_deviation = 0.01 * c.maximum_deviation_percent * bbox_diagonal(input);
       Mesh output = input;
-      const Run r = run<CGAL::Parallel_if_available_tag>(output, s);
+      const Run r = run_settings(output, s);
       if(!r.result)
       {
         std::printf("  %-40s failed: %s\n", c.name.c_str(), r.result.message.c_str());
@@ -204,11 +239,8 @@ int main(int argc, char* argv[])
       }
       const PMP::Angle_defect_statistics out = defects(output);
       const double hausdorff = hausdorff_percent(input, output);
-      if(&c == &configurations[1])
-      {
+      if(i == default_run)
         default_seconds = r.total_seconds;
-        default_deviation = r.result.max_deviation_in_mesh_units();
-      }
       print_row(c.name.c_str(), hausdorff, out.developable_fraction, out.median, r.result.number_of_iterations,
                 r.total_seconds, default_seconds > 0 ? r.total_seconds / default_seconds : 0., has_paper ? paper : nullptr,
                 ref);
@@ -217,21 +249,6 @@ int main(int argc, char* argv[])
         paper[0] = hausdorff;
         paper[1] = out.developable_fraction;
         has_paper = true;
-      }
-    }
-    // The candidate bound from the flow: 0.40 x the default run's largest vertex deviation.
-    if(default_deviation > 0)
-    {
-      impl::Settings s = quality_preset().settings;
-      s.maximum_deviation = 0.40 * default_deviation;
-      Mesh output = input;
-      const Run r = run<CGAL::Parallel_if_available_tag>(output, s);
-      if(r.result)
-      {
-        const PMP::Angle_defect_statistics out = defects(output);
-        print_row("bound from the flow (0.40 x default's)", hausdorff_percent(input, output), out.developable_fraction,
-                  out.median, r.result.number_of_iterations, default_seconds + r.total_seconds,
-                  (default_seconds + r.total_seconds) / default_seconds, paper, ref);
       }
     }
   }

@@ -96,13 +96,21 @@ add_test(NAME example_developable_approximation_constrained_polyhedron
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME cli_runs_on_default_mesh COMMAND ${cli} --quiet --iterations 5
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-# The quality preset keeps every vertex within 1.2 % of the diagonal; the summary says so, and with
-# --hausdorff gives the measured Hausdorff distance too.
+# The quality preset: its bound from the mesh (a first run at the defaults) in the summary, the
+# largest deviation, and with --hausdorff the measured Hausdorff distance too.
 add_test(NAME cli_quality_preset COMMAND ${cli} --quality --hausdorff --iterations 10 "${meshes}/elephant.off"
                                          "${CMAKE_CURRENT_BINARY_DIR}/cli_quality.off"
          WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(cli_quality_preset PROPERTIES PASS_REGULAR_EXPRESSION
-                     "largest deviation from the input [^\n]*(0\\.[0-9]+|1\\.[01][0-9]*|1\\.200)% of the bounding-box diagonal[^\n]*\n  Hausdorff distance to the input [0-9.e-]+ \\([^\n]*within")
+                     "bound from the mesh: a first run at the defaults \\([0-9]+ of the iterations\\) moved a vertex by up to [^\n]*; the run from its result kept every vertex within [^\n]*\n  largest deviation from the input [^\n]*\n  Hausdorff distance to the input [0-9.e-]+ \\([^\n]*within")
+# With --max-deviation, the preset with that fixed tolerance: one run, every vertex within it.
+add_test(NAME cli_quality_preset_fixed_tolerance
+         COMMAND ${cli} --quality --max-deviation 0.01 --iterations 10 "${meshes}/elephant.off"
+                 "${CMAKE_CURRENT_BINARY_DIR}/cli_quality_fixed.off"
+         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(cli_quality_preset_fixed_tolerance PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Done: 10 iterations[^\n]*\n  largest deviation from the input ([0-9]\\.[0-9]+e-03|1\\.000e-02) "
+                     FAIL_REGULAR_EXPRESSION "bound from the mesh")
 # The pieces of the result: every one within the strain bound, the files written (listed on stdout
 # once all are).
 add_test(NAME cli_pieces COMMAND ${cli} --quiet --iterations 5 --patches cli_patches.ply --pieces cli_pieces.obj

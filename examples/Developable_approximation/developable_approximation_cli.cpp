@@ -285,7 +285,7 @@ struct Options
   long long iterations = 0;
   double min_angle = 0, start_angle = 0, decay = 0, radius = 0, radius_in_edges = 0, sigma = 0,
          lambda_pos = 0, lambda_fair = 0, threshold = 0, lambda_input = 0,
-         max_deviation = std::numeric_limits<double>::infinity();
+         max_deviation = std::numeric_limits<double>::infinity(), deviation_ratio = 0;
   bool quality = false;
   int threads = 0;
   bool quiet = false;
@@ -293,8 +293,8 @@ struct Options
   std::string report;     // the JSON file of the results, if asked for
   bool method_given = false; // a parameter of the method, which all then get passed: see approximate()
   bool radius_in_edges_given = false;
-  bool max_deviation_is_relative = false; // --quality without --max-deviation: 1.2 % of the diagonal
-  bool deviation_given = false;            // --max-deviation
+  bool deviation_given = false;       // --max-deviation
+  bool deviation_ratio_given = false; // --deviation-ratio, or --quality without --max-deviation
   double max_strain = 0.005;
   bool refine = false;             // make the pieces developable inside (--refine)
   bool merge = false;              // and merge them into fewer (--merge)
@@ -335,7 +335,8 @@ po::options_description visible_options(Options& o)
     ("threshold", documented_default(&o.threshold, "0.001"), "once the cone angle is at its minimum, stop when the max vertex displacement (normalised) is below this; 0: never [convergence_threshold]")
     ("lambda-input", documented_default(&o.lambda_input, "0"), "weight of a data term toward the input [input_position_weight]")
     ("max-deviation", po::value(&o.max_deviation), "no vertex farther than this from its input position, in the mesh's units; bounds the Hausdorff distance [maximum_deviation]")
-    ("quality", po::bool_switch(&o.quality), "the quality preset: --min-angle 5 --lambda-pos 0 --lambda-input 10 --threshold 1e-4, and --max-deviation 1.2 % of the bounding-box diagonal unless given [developable_approximation_quality_parameters()]")
+    ("deviation-ratio", po::value(&o.deviation_ratio), "a bound that follows the mesh: first run at the defaults, then run from its result, no vertex farther from its input position than this ratio times the first run's largest deviation (or --max-deviation if smaller) [maximum_deviation_ratio]")
+    ("quality", po::bool_switch(&o.quality), "the quality preset, whose bound follows the mesh: --deviation-ratio 0.37 --start-angle 20 --min-angle 5 --lambda-pos 0 --lambda-input 10 --threshold 2e-4 --iterations 36 [developable_approximation_quality_parameters()]; with --max-deviation d, the preset with that fixed tolerance instead: --min-angle 5 --lambda-pos 0 --lambda-input 10 --threshold 1e-4 [developable_approximation_quality_parameters(d)]; the options given override it")
     ("patches", po::value(&o.patches), "cut the result into pieces that unfold within --max-strain; write them to this PLY file (patch id and colour per face) and the seams to its name with .polylines.txt [segment_developable_patches()]")
     ("pieces", po::value(&o.pieces), "cut as --patches; write the flat pieces to this OBJ file (one group per piece, flat positions as per-corner texture coordinates, in mesh units) [unfold_developable_patches()]")
     ("max-strain", documented_default(&o.max_strain, "0.005"), "largest edge-length strain |l_flat / l_3D - 1| of a piece [maximum_edge_strain]")
@@ -470,20 +471,35 @@ void parse(int argc, char* argv[], const po::options_description& visible, po::v
     throw std::invalid_argument("--size must be > 0");
   const char* const method_options[] = { "min-angle", "start-angle", "decay", "radius", "radius-edges",
                                          "sigma", "lambda-pos", "lambda-fair", "threshold", "lambda-input",
-                                         "max-deviation", "quality" };
+                                         "max-deviation", "deviation-ratio", "quality" };
   o.method_given = std::any_of(std::begin(method_options), std::end(method_options),
                                [&vm](const char* option) { return given(vm, option); });
   o.radius_in_edges_given = given(vm, "radius-edges");
+  if(given(vm, "deviation-ratio") && (!(o.deviation_ratio > 0) || !std::isfinite(o.deviation_ratio)))
+    throw std::invalid_argument("--deviation-ratio must be > 0");
+  o.deviation_ratio_given = given(vm, "deviation-ratio");
   if(o.quality)
   {
-    // The preset's values, unless given (as developable_approximation_quality_parameters()).
-    const std::pair<const char*, double*> preset[] = { { "min-angle", &o.min_angle }, { "lambda-pos", &o.lambda_pos },
-                                                        { "lambda-input", &o.lambda_input }, { "threshold", &o.threshold } };
-    const double values[] = { 5, 0, 10, 1e-4 };
-    for(std::size_t i = 0; i < 4; ++i)
+    // The preset's values, unless given: developable_approximation_quality_parameters(), or with
+    // --max-deviation developable_approximation_quality_parameters(d) (the Python tests compare the
+    // points with the module's, whose presets are read from the library's).
+    const bool follows_mesh = !given(vm, "max-deviation");
+    const std::pair<const char*, double*> preset[] = { { "min-angle", &o.min_angle },
+                                                        { "lambda-pos", &o.lambda_pos },
+                                                        { "lambda-input", &o.lambda_input },
+                                                        { "threshold", &o.threshold },
+                                                        { "start-angle", &o.start_angle },
+                                                        { "deviation-ratio", &o.deviation_ratio } };
+    const double values[] = { 5, 0, 10, follows_mesh ? 2e-4 : 1e-4, 20, 0.37 };
+    for(std::size_t i = 0; i < (follows_mesh ? 6 : 4); ++i)
       if(!given(vm, preset[i].first))
         *preset[i].second = values[i];
-    o.max_deviation_is_relative = !given(vm, "max-deviation");
+    if(follows_mesh)
+    {
+      o.deviation_ratio_given = true;
+      if(!given(vm, "iterations"))
+        o.iterations = 36;
+    }
   }
 }
 
@@ -670,12 +686,17 @@ std::string read_input(const std::string& input, Mesh& mesh, std::string& repair
 // type of named parameters, and an instantiation of the function, per subset.)
 PMP::Developable_approximation_result approximate(Mesh& mesh, const Options& o)
 {
-  auto progress = [&o](const PMP::Developable_approximation_iteration& it) {
+  // With --deviation-ratio, the first run's iterations (at most 100, the default) come first.
+  std::size_t first_run = 0;
+  auto progress = [&o, &first_run](const PMP::Developable_approximation_iteration& it) {
+    if(it.in_reference_run)
+      first_run = it.iteration;
     if(!o.quiet)
-      std::fprintf(stderr, "iteration %zu/%lld  cone %.2f deg  max displacement %.3e  "
+      std::fprintf(stderr, "%siteration %zu/%lld  cone %.2f deg  max displacement %.3e  "
                    "neighbourhood %.0f faces  local %.3f s  global %.3f s\n",
-                   it.iteration, o.iterations, it.cone_angle, it.max_displacement,
-                   it.mean_neighborhood_size, it.local_step_seconds, it.global_step_seconds);
+                   it.in_reference_run ? "first run at the defaults: " : "", it.iteration,
+                   it.in_reference_run ? 100 : (long long)(first_run) + o.iterations, it.cone_angle,
+                   it.max_displacement, it.mean_neighborhood_size, it.local_step_seconds, it.global_step_seconds);
     return true;
   };
   const auto common = CGAL::parameters::developable_approximation_parameters()
@@ -691,10 +712,13 @@ PMP::Developable_approximation_result approximate(Mesh& mesh, const Options& o)
                         .fairing_weight(o.lambda_fair)
                         .convergence_threshold(o.threshold)
                         .input_position_weight(o.lambda_input)
-                        .maximum_deviation(o.max_deviation_is_relative ? 0.012 * bounding_box_diagonal(mesh) : o.max_deviation);
-  return o.radius_in_edges_given
-           ? PMP::developable_approximation(mesh, method.neighborhood_radius_in_edge_lengths(o.radius_in_edges))
-           : PMP::developable_approximation(mesh, method.neighborhood_radius(o.radius));
+                        .maximum_deviation(o.max_deviation);
+  auto with_radius = [&o, &mesh](const auto& parameters) {
+    return o.radius_in_edges_given
+             ? PMP::developable_approximation(mesh, parameters.neighborhood_radius_in_edge_lengths(o.radius_in_edges))
+             : PMP::developable_approximation(mesh, parameters.neighborhood_radius(o.radius));
+  };
+  return o.deviation_ratio_given ? with_radius(method.maximum_deviation_ratio(o.deviation_ratio)) : with_radius(method);
 }
 
 
@@ -969,6 +993,7 @@ struct Results
   std::string repair; // what was repaired, if the input was read as a polygon soup
   double diagonal = 0, read_seconds = 0;
   PMP::Developable_approximation_result approximation;
+  double deviation_bound = 0; // with --deviation-ratio: the bound it gave, in mesh units
   double seconds = 0;
   PMP::Angle_defect_statistics input_defects, output_defects;
   bool hausdorff = false; // measured (--hausdorff)
@@ -1021,6 +1046,14 @@ std::string summary_text(const Results& r)
            a.number_of_iterations, r.seconds, a.number_of_iterations ? r.seconds / double(a.number_of_iterations) : 0.,
            a.converged ? "converged" : "not converged (iteration limit)", a.final_cone_angle,
            a.max_displacement_in_mesh_units());
+  if(a.reference_run_iterations > 0)
+  {
+    const double first = a.reference_run_max_deviation / a.normalization_scale;
+    text += format("  bound from the mesh: a first run at the defaults (%zu of the iterations) moved a vertex by up to "
+                   "%.3e (%.3f%% of the diagonal); the run from its result kept every vertex within %.3e (%.3f%%)\n",
+                   a.reference_run_iterations, first, percent_of(first, r.diagonal), r.deviation_bound,
+                   percent_of(r.deviation_bound, r.diagonal));
+  }
   text += format("  largest deviation from the input %.3e (mesh units, %.3f%% of the bounding-box diagonal): the "
                  "Hausdorff distance to the input is at most this%s\n",
                  deviation, percent_of(deviation, r.diagonal), r.hausdorff ? "" : " (--hausdorff measures it)");
@@ -1150,7 +1183,9 @@ std::string summary_json(const Results& r)
     { "final_cone_angle", number(a.final_cone_angle) },
     { "max_displacement_last_iteration", number(a.max_displacement_in_mesh_units()) },
     { "max_deviation", number(a.max_deviation_in_mesh_units()) },
-    { "max_deviation_percent_of_diagonal", number(percent_of(a.max_deviation_in_mesh_units(), r.diagonal)) }
+    { "max_deviation_percent_of_diagonal", number(percent_of(a.max_deviation_in_mesh_units(), r.diagonal)) },
+    { "reference_run_iterations", a.reference_run_iterations },
+    { "reference_run_max_deviation", number(a.reference_run_max_deviation / a.normalization_scale) }
   };
 
   nlohmann::ordered_json hausdorff = { { "measured", r.hausdorff && bool(r.deviation) },
@@ -1412,6 +1447,10 @@ int run(int argc, char* argv[])
   const auto start = std::chrono::steady_clock::now();
   r.approximation = approximate(mesh, o);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(o.deviation_ratio_given)
+    r.deviation_bound = (std::min)(o.deviation_ratio * r.approximation.reference_run_max_deviation /
+                                     r.approximation.normalization_scale,
+                                   o.max_deviation);
   if(!r.approximation)
     return r.approximation.status == PMP::Developable_approximation_status::INVALID_PARAMETER
              ? fail(r.approximation.message + " (try --help)", exit_usage)
@@ -1421,9 +1460,9 @@ int run(int argc, char* argv[])
   {
     // --refine keeps every vertex within the flow's bound, or else within the flow's own largest
     // deviation, so that the refined mesh is no farther from the input than the flow's result.
-    const double bound = o.max_deviation_is_relative ? 0.012 * r.diagonal
-                         : std::isfinite(o.max_deviation) ? o.max_deviation
-                                                          : r.approximation.max_deviation_in_mesh_units();
+    const double bound = std::isfinite(o.max_deviation) && !o.deviation_ratio_given
+                           ? o.max_deviation
+                           : r.approximation.max_deviation_in_mesh_units();
     problem = cut_into_pieces(mesh, original, bound, o, pieces);
     if(!problem.empty())
       return fail(problem);

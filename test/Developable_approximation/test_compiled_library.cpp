@@ -1,7 +1,7 @@
 // The compiled library CGAL::Developable_approximation_library computes what the header-only
 // package computes, to the last bit: this program is built twice, header-only and linked to the
 // library (CGAL_DEVELOPABLE_APPROXIMATION_USE_LIBRARY), and each build writes, in hexfloat, the
-// points after developable_approximation() (the defaults, the quality preset, sequential and
+// points after developable_approximation() (the defaults, both quality presets, sequential and
 // parallel, a Polyhedron_3 with its border fixed and a visitor that stops the run), the patch ids,
 // seams and flat positions of the pieces, the cut patterns it writes (SVG, and DXF where
 // dxflib is found) and the assembly map; CTest compares the two files. Each build also checks the
@@ -50,15 +50,17 @@ void approximations(std::ostream& out)
 {
   section("approximation");
   const Mesh blob = to_surface_mesh<K::Point_3>(make_blob(3));
-  for(int run = 0; run < 3; ++run)
+  for(int run = 0; run < 4; ++run)
   {
     Mesh m = blob;
     const PMP::Developable_approximation_result r =
-      run == 0 ? PMP::developable_approximation(m, CGAL::parameters::number_of_iterations(30))
+      run == 0   ? PMP::developable_approximation(m, CGAL::parameters::number_of_iterations(30))
       : run == 1 ? PMP::developable_approximation<CGAL::Sequential_tag>(m, CGAL::parameters::number_of_iterations(30))
-                 : PMP::developable_approximation(m, CGAL::parameters::developable_approximation_quality_parameters(0.02));
+      : run == 2 ? PMP::developable_approximation(m, CGAL::parameters::developable_approximation_quality_parameters(0.02))
+                 : PMP::developable_approximation(m, CGAL::parameters::developable_approximation_quality_parameters());
     DA_CHECK_MSG(bool(r) && r.number_of_iterations > 0 && max_distance(points_of(blob), points_of(m)) > 1e-4,
                  "run " << run << ": " << describe(r));
+    DA_CHECK_MSG((run == 3) == (r.reference_run_iterations > 0), "run " << run << ": " << describe(r));
     write_points(out, "blob, run " + std::to_string(run), points_of(m));
   }
 

@@ -19,7 +19,8 @@ from conftest import (assert_unchanged, copies, icosphere, open_cylinder, read_o
 DEFAULTS = dict(number_of_iterations=100, minimum_cone_angle=2.5, initial_cone_angle=25,
                 cone_angle_decay=0.95, neighborhood_radius=0.1, neighborhood_radius_in_edge_lengths=None,
                 weight_falloff=2, position_weight=1e-3, fairing_weight=1e-5, convergence_threshold=1e-3,
-                input_position_weight=0, maximum_deviation=math.inf, vertex_is_constrained=None,
+                input_position_weight=0, maximum_deviation=math.inf, maximum_deviation_ratio=None,
+                vertex_is_constrained=None,
                 callback=None, number_of_threads=0)
 
 
@@ -69,6 +70,11 @@ def test_same_points_as_the_program_on_a_generated_mesh_and_the_quality_preset(c
         V, F, **{**developable.developable_approximation_quality_parameters(0.03), "number_of_iterations": 40})
     assert result.status == "SUCCESS"
     assert np.array_equal(V_new, V_cli)
+    # The preset without argument, whose bound follows the mesh: --quality alone.
+    V_cli, _ = run_cli(cli, tmp_path, path, ["--quality"])
+    V_new, result = developable.developable_approximation(V, F, **developable.developable_approximation_quality_parameters())
+    assert result.status == "SUCCESS" and result.reference_run_iterations > 0
+    assert np.array_equal(V_new, V_cli)
 
 
 def test_same_result_whatever_the_number_of_threads():
@@ -93,7 +99,8 @@ def test_defaults_are_the_documented_ones_and_every_keyword_has_an_effect(cgal_m
     changed = dict(number_of_iterations=20, minimum_cone_angle=6, initial_cone_angle=30, cone_angle_decay=0.9,
                    neighborhood_radius=0.15, neighborhood_radius_in_edge_lengths=3, weight_falloff=1.5,
                    position_weight=2e-3, fairing_weight=1e-3, convergence_threshold=1e-4,
-                   input_position_weight=1.0, maximum_deviation=0.01, vertex_is_constrained=[0, 1, 2])
+                   input_position_weight=1.0, maximum_deviation=0.01, maximum_deviation_ratio=0.5,
+                   vertex_is_constrained=[0, 1, 2])
     for name, value in changed.items():
         V_other, _ = developable.developable_approximation(V, F, **{name: value})
         assert not np.array_equal(V_other, V_default), "%s=%r changed nothing" % (name, value)
@@ -114,6 +121,28 @@ def test_quality_preset_is_the_documented_dict_and_bounds_the_deviation():
     free = dict(preset, maximum_deviation=math.inf)
     V_free, _ = developable.developable_approximation(V, F, **free)
     assert np.linalg.norm(V_free - V, axis=1).max() > d * 1.01
+
+
+def test_quality_preset_without_argument_follows_the_mesh():
+    preset = developable.developable_approximation_quality_parameters()
+    assert preset == dict(minimum_cone_angle=5, initial_cone_angle=20, position_weight=0, input_position_weight=10,
+                          convergence_threshold=2e-4, number_of_iterations=36, maximum_deviation_ratio=0.37)
+    V, F = icosphere(3, bumps=0.25)
+    V_default, r_default = developable.developable_approximation(V, F)
+    D = np.linalg.norm(V_default - V, axis=1).max()
+    seen = []
+    V_new, result = developable.developable_approximation(V, F, callback=lambda it: seen.append(it), **preset)
+    # The first run is the default run; the bound is 0.37 times its largest deviation.
+    assert result.reference_run_iterations == r_default.number_of_iterations
+    assert math.isclose(result.reference_run_max_deviation / result.normalization_scale, D, rel_tol=1e-9)
+    distance = np.linalg.norm(V_new - V, axis=1).max()
+    assert 0.9 * 0.37 * D < distance <= 0.37 * D * (1 + 1e-9)
+    assert [it.iteration for it in seen] == list(range(1, result.number_of_iterations + 1))
+    assert [it.in_reference_run for it in seen] == [k < result.reference_run_iterations for k in range(len(seen))]
+    assert result.number_of_iterations <= result.reference_run_iterations + 36
+    # A tolerance of the user's, smaller than the bound, wins.
+    V_tight, _ = developable.developable_approximation(V, F, **{**preset, "maximum_deviation": 0.1 * D})
+    assert np.linalg.norm(V_tight - V, axis=1).max() <= 0.1 * D * (1 + 1e-9)
 
 
 def test_float32_non_contiguous_and_integer_dtypes_give_the_same_result():
@@ -186,8 +215,9 @@ def test_result_fields():
     d = r.as_dict()
     for name in ("status", "message", "number_of_iterations", "converged", "stopped_by_visitor",
                  "max_displacement", "final_cone_angle", "normalization_center", "normalization_scale",
-                 "max_deviation"):
+                 "max_deviation", "reference_run_iterations", "reference_run_max_deviation"):
         assert d[name] == getattr(r, name)
+    assert r.reference_run_iterations == 0 and r.reference_run_max_deviation == 0  # one run
     assert "Developable_approximation_result" in repr(r)
     with pytest.raises(AttributeError):
         r.number_of_iterations = 3  # read-only

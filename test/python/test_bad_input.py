@@ -142,7 +142,9 @@ BAD_APPROXIMATION = [
     dict(neighborhood_radius_in_edge_lengths=-3.0), dict(weight_falloff=0.0), dict(position_weight=-1.0),
     dict(fairing_weight=-1e-5), dict(fairing_weight=math.inf), dict(convergence_threshold=-1.0),
     dict(convergence_threshold=math.nan), dict(input_position_weight=-1.0), dict(maximum_deviation=0.0),
-    dict(maximum_deviation=-1.0), dict(maximum_deviation=math.nan), dict(number_of_iterations=-1),
+    dict(maximum_deviation=-1.0), dict(maximum_deviation=math.nan),
+    dict(maximum_deviation_ratio=0.0), dict(maximum_deviation_ratio=-1.0), dict(maximum_deviation_ratio=math.inf),
+    dict(number_of_iterations=-1),
 ]
 
 

@@ -3,7 +3,8 @@
 is, from real runs of the command-line program (--hausdorff --report) at its defaults, with the
 data term toward the input (--lambda-input 1, 10, 100), with a bound on the distance of every
 vertex from its input position (--max-deviation 0.5, 1 and 2 % of the bounding-box diagonal),
-and with the quality preset (--quality). Each run is a point: the Hausdorff distance to the input
+with the quality preset (--quality, its bound from the mesh) and with the preset for a tolerance of
+1.2 % of the diagonal (--quality --max-deviation). Each run is a point: the Hausdorff distance to the input
 (% of the diagonal) across, the share of developable interior vertices up.
 
 Usage: make_fidelity_figure.py PROGRAM INPUT.off OUTPUT.png
@@ -31,7 +32,8 @@ def main():
     series = {"defaults": [("defaults", [])],
               "--lambda-input": [("%g" % w, ["--lambda-input", str(w)]) for w in (1, 10, 100)],
               "--max-deviation": [("%g %%" % p, ["--max-deviation", repr(p / 100 * diagonal)]) for p in (2, 1, 0.5)],
-              "--quality": [("--quality", ["--quality"])]}
+              "--quality": [("--quality", ["--quality"])],
+              "--quality --max-deviation": [("1.2 %", ["--quality", "--max-deviation", repr(0.012 * diagonal)])]}
     measured = {}
     with tempfile.TemporaryDirectory() as work:
         for name, runs in series.items():
@@ -43,13 +45,14 @@ def main():
                                        100 * report["angle_defects"]["output"]["developable_fraction"]))
     figure, ax = plt.subplots(figsize=(7.5, 4.6), dpi=110)
     styles = {"defaults": ("o", "#333333"), "--lambda-input": ("s-", "#1f77b4"),
-              "--max-deviation": ("^-", "#d62728"), "--quality": ("*", "#2ca02c")}
+              "--max-deviation": ("^-", "#d62728"), "--quality": ("*", "#2ca02c"),
+              "--quality --max-deviation": ("P", "#9467bd")}
     for name, points in measured.items():
         marker, colour = styles[name]
         x = [p[1] for p in points]
         y = [p[2] for p in points]
-        ax.plot(x, y, marker, color=colour, label=name, markersize=9 if name == "--quality" else 6)
-        if name in ("--lambda-input", "--max-deviation"):
+        ax.plot(x, y, marker, color=colour, label=name, markersize=9 if name.startswith("--quality") else 6)
+        if name in ("--lambda-input", "--max-deviation", "--quality --max-deviation"):
             for label, px, py in points:
                 ax.annotate(label, (px, py), textcoords="offset points", xytext=(6, -10), fontsize=8, color=colour)
     ax.set_xlabel("Hausdorff distance to the input (% of the bounding-box diagonal)")

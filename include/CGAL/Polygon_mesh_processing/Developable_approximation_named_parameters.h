@@ -161,13 +161,44 @@ developable_approximation_parameters()
 
 /*!
  * \ingroup PkgDevelopableApproximationRefApproximation
- * The <em>quality preset</em>: a result closer to the input than the paper's at the same or a
- * higher developable fraction. Compared with the defaults (the paper's parameters), the cone
- * angle stops at `minimum_cone_angle(5)`, the data term pulls toward the input
- * (`position_weight(0).input_position_weight(10)`), the convergence test is finer
- * (`convergence_threshold(1e-4)`), and no vertex moves farther than `maximum_deviation` from its
- * input position, in the mesh's units; \ref DevApproxSteering gives its measured effect. Further
- * parameters chain on, and override the preset's:
+ * The <em>quality preset</em>: a result as developable as the paper's, or more, and less than half
+ * as far from the input, with no figure to give. Its bound follows the mesh: the function first
+ * runs the flow at its defaults (the paper's parameters), which measures the largest distance
+ * \f$ D \f$ the flow moves a vertex of this mesh, then runs again from that result brought within
+ * \f$ 0.37\,D \f$ of the input, and keeps every vertex within it (`maximum_deviation_ratio(0.37)`).
+ * The second run pulls toward the input (`position_weight(0).input_position_weight(10)`), starts at
+ * the cone angle 20 degrees and stops at 5 (`initial_cone_angle(20).minimum_cone_angle(5)`), with a
+ * finer convergence test (`convergence_threshold(2e-4)`) and at most 36 iterations
+ * (`number_of_iterations(36)`); both runs together take 1.6 to 1.9 times as long as a run at the
+ * defaults. \ref DevApproxSteering gives
+ * its measured effect, on the meshes it was developed on and on meshes it was not tuned on.
+ * Further parameters chain on, and override the preset's; a `maximum_deviation(d)` chained on
+ * bounds the result by \f$ \min(d, 0.37\,D) \f$:
+ * \code
+ * CGAL::parameters::developable_approximation_quality_parameters().maximum_deviation(0.5)
+ * \endcode
+ */
+inline auto developable_approximation_quality_parameters()
+{
+  return developable_approximation_parameters()
+    .minimum_cone_angle(5)
+    .initial_cone_angle(20)
+    .position_weight(0)
+    .input_position_weight(10)
+    .convergence_threshold(2e-4)
+    .number_of_iterations(36)
+    .maximum_deviation_ratio(0.37);
+}
+
+/*!
+ * \ingroup PkgDevelopableApproximationRefApproximation
+ * The quality preset with a fixed tolerance: one run from the input in which no vertex moves
+ * farther than `maximum_deviation` from its input position, in the mesh's units. Compared with the
+ * defaults (the paper's parameters), the cone angle stops at `minimum_cone_angle(5)`, the data
+ * term pulls toward the input (`position_weight(0).input_position_weight(10)`) and the convergence
+ * test is finer (`convergence_threshold(1e-4)`). Where the user has a tolerance, this gives the
+ * most developable result within it; without one, the preset without argument chooses the bound
+ * from the mesh. Further parameters chain on, and override the preset's:
  * \code
  * CGAL::parameters::developable_approximation_quality_parameters(0.5).number_of_iterations(200)
  * \endcode

@@ -89,6 +89,13 @@ struct Developable_approximation_result
   /// same point of the input face), and is at most the named parameter `maximum_deviation`.
   double max_deviation = 0;
 
+  /// with the named parameter `maximum_deviation_ratio`: the number of iterations of the first run
+  /// (at the defaults), which `number_of_iterations` includes; 0 otherwise
+  std::size_t reference_run_iterations = 0;
+  /// with the named parameter `maximum_deviation_ratio`: the largest vertex deviation the first
+  /// run reached, in the normalised frame (the bound is the ratio times it); 0 otherwise
+  double reference_run_max_deviation = 0;
+
   /// `max_displacement` in the units of the mesh's coordinates
   double max_displacement_in_mesh_units() const { return max_displacement / normalization_scale; }
   /// `max_deviation` in the units of the mesh's coordinates
@@ -112,6 +119,9 @@ struct Developable_approximation_iteration
 {
   /// the number of iterations done so far (1 after the first)
   std::size_t iteration = 0;
+  /// `true` for the iterations of the first run that the named parameter `maximum_deviation_ratio`
+  /// makes (numbered from 1; those of the bounded run follow them)
+  bool in_reference_run = false;
   /// the cone angle \f$ \omega \f$ of this iteration, in degrees
   double cone_angle = 0;
   /// the largest vertex displacement of this iteration, in normalised units

@@ -14,7 +14,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/compiled_steps.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parallel_loop.h>
 #else
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/developability_flow.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/flow_runs.h>
 #endif
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/mesh_indexing.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/parameter_checks.h>
@@ -54,7 +54,8 @@ namespace Polygon_mesh_processing {
  * cone angle having reached \f$ \omega_{min} \f$, the largest vertex displacement of an iteration
  * falls below `convergence_threshold`, or when the visitor asks. Beyond the paper,
  * `input_position_weight` pulls toward the input and `maximum_deviation` bounds how far a vertex
- * may move (`developable_approximation_quality_parameters()` combines them). The user manual
+ * may move, by a fixed distance or by `maximum_deviation_ratio` times the distance the paper's flow
+ * reaches on the mesh (`developable_approximation_quality_parameters()` combines them). The user manual
  * gives the formulas (\ref DevApproxMethod) and the effect of the parameters (\ref DevApproxAPI).
  *
  * Radii, displacements and thresholds are in the normalised frame of the paper (the mesh centred
@@ -152,6 +153,19 @@ namespace Polygon_mesh_processing {
  *       that sphere); it also bounds the symmetric Hausdorff distance between input and result}
  *     \cgalParamType{`double`, > 0}
  *     \cgalParamDefault{no bound}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{maximum_deviation_ratio}
+ *     \cgalParamDescription{if given, a bound that follows the mesh: the function first runs the
+ *       flow at its defaults (the given `neighborhood_radius`, `weight_falloff` and `fairing_weight`,
+ *       the default value of every other parameter), whose largest vertex deviation is \f$ D \f$;
+ *       then it runs with the given parameters, starting from that result brought within
+ *       \f$ \rho D \f$ of the input, and keeps every vertex within \f$ \rho D \f$ (within
+ *       `maximum_deviation` if that is smaller). The visitor sees the iterations of both runs,
+ *       numbered on (`Developable_approximation_iteration::in_reference_run` tells the first's);
+ *       `number_of_iterations` bounds the second. Used by
+ *       `developable_approximation_quality_parameters()`}
+ *     \cgalParamType{`double` \f$ \rho \f$, > 0}
+ *     \cgalParamDefault{not used: one run}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
@@ -266,11 +280,10 @@ developable_approximation(TriangleMesh& tmesh,
     impl::write_points_back(points, mesh, vertex_of, vpm, result);
 #else
   const Sparse_solver solver = choose_parameter<Sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
-  impl::Developability_flow<Sparse_solver, ConcurrencyTag> flow(mesh, resolved, solver);
-  if(flow.set_up(result))
-    flow.run(visitor, result);
+  std::vector<Eigen::Vector3d> points;
+  impl::run_developability_flow<Sparse_solver, ConcurrencyTag>(mesh, resolved, solver, visitor, result, points);
   if(result)
-    impl::write_points_back(flow.points(), mesh, vertex_of, vpm, result);
+    impl::write_points_back(points, mesh, vertex_of, vpm, result);
 #endif
   return result;
 }

@@ -11,7 +11,7 @@
 
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/compiled_steps.h>
 #include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/default_solver.h>
-#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/developability_flow.h>
+#include <CGAL/Polygon_mesh_processing/internal/Developable_approximation/flow_runs.h>
 
 #include <CGAL/tags.h>
 
@@ -32,12 +32,8 @@ template <typename ConcurrencyTag>
 void run_flow(const Indexed_mesh& mesh, const Settings& settings, const Iteration_visitor& visitor,
               Developable_approximation_result& result, std::vector<Eigen::Vector3d>& points)
 {
-  Developability_flow<Default_solver, ConcurrencyTag> flow(mesh, settings, Default_solver());
-  Iteration_visitor copy = visitor; // run() takes it by reference
-  if(flow.set_up(result))
-    flow.run(copy, result);
-  if(result)
-    points = flow.points();
+  Iteration_visitor copy = visitor; // the runs take it by reference
+  run_developability_flow<Default_solver, ConcurrencyTag>(mesh, settings, Default_solver(), copy, result, points);
 }
 
 CGAL_DEVELOPABLE_APPROXIMATION_COMPILED_STEP

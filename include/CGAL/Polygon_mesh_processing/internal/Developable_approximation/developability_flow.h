@@ -31,6 +31,37 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Developable_approximation {
 
+// The bound of `maximum_deviation`: a vertex farther than `d` from its input position is brought
+// back onto the sphere of radius `d` about it (the closest point of the allowed ball), so that the
+// next local step sees the mesh the bound allows. Returns how many were.
+inline std::size_t bring_within_deviation(std::vector<Eigen::Vector3d>& points,
+                                          const std::vector<Eigen::Vector3d>& input, double d)
+{
+  if(!(d < std::numeric_limits<double>::infinity()))
+    return 0;
+  std::size_t count = 0;
+  for(std::size_t v = 0; v < points.size(); ++v)
+  {
+    const Eigen::Vector3d offset = points[v] - input[v];
+    const double distance = offset.norm();
+    if(distance > d)
+    {
+      points[v] = input[v] + offset * (d / distance);
+      ++count;
+    }
+  }
+  return count;
+}
+
+// The largest distance of a vertex of `points` from its input position.
+inline double largest_deviation(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& input)
+{
+  double largest = 0;
+  for(std::size_t v = 0; v < points.size(); ++v)
+    largest = (std::max)(largest, (points[v] - input[v]).norm());
+  return largest;
+}
+
 template <typename SparseSolver, typename ConcurrencyTag>
 class Developability_flow
 {
@@ -43,6 +74,10 @@ public:
       m_stitching(mesh, settings, solver),
       m_points(mesh.points)
   {}
+
+  // Starts the run from `points` (in the normalised frame) instead of the input; the data terms and
+  // the deviation bound still refer to the input. Called before set_up().
+  void start_from(const std::vector<Eigen::Vector3d>& points) { m_points = points; }
 
   // Computes the initial geometry and factors the system. On failure, `result` says why.
   bool set_up(Developable_approximation_result& result)
@@ -121,35 +156,13 @@ private:
     return true;
   }
 
-  // The bound of `maximum_deviation`: a vertex farther than d from its input position is brought
-  // back onto the sphere of radius d about it (the closest point of the allowed ball), so the
-  // next local step sees the mesh the bound allows. Returns how many were.
+  // The bound of `maximum_deviation`: see bring_within_deviation().
   std::size_t bound_deviation(std::vector<Eigen::Vector3d>& points) const
   {
-    const double d = m_settings.maximum_deviation_normalized;
-    if(!(d < std::numeric_limits<double>::infinity()))
-      return 0;
-    std::size_t count = 0;
-    for(std::size_t v = 0; v < points.size(); ++v)
-    {
-      const Eigen::Vector3d offset = points[v] - m_mesh.points[v];
-      const double distance = offset.norm();
-      if(distance > d)
-      {
-        points[v] = m_mesh.points[v] + offset * (d / distance);
-        ++count;
-      }
-    }
-    return count;
+    return bring_within_deviation(points, m_mesh.points, m_settings.maximum_deviation_normalized);
   }
 
-  double max_deviation() const
-  {
-    double largest = 0;
-    for(std::size_t v = 0; v < m_points.size(); ++v)
-      largest = (std::max)(largest, (m_points[v] - m_mesh.points[v]).norm());
-    return largest;
-  }
+  double max_deviation() const { return largest_deviation(m_points, m_mesh.points); }
 
   const Indexed_mesh& m_mesh;
   const Settings& m_settings;

@@ -51,6 +51,11 @@ struct Settings
   double maximum_deviation = std::numeric_limits<double>::infinity();
   // The same bound in the normalised frame (set by `resolve_settings()`).
   double maximum_deviation_normalized = std::numeric_limits<double>::infinity();
+  // If given, a bound that follows the mesh: this ratio times the largest vertex deviation that a
+  // first run, at the defaults (the paper's flow), reaches on it; the run with these settings then
+  // starts from that first run's result, brought within the bound (flow_runs.h).
+  bool maximum_deviation_ratio_given = false;
+  double maximum_deviation_ratio = 0;
 
   // Whether eq. 3 has reached minimum_cone_angle at the 0-based iteration k. The convergence test
   // waits for it: without the wait, the test stopped runs after 3-15 iterations at 12-23 degrees,
@@ -104,6 +109,8 @@ struct Settings
     check(finite(input_position_weight) && input_position_weight >= 0,
           "input_position_weight", input_position_weight, "finite and >= 0");
     check(maximum_deviation > 0, "maximum_deviation", maximum_deviation, "> 0");
+    check(!maximum_deviation_ratio_given || (finite(maximum_deviation_ratio) && maximum_deviation_ratio > 0),
+          "maximum_deviation_ratio", maximum_deviation_ratio, "finite and > 0");
     return out.str();
   }
 };
@@ -142,6 +149,11 @@ Settings settings_from_named_parameters(const NamedParameters& np)
   s.input_position_weight =
     choose_parameter(get_parameter(np, np_tags::input_position_weight), s.input_position_weight);
   s.maximum_deviation = choose_parameter(get_parameter(np, np_tags::maximum_deviation), s.maximum_deviation);
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    np_tags::maximum_deviation_ratio_t, NamedParameters, CGAL::internal_np::Param_not_found>::type Deviation_ratio;
+  s.maximum_deviation_ratio_given = !std::is_same<Deviation_ratio, CGAL::internal_np::Param_not_found>::value;
+  if(s.maximum_deviation_ratio_given)
+    s.maximum_deviation_ratio = choose_parameter(get_parameter(np, np_tags::maximum_deviation_ratio), 0.);
   return s;
 }
 

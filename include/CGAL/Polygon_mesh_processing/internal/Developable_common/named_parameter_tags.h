@@ -25,6 +25,7 @@
   X(convergence_threshold_t, convergence_threshold, convergence_threshold)                        \
   X(input_position_weight_t, input_position_weight, input_position_weight)                        \
   X(maximum_deviation_t, maximum_deviation, maximum_deviation)                                    \
+  X(maximum_deviation_ratio_t, maximum_deviation_ratio, maximum_deviation_ratio)                  \
   X(angle_defect_threshold_t, angle_defect_threshold, angle_defect_threshold)                     \
   X(relative_hausdorff_error_bound_t, relative_hausdorff_error_bound, relative_hausdorff_error_bound) \
   X(maximum_edge_strain_t, maximum_edge_strain, maximum_edge_strain)                              \
