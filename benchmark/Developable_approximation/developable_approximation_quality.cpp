@@ -13,7 +13,8 @@
 //   names: iterations, minimum_cone_angle, initial_cone_angle, input_position_weight,
 //   position_weight, convergence_threshold, maximum_deviation_ratio. Meshes default to the set the
 //   preset was developed on (the shared meshes, when ../shared is there, and CGAL's elephant, cow
-//   and bull), then a held-out set of ten of CGAL's demo meshes it was not tuned on.
+//   and bull), then a held-out set it was not tuned on: ten of CGAL's demo meshes and the other
+//   shared meshes.
 #include "benchmark_support.h"
 
 #include <cstdlib>
@@ -192,12 +193,17 @@ int main(int argc, char* argv[])
     for(const char* name : { "meshes/elephant.off", "meshes/cow.off", "meshes/bull.off" })
       files.push_back(CGAL::data_file_path(name));
     number_tuned_on = files.size();
-    // Held out: organic, mechanical and knotted shapes of 1,800 to 13,000 vertices, never used to
-    // choose the preset's values.
+    // Held out, never used to choose the preset's values: CGAL's organic, mechanical and knotted
+    // shapes of 1,800 to 13,000 vertices, then the other shared meshes (coarse ones of 50 to 700
+    // vertices, two of them developable already, and the 57,154-vertex bunny).
     for(const char* name : { "meshes/camel.off", "meshes/lion-head.off", "meshes/triceratops.off", "meshes/homer.off",
                              "meshes/mushroom.off", "meshes/femur.off", "meshes/knot1.off",
                              "meshes/mannequin-devil.off", "meshes/couplingdown.off", "meshes/rotor_small.off" })
       files.push_back(CGAL::data_file_path(name));
+    if(!dir.empty())
+      for(const char* name : { "boat.off", "coffee.off", "cone.off", "cylinder.off", "guitar.off", "nut.off",
+                               "bunny_high.off" })
+        files.push_back(dir + "/" + name);
   }
 
   std::printf("developable_approximation quality; goal: fraction >= the paper setting's at Hausdorff <= half its "
