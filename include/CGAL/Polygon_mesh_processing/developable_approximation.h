@@ -161,8 +161,9 @@ namespace Polygon_mesh_processing {
  *       then it runs with the given parameters, starting from that result brought within
  *       \f$ \rho D \f$ of the input, and keeps every vertex within \f$ \rho D \f$ (within
  *       `maximum_deviation` if that is smaller). The visitor sees the iterations of both runs,
- *       numbered on (`Developable_approximation_iteration::in_reference_run` tells the first's);
- *       `number_of_iterations` bounds the second. Used by
+ *       numbered on (`Developable_approximation_iteration::in_reference_run` tells the first's),
+ *       and a stop in the first run ends the call with that run's mesh; `number_of_iterations`
+ *       bounds the second. Used by
  *       `developable_approximation_quality_parameters()`}
  *     \cgalParamType{`double` \f$ \rho \f$, > 0}
  *     \cgalParamDefault{not used: one run}
