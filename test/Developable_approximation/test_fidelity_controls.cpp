@@ -208,6 +208,20 @@ void deviation_ratio_follows_the_mesh()
     DA_CHECK_EQ(seen[k].in_reference_run, k < r.reference_run_iterations);
   }
 
+  // The first run keeps the given neighbourhood, weight falloff and fairing (and the defaults of
+  // the rest): its deviation is that of a default run with those three.
+  Mesh shaped_default = input, shaped = input;
+  PMP::developable_approximation(shaped_default, CGAL::parameters::neighborhood_radius(0.15).weight_falloff(1.5)
+                                                   .fairing_weight(1e-4));
+  const double shaped_D = largest_vertex_deviation(input, shaped_default);
+  const PMP::Developable_approximation_result rs = PMP::developable_approximation(
+    shaped, CGAL::parameters::maximum_deviation_ratio(0.4).neighborhood_radius(0.15).weight_falloff(1.5)
+              .fairing_weight(1e-4).minimum_cone_angle(5).number_of_iterations(5));
+  DA_CHECK_MSG(std::abs(rs.reference_run_max_deviation / rs.normalization_scale - shaped_D) <= 1e-9 * shaped_D &&
+                 std::abs(shaped_D - D) > 1e-6 * D,
+               "first run's deviation " << rs.reference_run_max_deviation / rs.normalization_scale
+                                        << ", default run with the same neighbourhood " << shaped_D << ", without " << D);
+
   // With no iteration of its own, the result is the default run's brought within the bound.
   Mesh start = input;
   const PMP::Developable_approximation_result s0 = PMP::developable_approximation(
